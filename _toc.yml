@@ -19,9 +19,10 @@ parts:
   - caption: Random packings
     chapters:
       - file: notebooks/09-random-packings
+      - file: notebooks/10-section4-random-specimens
   - caption: Literature and experiments
     chapters:
-      - file: notebooks/10-literature-and-experiments
+      - file: notebooks/11-literature-and-experiments
   - caption: The paper's numbers
     chapters:
       - file: book/ledger

@@ -596,3 +596,4 @@ def normal_deviatoric_fraction(claim_id):
 from . import computed_dem  # noqa: E402,F401  (registers its claims)
 from . import computed_arrays  # noqa: E402,F401  (registers its claims)
 from . import computed_packings  # noqa: E402,F401  (registers its claims)
+from . import computed_measurements  # noqa: E402,F401  (registers its claims)

@@ -67,6 +67,8 @@ CONFIGURATIONS = {
     "box-3430-s3": (3430, "box", 3),
     "periodic-3430-s1": (3430, "periodic", 1),
     "box-29660-s1": (29660, "box", 1),
+    "box-29660-s2": (29660, "box", 2),
+    "box-29660-s3": (29660, "box", 3),
 }
 #: The protocol parameter: relative radius growth g of each specimen.
 GROWTHS = (0.0, 0.005, 0.01, 0.02, 0.03, 0.05, 0.08, 0.12)

@@ -121,8 +121,13 @@ def uniaxial_response(kind, overlap, alpha, rotation="free", R=1.0, axis=0, leve
     return {"dF": dF, "F0": F0, "a0": a0}
 
 
+#: The largest system whose zero-energy modes ``_solve`` looks for (densely) when the stiffness is singular.
+MODE_SEARCH_LIMIT = 3000
+
+
 def _solve(A, b):
-    """Solve A x = b: sparse LU when A is regular; the least-norm solution when mechanisms make it singular."""
+    """Solve A x = b: sparse LU when A is regular; with zero-energy modes, the solution orthogonal to them
+    if the load excites none, else a ValueError."""
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("error")
@@ -132,6 +137,18 @@ def _solve(A, b):
             return x
     except (RuntimeError, scipy.sparse.linalg.MatrixRankWarning, RuntimeWarning):
         pass
+    # singular: zero-energy modes. The least-norm solution is the equilibrium orthogonal to them, and it
+    # exists only if the load does not excite one; otherwise there is no equilibrium and that is an error.
+    dense = A.toarray() if scipy.sparse.issparse(A) else np.asarray(A, float)
+    if dense.shape[0] > MODE_SEARCH_LIMIT:
+        raise ValueError(f"the pre-stressed stiffness ({dense.shape[0]} free dofs) is singular; the mode search is "
+                         f"dense and limited to {MODE_SEARCH_LIMIT} dofs")
+    values, vectors = np.linalg.eigh(0.5 * (dense + dense.T))
+    modes = vectors[:, np.abs(values) < 1e-9 * max(1.0, np.abs(values).max())]
+    excitation = np.abs(modes.T @ b).max() if modes.shape[1] else 0.0
+    if excitation > 1e-9 * max(1.0, np.abs(b).max()):
+        raise ValueError(f"the load excites a zero-energy mode of the pre-stressed system ({modes.shape[1]} modes): "
+                         f"no equilibrium exists (load component {excitation:.3g} along a mode)")
     return np.linalg.lstsq(A, b, rcond=None)[0]
 
 

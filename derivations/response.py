@@ -1,13 +1,13 @@
 """What a solved cell answers: wall forces, Poisson's ratio, the internal parameter xi, energies, rotations."""
 import sympy
 
-from . import lattice
+from . import boundary
 from .symbols import K_n, K_t
 
 
 def wall_forces(solution):
     """(F11, F22, F33): the normal force the wall on each high face exerts on the spheres touching it."""
-    masks = lattice.face_masks(solution.net.atoms)
+    masks = boundary.wall_masks(solution.net.atoms)  # a lattice's faces, or a random specimen's recorded walls
     return tuple(
         sympy.factor(sum(solution.reactions[6 * s + k] for s in range(solution.net.n_spheres) if masks[s, k, 1]))
         for k in range(3)

@@ -117,6 +117,12 @@ class Assembly:
 
 
 def _check_equal_spheres(atoms, found):
+    """Equal spheres, and contacts of length 2R: or, for a random specimen, of length <= 2R (1 + tol) (overlaps).
+
+    The dofs are (u, R theta) with R the sphere radius, so the contact point
+    sits R from each centre along n whatever the centre distance: the lever
+    arm of LAMMPS's granular pair styles (``derivations.dem``), not d/2.
+    """
     R = float(atoms.info["R"])
     radii = atoms.arrays.get("radii")
     if radii is not None and not np.allclose(radii, radii[0], rtol=1e-12, atol=0):
@@ -124,7 +130,14 @@ def _check_equal_spheres(atoms, found):
     if radii is not None and not np.isclose(radii[0], R, rtol=1e-12):
         raise ValueError(f"radii {radii[0]:g} differ from atoms.info['R'] = {R:g}: the solver assumes equal spheres")
     lengths = np.linalg.norm(found.branch, axis=1)
-    if len(lengths) and not np.allclose(lengths, 2 * R, rtol=1e-6, atol=0):
+    if not len(lengths):
+        return
+    if atoms.info.get("kind") == "random":
+        tol = float(atoms.info["tol"])
+        if lengths.max() > 2 * R * (1 + tol) * (1 + 1e-12) or lengths.min() <= 0:
+            raise ValueError(f"contact lengths {lengths.min():g} to {lengths.max():g}: a random specimen's contacts "
+                             f"must have 0 < length <= 2R (1 + tol) = {2 * R * (1 + tol):g}")
+    elif not np.allclose(lengths, 2 * R, rtol=1e-6, atol=0):
         raise ValueError(f"contact lengths {lengths.min():g} to {lengths.max():g} differ from 2R = {2 * R:g}: "
                          "equal spheres in contact are assumed")
 
@@ -257,23 +270,28 @@ class Mechanisms:
         return text + (f"; besides, {self.trivial}" if self.trivial else "")
 
 
-@one_blas_thread
-def _null_space(K, tol=MECHANISM_TOLERANCE):
-    """Orthonormal basis of the null space of a symmetric positive semidefinite sparse K."""
-    n = K.shape[0]
-    scale = float(np.abs(K.diagonal()).max()) if n else 1.0
-    if n == 0:
-        return np.zeros((0, 0))
-    if n <= DENSE_LIMIT:
-        values, vectors = np.linalg.eigh(K.toarray())
-        return vectors[:, values < tol * scale]
-    # shift-invert by hand: the largest eigenvalues of (K + s I)^-1 are the zero modes, 1/s
-    shift = 1e-7 * scale
-    solver = _spd_solver()
-    M = _upper(K + shift * sp.identity(n, format="csr"))
-    solver.set_phase(12)
-    solver._call_pardiso(M, np.zeros((n, 1)))
+def _subspace_modes(K, shift, tol, scale):
+    """Zero modes of K by subspace iteration with a PARDISO factorisation of K + shift I.
 
+    Returns (basis of the modes, solver, factorised matrix); the solver is
+    freed and None when the factorisation fails or perturbs a pivot (K
+    singular, shift = 0), which the caller answers with a shift.
+    """
+    n = K.shape[0]
+    solver = _spd_solver()
+    M = K.copy()
+    if shift:
+        M.setdiag(M.diagonal() + shift)  # on the stored pattern (its diagonal is there): K's own structure
+    M = _upper(M)
+    try:
+        solver.set_phase(12)
+        solver._call_pardiso(M, np.zeros((n, 1)))
+    except Exception:  # noqa: BLE001 (pypardiso raises its own error type for a zero pivot)
+        solver.free_memory(everything=True)
+        return None, None, None
+    if not shift and solver.get_iparm(14) > 0:  # perturbed pivots: K is singular
+        solver.free_memory(everything=True)
+        return None, None, None
     rng = np.random.default_rng(0)
     k = 16
     try:
@@ -287,15 +305,46 @@ def _null_space(K, tol=MECHANISM_TOLERANCE):
             g, W = np.linalg.eigh(X.T @ X)  # orthonormalise once: X W / sqrt(g), dropping collapsed columns
             rank = g > 1e-12 * g.max()
             X = X @ (W[:, rank] / np.sqrt(g[rank]))
-            lam, V = np.linalg.eigh(X.T @ (K @ X))  # Rayleigh-Ritz
+            lam, V = np.linalg.eigh(X.T @ (K @ X))  # Rayleigh-Ritz: upper bounds of the smallest eigenvalues
             zero = lam < tol * scale
             if rank.sum() < k or not zero.all() or k >= n:  # fewer modes than columns: all found
                 break
             k *= 2
-    finally:
+    except BaseException:
         solver.free_memory(everything=True)
-    vectors = X @ V
-    basis = vectors[:, zero]
+        raise
+    return (X @ V)[:, zero], solver, M
+
+
+@one_blas_thread
+def _null_space(K, tol=MECHANISM_TOLERANCE, keep=None):
+    """Orthonormal basis of the null space of a symmetric positive semidefinite sparse K.
+
+    Subspace iteration on a PARDISO factorisation. With ``keep`` (a dict),
+    K itself is factorised first: when it is positive definite (no pivot
+    perturbed, no mode found) that factorisation is handed over in ``keep``
+    (solver and matrix; the caller owns and frees it) and serves the solves
+    that follow. Otherwise, and always without ``keep``, the modes are found
+    by shift-invert on K + s I, s = 1e-7 of the largest diagonal entry.
+    """
+    n = K.shape[0]
+    scale = float(np.abs(K.diagonal()).max()) if n else 1.0
+    if n == 0:
+        return np.zeros((0, 0))
+    if n <= DENSE_LIMIT:
+        values, vectors = np.linalg.eigh(K.toarray())
+        return vectors[:, values < tol * scale]
+    if keep is not None:
+        basis, solver, M = _subspace_modes(K, 0.0, tol, scale)
+        if solver is not None and basis.shape[1] == 0:
+            keep.update(solver=solver, matrix=M)
+            return basis
+        if solver is not None:
+            solver.free_memory(everything=True)
+    basis, solver, _ = _subspace_modes(K, 1e-7 * scale, tol, scale)
+    if solver is None:
+        raise RuntimeError("PARDISO could not factorise the shifted stiffness K + s I")
+    solver.free_memory(everything=True)
     # polish: orthonormal, and check K v = 0
     basis = scipy.linalg.qr(basis, mode="economic")[0] if basis.shape[1] else basis
     if basis.shape[1]:
@@ -305,9 +354,9 @@ def _null_space(K, tol=MECHANISM_TOLERANCE):
     return basis
 
 
-def find_mechanisms(K, free, trivial=""):
+def find_mechanisms(K, free, trivial="", keep=None):
     """The zero-energy modes of K (on the free dofs), with one pivot dof per mode to hold at zero."""
-    N = _null_space(K)
+    N = _null_space(K, keep=keep)
     if N.shape[1] == 0:
         return Mechanisms(N, N, np.zeros(0, int), np.asarray(free), trivial)
     _, _, piv = scipy.linalg.qr(N.T, mode="economic", pivoting=True)
@@ -358,9 +407,12 @@ class _Regime:
         self.active = np.where(use)[0]  # positions in free
         A_a = A[self.active][:, self.active]
         B_a = B[self.active][:, self.active]
-        probe = A_a if rotations_dropped else A_a + B_a
+        probe = A_a.copy()
+        if not rotations_dropped:  # A and B share one pattern: add the data, keeping its explicit zeros
+            probe.data = A_a.data + B_a.data
         trivial = f"{int((~use).sum())} rotation dofs carry no stiffness at alpha = 0 (set to zero)" if rotations_dropped else ""
-        self.mechanisms = find_mechanisms(probe, self.free[self.active], trivial)
+        probe_factor = {}
+        self.mechanisms = find_mechanisms(probe, self.free[self.active], trivial, keep=probe_factor)
         keep = np.ones(len(self.active), bool)
         keep[self.mechanisms.pivots] = False
         self.kept = np.where(keep)[0]  # positions in active
@@ -374,10 +426,30 @@ class _Regime:
         self.A_data, self.B_data = A.data[self.source], B.data[self.source]
         self.A_kept, self.B_kept = A[idx][:, idx].tocsr(), B[idx][:, idx].tocsr()
         self.solver = None
+        self.factorised_at = None  # the alpha of the current numerical factorisation
+        self._adopt(probe_factor, alpha=0.0 if rotations_dropped else 1.0)
+
+    def _adopt(self, probe_factor, alpha):
+        """Keep the mechanism search's factorisation of K(alpha) (no mode found, so K is positive definite) when it
+        sits on this regime's pattern: it is this regime's factorisation at that alpha, and its analysis (ordering,
+        symbolic factorisation) serves every later numerical factorisation."""
+        if not probe_factor:
+            return
+        M = probe_factor["matrix"]
+        same = (M.shape == self.pattern.shape and np.array_equal(M.indptr, self.pattern.indptr)
+                and np.array_equal(M.indices, self.pattern.indices))
+        if not same:
+            probe_factor["solver"].free_memory(everything=True)
+            return
+        self.pattern.data = M.data.copy()  # the matrix PARDISO's refinement steps see is the one factorised
+        self.solver, self.factorised_at = probe_factor["solver"], alpha
 
     def factorise(self, alpha):
         """Numerical factorisation of K_n A + K_t B (K_n = 1, K_t = alpha) on the analysed pattern."""
+        if self.solver is not None and self.factorised_at == alpha:
+            return  # factorised at this alpha already
         self.pattern.data = self.A_data + alpha * self.B_data
+        self.factorised_at = alpha
         if self.pattern.shape[0] == 0:
             return
         if self.solver is None:
@@ -401,6 +473,7 @@ class _Regime:
         if self.solver is not None:
             self.solver.free_memory(everything=True)
             self.solver = None
+            self.factorised_at = None
 
 
 # ---------------------------------------------------------------- the problem and its solution
@@ -479,7 +552,7 @@ class Problem:
         self.axis = axis
         self.strain = strain
         # spheres on the wall whose force is reported, per axis (N, 3), and the factor to the whole array
-        self.wall_mask = lattice.face_masks(assembly.atoms)[:, :, 1] if walls is None and strain is None else walls
+        self.wall_mask = _boundary.wall_masks(assembly.atoms)[:, :, 1] if walls is None and strain is None else walls
         self.factor, self.copies = factor, copies
         size = 6 * assembly.n_spheres
         self.prescribed_dofs = np.array(sorted(prescribed), dtype=np.int64)
@@ -570,51 +643,9 @@ class Problem:
         finally:
             self.free_memory()
 
-    @one_blas_thread
-    def solve_krylov(self, alphas, tol=1e-13, max_dim=2000):
-        """Solutions at many alpha > 0 from one factorisation of K(alpha_0): a Galerkin projection on a block Krylov space.
-
-        K(alpha) = A + alpha B and b(alpha) = bA + alpha bB on the kept dofs;
-        the space is spanned by (M^-1 B)^j M^-1 [bA, bB], M = K(alpha_0), with
-        alpha_0 the geometric mean of the extreme alphas; it grows until every
-        alpha's residual |b - K x| is below tol |b|.
-        """
-        alphas = [check_alpha(a) for a in alphas]
-        if not alphas or min(alphas) <= 0:
-            raise ValueError("solve_krylov needs alphas > 0 (alpha = 0 is its own regime: use solve)")
-        reg = self.regime(alphas[0])
-        mech = reg.mechanisms
-        b0 = np.stack([self.bA + self.forces[self.free], self.bB], axis=1)[reg.active]  # b = b0[:, 0] + alpha b0[:, 1]
-        if mech.count:
-            for a in alphas:
-                self._check_excitation(mech, b0[:, 0] + a * b0[:, 1])
-        bk = b0[reg.kept]
-        if len(bk) == 0 or not np.any(bk):  # nothing to solve for
-            self.krylov_dimension = 0
-            return [self._assemble_solution(reg, a, np.zeros(len(bk))) for a in alphas]
-        alpha0 = math.sqrt(min(alphas) * max(alphas))
-        reg.factorise(alpha0)
-        A, B = reg.A_kept, reg.B_kept
-        V = np.zeros((len(bk), 0))
-        AV, BV = V.copy(), V.copy()
-        block = reg.solve_many(bk)
-        norms = {a: np.linalg.norm(bk[:, 0] + a * bk[:, 1]) for a in alphas}
-        while True:
-            for _ in range(2):  # block Gram-Schmidt, twice
-                block -= V @ (V.T @ block)
-            u, sv, _ = np.linalg.svd(block, full_matrices=False)  # orthonormal, dropping dependent directions
-            q = u[:, sv > 1e-12 * max(sv.max(initial=0.0), 1e-300)] if sv.size and sv.max() > 0 else u[:, :0]
-            V, AV, BV = np.hstack([V, q]), np.hstack([AV, A @ q]), np.hstack([BV, B @ q])
-            VA, VB, Vb = V.T @ AV, V.T @ BV, V.T @ bk
-            ys = {a: np.linalg.solve(VA + a * VB, Vb[:, 0] + a * Vb[:, 1]) for a in alphas}
-            worst = max(np.linalg.norm(bk[:, 0] + a * bk[:, 1] - (AV + a * BV) @ ys[a]) / norms[a] for a in alphas)
-            if worst < tol or q.shape[1] == 0 or V.shape[1] >= max_dim:
-                break
-            block = reg.solve_many(B @ q)
-        if worst >= tol:
-            raise RuntimeError(f"the Krylov sweep stalled at a residual {worst:.3g} (dimension {V.shape[1]})")
-        self.krylov_dimension = V.shape[1]
-        return [self._assemble_solution(reg, a, V @ ys[a]) for a in alphas]
+    def solve_krylov(self, alphas, tol=1e-13, max_dim=1000):
+        """Solutions at many alpha > 0 from one factorisation of K(alpha_0) (``krylov_sweep`` of this problem alone)."""
+        return krylov_sweep([self], alphas, tol, max_dim)[0]
 
     def _check_excitation(self, mech, b):
         excitation = mech.basis.T @ b
@@ -628,27 +659,101 @@ class Problem:
             reg.free_memory()
 
 
-def uniaxial(atoms, axis="x", rotation="free", element="lone", gaps=(), forces=None, assembly=None):
+def share_regimes(problems):
+    """Let problems with the same spheres, contacts and free dofs (loads differ) share mechanisms and factorisations."""
+    first = problems[0]
+    for p in problems[1:]:
+        if p.assembly is not first.assembly or not np.array_equal(p.free, first.free):
+            raise ValueError("only problems on one assembly with the same free dofs can share a factorisation")
+        if p._regimes is not first._regimes:
+            p.free_memory()  # its own factorisations, if any, are replaced
+            p._regimes = first._regimes
+    return problems
+
+
+@one_blas_thread
+def krylov_sweep(problems, alphas, tol=1e-13, max_dim=1000):
+    """Solutions of each problem at many alpha > 0 from one factorisation of K(alpha_0): a Galerkin projection.
+
+    K(alpha) = A + alpha B and b(alpha) = bA + alpha bB on the kept dofs, one
+    pair (bA, bB) per problem (they share their regimes, ``share_regimes``);
+    the space is spanned by (M^-1 B)^j M^-1 [bA, bB, ...], M = K(alpha_0), with
+    alpha_0 the geometric mean of the extreme alphas; it grows until every
+    load's residual |b - K x| is below tol |b| at every alpha.
+    Returns one list of solutions (one per alpha) per problem.
+    """
+    alphas = [check_alpha(a) for a in alphas]
+    if not alphas or min(alphas) <= 0:
+        raise ValueError("krylov_sweep needs alphas > 0 (alpha = 0 is its own regime: use Problem.solve)")
+    if len(problems) > 1:
+        share_regimes(problems)
+    reg = problems[0].regime(alphas[0])
+    mech = reg.mechanisms
+    b0 = np.concatenate([np.stack([p.bA + p.forces[p.free], p.bB], axis=1)[reg.active] for p in problems], axis=1)
+    if mech.count:
+        for k, p in enumerate(problems):
+            for a in alphas:
+                p._check_excitation(mech, b0[:, 2 * k] + a * b0[:, 2 * k + 1])
+    bk = b0[reg.kept]
+    if len(bk) == 0 or not np.any(bk):  # nothing to solve for
+        for p in problems:
+            p.krylov_dimension = 0
+        return [[p._assemble_solution(reg, a, np.zeros(len(bk))) for a in alphas] for p in problems]
+    # M = K(alpha_0): the mechanism search's factorisation when it lies in the range, else the geometric mean
+    at = reg.factorised_at
+    reg.factorise(at if at is not None and min(alphas) <= at <= max(alphas) else math.sqrt(min(alphas) * max(alphas)))
+    A, B = reg.A_kept, reg.B_kept
+    cases = [(k, a) for k in range(len(problems)) for a in alphas]
+    scale = np.array([a for _, a in cases])
+    rhs = np.stack([bk[:, 2 * k] + a * bk[:, 2 * k + 1] for k, a in cases], axis=1)  # one column per case
+    norms = np.maximum(np.linalg.norm(rhs, axis=0), 1e-300)
+    V = np.zeros((len(bk), 0))
+    AV, BV = V.copy(), V.copy()
+    block = reg.solve_many(bk)
+    while True:
+        for _ in range(2):  # block Gram-Schmidt, twice
+            block -= V @ (V.T @ block)
+        u, sv, _ = np.linalg.svd(block, full_matrices=False)  # orthonormal, dropping dependent directions
+        q = u[:, sv > 1e-12 * max(sv.max(initial=0.0), 1e-300)] if sv.size and sv.max() > 0 else u[:, :0]
+        V, AV, BV = np.hstack([V, q]), np.hstack([AV, A @ q]), np.hstack([BV, B @ q])
+        VA, VB, Vb = V.T @ AV, V.T @ BV, V.T @ rhs
+        Y = np.stack([np.linalg.solve(VA + a * VB, Vb[:, c]) for c, a in enumerate(scale)], axis=1)
+        residual = rhs - AV @ Y - (BV @ Y) * scale
+        worst = float(np.max(np.linalg.norm(residual, axis=0) / norms))
+        if worst < tol or q.shape[1] == 0 or V.shape[1] >= max_dim:
+            break
+        block = reg.solve_many(B @ q)
+    if worst >= tol:
+        raise RuntimeError(f"the Krylov sweep stalled at a residual {worst:.3g} (dimension {V.shape[1]})")
+    for p in problems:
+        p.krylov_dimension = V.shape[1]
+    X = V @ Y
+    return [[p._assemble_solution(reg, a, X[:, k * len(alphas) + m]) for m, a in enumerate(alphas)]
+            for k, p in enumerate(problems)]
+
+
+def uniaxial(atoms, axis="x", rotation="free", element="lone", gaps=(), forces=None, assembly=None, found=None):
     """Uniaxial strain between frictionless walls through the outer centres, lateral walls fixed (Section 2.1).
 
     The high wall of ``axis`` moves by -1 (a compression delta11 = 1); forces
     come out in units of K_n delta11. ``rotation``: "free", "prohibited" or
-    the indices of the spheres whose rotation is prohibited.
+    the indices of the spheres whose rotation is prohibited; ``found``: the
+    contacts (``packing.atoms_contacts`` for a random specimen).
     """
     axis = check_axis(axis)
-    asm = assemble(atoms, element, gaps) if assembly is None else assembly
+    asm = assemble(atoms, element, gaps, found=found) if assembly is None else assembly
     displacement = [0.0, 0.0, 0.0]
     displacement[axis] = -1.0
     b = _boundary.walls(atoms, displacement, rotation)
     return Problem(asm, b.prescribed, axis, forces=forces)
 
 
-def periodic_uniaxial(atoms, axis="x", rotation="free"):
+def periodic_uniaxial(atoms, axis="x", rotation="free", found=None, assembly=None):
     """A periodic cell (bulk material) under the mean uniaxial strain eps_axis = -1, others zero."""
     axis = check_axis(axis)
     if not all(atoms.pbc):
         raise ValueError("periodic_uniaxial needs a periodic cell (atoms.pbc all True), e.g. lattice.unit_cell")
-    asm = assemble(atoms)
+    asm = assemble(atoms, found=found) if assembly is None else assembly
     b = _boundary._rotations(_boundary.Boundary(len(atoms)), rotation)
     prescribed = dict(b.prescribed)
     for k in range(3):

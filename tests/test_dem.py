@@ -154,3 +154,15 @@ def test_dem_agreement_tolerance_is_not_trivially_met():
     from derivations.symbols import alpha
     worst = max(abs(nu - float(exact_prohibited.subs(alpha, a))) for a, nu in free.items())
     assert worst > 100 * computed_dem.DEM_AGREEMENT
+
+
+def test_prestressed_solve_reports_an_excited_zero_energy_mode():
+    """A singular pre-stressed system: solved orthogonal to its mode when the load spares it, an error otherwise."""
+    import numpy as np
+    from derivations import precompression
+
+    K = np.diag([2.0, 1.0, 0.0])  # the third dof is a zero-energy mode
+    x = precompression._solve(K, np.array([2.0, 1.0, 0.0]))
+    assert np.allclose(x, [1.0, 1.0, 0.0])
+    with pytest.raises(ValueError, match="excites a zero-energy mode"):
+        precompression._solve(K, np.array([2.0, 1.0, 0.5]))

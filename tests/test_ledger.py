@@ -1,4 +1,5 @@
 """The ledger: every stated number present, every reproduced claim checked by its notebook and recomputed."""
+import dataclasses
 import json
 import re
 import subprocess
@@ -101,10 +102,13 @@ def test_check_rejects_a_wrong_or_inexact_value():
         ledger.check("eq99-nothing", 1)
 
 
-def test_check_refuses_a_pending_claim():
-    pending = next(i for i, c in CLAIMS.items() if c.status == "pending")
-    with pytest.raises(AssertionError, match="pending"):
-        ledger.check(pending, 0)
+@pytest.mark.parametrize("status", ["pending", "not reproducible here"])
+def test_check_refuses_a_claim_neither_reproduced_nor_differing(status, monkeypatch):
+    entry = next(iter(CLAIMS.values()))
+    other = dataclasses.replace(entry, status=status, reason="pending (#6): a test entry")
+    monkeypatch.setattr(ledger, "claims", lambda path=ledger.CLAIMS_FILE: {other.id: other})
+    with pytest.raises(AssertionError, match=status):
+        ledger.check(other.id, entry.value)
 
 
 def test_command_line_prints_table_counts_and_json(capsys):

@@ -14,7 +14,8 @@
 #         number -> a float; `tolerance` is half a unit in the last stated digit
 #         count  -> an int
 #         claim  -> true, or a short string (formulas with symbols outside the list above)
-#   status: reproduced | pending; pending entries name the issue in `reason`.
+#   status: reproduced | differs | not reproducible here | pending; all but reproduced give a `reason`
+#           (pending ones name the issue that will check them).
 # Issues: #3 rotation in the elementary cells, #4 isotropic homogenization,
 #         #5 array solver and DEM, #6 random packings.
 
@@ -1226,7 +1227,7 @@
   tolerance: 0
   status: not reproducible here
   reason: 'Suiker and de Borst''s (2005) strain-gradient micro-polar models and their two-dimensional hexagonal lattice are not in the book: it shows only that the uniform-strain hypothesis over isotropic contacts gives Eq. (10) with xi = 1 (s5-walton-eq10), not that their classical-order relations are that equation'
-  notebook: notebooks/10-literature-and-experiments.ipynb
+  notebook: notebooks/11-literature-and-experiments.ipynb
 
 - id: s4-chang-nu0
   where: Section 4 (twice); Section 6
@@ -1236,7 +1237,7 @@
   tolerance: 0
   status: reproduced
   reason: ''
-  notebook: notebooks/10-literature-and-experiments.ipynb
+  notebook: notebooks/11-literature-and-experiments.ipynb
 
 - id: s4-jenkins-70
   where: Section 4
@@ -1246,7 +1247,7 @@
   tolerance: 0.5
   status: not reproducible here
   reason: the reduction is measured on Jenkins et al.'s (2005) own DEM packings, which the book does not have; for comparison, the Voigt G of Eqs. (9)-(10) falls only by the factor (2 + 3 xi alpha)/(2 + 3 alpha) as xi drops, at most 60 percent at alpha = 1 and not at all for frictionless contacts (alpha = 0)
-  notebook: notebooks/10-literature-and-experiments.ipynb
+  notebook: notebooks/11-literature-and-experiments.ipynb
 
 - id: s5-hm-alpha
   where: Section 5 (Part I Eq. (8))
@@ -1256,7 +1257,7 @@
   tolerance: 0
   status: reproduced
   reason: ''
-  notebook: notebooks/10-literature-and-experiments.ipynb
+  notebook: notebooks/11-literature-and-experiments.ipynb
 
 - id: s5-hm-alpha-min
   where: Section 5; Fig. 10 caption
@@ -1266,7 +1267,7 @@
   tolerance: 0
   status: reproduced
   reason: ''
-  notebook: notebooks/10-literature-and-experiments.ipynb
+  notebook: notebooks/11-literature-and-experiments.ipynb
 
 - id: s5-hm-alpha-max-stable
   where: Section 5; Fig. 10 caption
@@ -1276,7 +1277,7 @@
   tolerance: 0
   status: reproduced
   reason: ''
-  notebook: notebooks/10-literature-and-experiments.ipynb
+  notebook: notebooks/11-literature-and-experiments.ipynb
 
 - id: s5-hm-alpha-max-nonneg
   where: Section 5 (first paragraph, the repeated clause as corrected in READING-NOTES; the transcription prints 4/3); Section 5 ('between 2/3 and 1')
@@ -1286,7 +1287,7 @@
   tolerance: 0
   status: reproduced
   reason: ''
-  notebook: notebooks/10-literature-and-experiments.ipynb
+  notebook: notebooks/11-literature-and-experiments.ipynb
 
 - id: s5-quartz-alpha
   where: Section 5; Fig. 10 caption (quartz sand)
@@ -1296,7 +1297,7 @@
   tolerance: 0.05
   status: reproduced
   reason: ''
-  notebook: notebooks/10-literature-and-experiments.ipynb
+  notebook: notebooks/11-literature-and-experiments.ipynb
 
 - id: s5-glass-alpha
   where: Section 5; Fig. 10 caption; Section 6
@@ -1306,7 +1307,7 @@
   tolerance: 0.05
   status: reproduced
   reason: ''
-  notebook: notebooks/10-literature-and-experiments.ipynb
+  notebook: notebooks/11-literature-and-experiments.ipynb
 
 - id: s5-glass-xi1-nu
   where: Section 5
@@ -1316,7 +1317,7 @@
   tolerance: 0.005
   status: reproduced
   reason: ''
-  notebook: notebooks/10-literature-and-experiments.ipynb
+  notebook: notebooks/11-literature-and-experiments.ipynb
 
 - id: s5-glass-xi1-nu-lo
   where: Section 5
@@ -1326,7 +1327,7 @@
   tolerance: 0.005
   status: reproduced
   reason: ''
-  notebook: notebooks/10-literature-and-experiments.ipynb
+  notebook: notebooks/11-literature-and-experiments.ipynb
 
 - id: s5-glass-exp-nu
   where: Section 5 (twice)
@@ -1336,7 +1337,7 @@
   tolerance: 0.005
   status: not reproducible here
   reason: an experimental value quoted from Bachrach et al. (2000), for which the book has no data; it is used as given, as the comparison side of s5-seven-times and s5-xi-fit-glass and as the glass-bead point of Fig. 10
-  notebook: notebooks/10-literature-and-experiments.ipynb
+  notebook: notebooks/11-literature-and-experiments.ipynb
 
 - id: s5-seven-times
   where: Section 5
@@ -1346,7 +1347,7 @@
   tolerance: 0
   status: reproduced
   reason: ''
-  notebook: notebooks/10-literature-and-experiments.ipynb
+  notebook: notebooks/11-literature-and-experiments.ipynb
 
 - id: s5-xi055-nu-lo
   where: Section 5
@@ -1356,7 +1357,7 @@
   tolerance: 0.005
   status: reproduced
   reason: ''
-  notebook: notebooks/10-literature-and-experiments.ipynb
+  notebook: notebooks/11-literature-and-experiments.ipynb
 
 - id: s5-xi055-nu-hi
   where: Section 5
@@ -1366,7 +1367,7 @@
   tolerance: 0.005
   status: reproduced
   reason: ''
-  notebook: notebooks/10-literature-and-experiments.ipynb
+  notebook: notebooks/11-literature-and-experiments.ipynb
 
 - id: s5-xi-fit-glass
   where: Section 5
@@ -1376,7 +1377,7 @@
   tolerance: 0
   status: reproduced
   reason: ''
-  notebook: notebooks/10-literature-and-experiments.ipynb
+  notebook: notebooks/11-literature-and-experiments.ipynb
 
 - id: s5-quartz-sand-lo
   where: Section 5; Fig. 10 caption
@@ -1386,7 +1387,7 @@
   tolerance: 0.05
   status: not reproducible here
   reason: an experimental range quoted from Mitchell and Soga (2005), for which the book has no data; it is drawn as given in Fig. 10
-  notebook: notebooks/10-literature-and-experiments.ipynb
+  notebook: notebooks/11-literature-and-experiments.ipynb
 
 - id: s5-quartz-sand-hi
   where: Section 5; Fig. 10 caption
@@ -1396,7 +1397,7 @@
   tolerance: 0.05
   status: not reproducible here
   reason: an experimental range quoted from Mitchell and Soga (2005), for which the book has no data; it is drawn as given in Fig. 10
-  notebook: notebooks/10-literature-and-experiments.ipynb
+  notebook: notebooks/11-literature-and-experiments.ipynb
 
 - id: s5-walton-eq10
   where: Section 5; Section 6
@@ -1406,7 +1407,7 @@
   tolerance: 0
   status: reproduced
   reason: ''
-  notebook: notebooks/10-literature-and-experiments.ipynb
+  notebook: notebooks/11-literature-and-experiments.ipynb
 
 - id: s5-cambou-voigt
   where: Section 5
@@ -1416,7 +1417,7 @@
   tolerance: 0
   status: reproduced
   reason: ''
-  notebook: notebooks/10-literature-and-experiments.ipynb
+  notebook: notebooks/11-literature-and-experiments.ipynb
 
 - id: s5-cambou-devfrac-mu1
   where: Section 5
@@ -1426,7 +1427,7 @@
   tolerance: 0
   status: reproduced
   reason: ''
-  notebook: notebooks/10-literature-and-experiments.ipynb
+  notebook: notebooks/11-literature-and-experiments.ipynb
 
 - id: s5-cambou-devfrac-mu0
   where: Section 5
@@ -1436,7 +1437,7 @@
   tolerance: 0
   status: reproduced
   reason: ''
-  notebook: notebooks/10-literature-and-experiments.ipynb
+  notebook: notebooks/11-literature-and-experiments.ipynb
 
 - id: eq17-cambou-force
   where: Section 5, Eq. (17)
@@ -1446,7 +1447,7 @@
   tolerance: 0
   status: reproduced
   reason: ''
-  notebook: notebooks/10-literature-and-experiments.ipynb
+  notebook: notebooks/11-literature-and-experiments.ipynb
 
 - id: eq18-equilibrium
   where: Section 5, Eq. (18)
@@ -1456,7 +1457,7 @@
   tolerance: 0
   status: differs
   reason: 'with the printed Eq. (17) forces, beta D <f_i n_j> = (beta D/3) sigma_ij for every mu (orientation measure of total 1; 4 pi beta D/3 with sin(theta) d theta d phi): Eq. (17) has the units of stress, so the forces need a factor 3/(beta D) for Eq. (18) to hold, a constant lost in print or transcription that leaves the ratio nu of Eq. (19) unchanged'
-  notebook: notebooks/10-literature-and-experiments.ipynb
+  notebook: notebooks/11-literature-and-experiments.ipynb
 
 - id: eq19-cambou-nu
   where: Section 5, Eq. (19); Fig. 11 caption
@@ -1466,7 +1467,7 @@
   tolerance: 0
   status: reproduced
   reason: ''
-  notebook: notebooks/10-literature-and-experiments.ipynb
+  notebook: notebooks/11-literature-and-experiments.ipynb
 
 - id: s5-cambou-mu1-eq13
   where: Section 5
@@ -1476,7 +1477,7 @@
   tolerance: 0
   status: reproduced
   reason: ''
-  notebook: notebooks/10-literature-and-experiments.ipynb
+  notebook: notebooks/11-literature-and-experiments.ipynb
 
 - id: s5-cambou-mu-lt1
   where: Section 5
@@ -1486,7 +1487,7 @@
   tolerance: 0
   status: reproduced
   reason: ''
-  notebook: notebooks/10-literature-and-experiments.ipynb
+  notebook: notebooks/11-literature-and-experiments.ipynb
 
 - id: s4-spheres-small
   where: Section 4; Section 5 (Fig. 12 discussion)
@@ -1514,9 +1515,9 @@
   kind: count
   stated: 6
   tolerance: 0
-  status: pending
-  reason: 'pending (#6): five packings of our own are built so far (three box and one periodic of 3430 spheres, one box of 29 660), each at eight radius growths; the paper''s six (three of each size) need two more 29 660-sphere packings (about 8 CPU minutes each)'
-  notebook: notebooks/09-random-packings.ipynb
+  status: reproduced
+  reason: ''
+  notebook: notebooks/10-section4-random-specimens.ipynb
 
 - id: s4-xi-spec1
   where: Section 4 (three times); Fig. 8 caption
@@ -1524,9 +1525,9 @@
   kind: number
   stated: 0.75
   tolerance: 0.005
-  status: pending
-  reason: 'pending (#6): the paper''s specimens are not available; our own specimens will be compared, an exact match is not expected'
-  notebook: notebooks/09-random-packings.ipynb
+  status: not reproducible here
+  reason: 'the paper''s Specimen 1 is not available; chapter 10 prints beside it the Eq. (15) xi of our stand-in (measurements.SIX[0] at g = 0.02), for comparison only: a different packing, so no agreement is expected'
+  notebook: notebooks/10-section4-random-specimens.ipynb
 
 - id: s4-xi-spec2
   where: Section 4 (three times); Fig. 8 caption
@@ -1534,9 +1535,9 @@
   kind: number
   stated: 0.6
   tolerance: 0.05
-  status: pending
-  reason: 'pending (#6): the paper''s specimens are not available; our own specimens will be compared, an exact match is not expected'
-  notebook: notebooks/09-random-packings.ipynb
+  status: not reproducible here
+  reason: 'the paper''s Specimen 2 is not available; chapter 10 prints beside it the Eq. (15) xi of our stand-in (measurements.SIX[1] at g = 0.02), for comparison only: a different packing, so no agreement is expected'
+  notebook: notebooks/10-section4-random-specimens.ipynb
 
 - id: s4-xi-spec3
   where: Section 4 (three times); Fig. 8 caption; Section 5; Fig. 10 caption; Fig. 11 caption
@@ -1544,9 +1545,9 @@
   kind: number
   stated: 0.55
   tolerance: 0.005
-  status: pending
-  reason: 'pending (#6): the paper''s specimens are not available; our own specimens will be compared, an exact match is not expected'
-  notebook: notebooks/09-random-packings.ipynb
+  status: not reproducible here
+  reason: 'the paper''s Specimen 3 is not available; chapter 10 prints beside it the Eq. (15) xi of our stand-in (measurements.SIX[2] at g = 0.02), for comparison only: a different packing, so no agreement is expected'
+  notebook: notebooks/10-section4-random-specimens.ipynb
 
 - id: s4-xi-spec4
   where: Section 4 (three times); Fig. 8 caption
@@ -1554,9 +1555,9 @@
   kind: number
   stated: 0.85
   tolerance: 0.005
-  status: pending
-  reason: 'pending (#6): the paper''s specimens are not available; our own specimens will be compared, an exact match is not expected'
-  notebook: notebooks/09-random-packings.ipynb
+  status: not reproducible here
+  reason: 'the paper''s Specimen 4 is not available; chapter 10 prints beside it the Eq. (15) xi of our stand-in (measurements.SIX[3] at g = 0.02), for comparison only: a different packing, so no agreement is expected'
+  notebook: notebooks/10-section4-random-specimens.ipynb
 
 - id: s4-xi-spec5
   where: Section 4 (three times); Fig. 8 caption
@@ -1564,9 +1565,9 @@
   kind: number
   stated: 0.8
   tolerance: 0.05
-  status: pending
-  reason: 'pending (#6): the paper''s specimens are not available; our own specimens will be compared, an exact match is not expected'
-  notebook: notebooks/09-random-packings.ipynb
+  status: not reproducible here
+  reason: 'the paper''s Specimen 5 is not available; chapter 10 prints beside it the Eq. (15) xi of our stand-in (measurements.SIX[4] at g = 0.02), for comparison only: a different packing, so no agreement is expected'
+  notebook: notebooks/10-section4-random-specimens.ipynb
 
 - id: s4-xi-spec6
   where: Section 4 (three times); Fig. 8 caption
@@ -1574,9 +1575,9 @@
   kind: number
   stated: 0.75
   tolerance: 0.005
-  status: pending
-  reason: 'pending (#6): the paper''s specimens are not available; our own specimens will be compared, an exact match is not expected'
-  notebook: notebooks/09-random-packings.ipynb
+  status: not reproducible here
+  reason: 'the paper''s Specimen 6 is not available; chapter 10 prints beside it the Eq. (15) xi of our stand-in (measurements.SIX[5] at g = 0.02), for comparison only: a different packing, so no agreement is expected'
+  notebook: notebooks/10-section4-random-specimens.ipynb
 
 - id: s4-eq15-best
   where: Abstract; Section 1; Section 4 (twice); Fig. 8 caption; Section 6
@@ -1584,9 +1585,9 @@
   kind: claim
   stated: true
   tolerance: 0
-  status: pending
-  reason: 'pending (#6): the paper''s specimens are not available; our own specimens will be compared, an exact match is not expected'
-  notebook: notebooks/09-random-packings.ipynb
+  status: differs
+  reason: 'on our six specimens (g = 0.02) the Voigt curve, Eq. (10), with its fitted xi follows the linear response more closely than Eq. (15); Eq. (15) fits best only on the specimens nearest jamming (g <= 0.01): which curve fits best depends on how far a packing is compressed past jamming (chapter 10''s table of every specimen). The paper''s own specimens are not available'
+  notebook: notebooks/10-section4-random-specimens.ipynb
 
 - id: s4-nu-pos-alpha1
   where: Section 4; Section 6
@@ -1594,9 +1595,9 @@
   kind: claim
   stated: true
   tolerance: 0
-  status: pending
-  reason: 'pending (#6): the paper''s specimens are not available; our own specimens will be compared, an exact match is not expected'
-  notebook: notebooks/09-random-packings.ipynb
+  status: reproduced
+  reason: ''
+  notebook: notebooks/10-section4-random-specimens.ipynb
 
 - id: s4-discrepancy-grows
   where: Section 4
@@ -1604,9 +1605,9 @@
   kind: claim
   stated: true
   tolerance: 0
-  status: pending
-  reason: 'pending (#6): the paper''s specimens are not available; our own specimens will be compared, an exact match is not expected'
-  notebook: notebooks/09-random-packings.ipynb
+  status: differs
+  reason: 'on our specimens the gap between the measured nu and the xi = 1 curves grows with alpha for Eqs. (13), (15) and (16), but not for the Voigt curve (10), where it first shrinks at small alpha: our frictionless limit nu(alpha -> 0) lies above Voigt''s 1/4, a gap that rotation does not cause. The part of nu due to rotation (rotation free minus prohibited) grows with alpha on every specimen'
+  notebook: notebooks/10-section4-random-specimens.ipynb
 
 - id: s4-nu1-nu2
   where: Section 4
@@ -1614,9 +1615,9 @@
   kind: claim
   stated: true
   tolerance: 0
-  status: pending
-  reason: 'pending (#6): the paper''s specimens are not available; our own specimens will be compared, an exact match is not expected'
-  notebook: notebooks/09-random-packings.ipynb
+  status: reproduced
+  reason: ''
+  notebook: notebooks/10-section4-random-specimens.ipynb
 
 - id: s4-noslip
   where: Section 4; Section 5; Section 6
@@ -1624,9 +1625,9 @@
   kind: claim
   stated: true
   tolerance: 0
-  status: pending
-  reason: 'pending (#6): the paper''s specimens are not available; our own specimens will be compared, an exact match is not expected'
-  notebook: notebooks/09-random-packings.ipynb
+  status: not reproducible here
+  reason: 'a statement about the friction work of the paper''s dynamic DEM runs, which a linear response cannot repeat (it cannot slip); chapter 10 computes instead the strain up to which each of our specimens stays slip-free with a friction coefficient of 0.5: zero for the jammed specimens (their contacts carry no force), positive for every compressed one'
+  notebook: notebooks/10-section4-random-specimens.ipynb
 
 - id: s4-omega-spec1
   where: Section 4
@@ -1634,9 +1635,9 @@
   kind: number
   stated: 10.3
   tolerance: 0.05
-  status: pending
-  reason: 'pending (#6): the paper''s specimens are not available; our own specimens will be compared, an exact match is not expected'
-  notebook: notebooks/09-random-packings.ipynb
+  status: not reproducible here
+  reason: 'a property of the paper''s Specimen 1 and of its dynamic runs (time-averaged angular speeds); chapter 10 prints beside it the ratio max / rms of the particle rotations of our stand-in (measurements.SIX[0] at g = 0.02, quasi-static, z load, alpha = 1), for comparison only'
+  notebook: notebooks/10-section4-random-specimens.ipynb
 
 - id: s4-omega-spec2
   where: Section 4
@@ -1644,9 +1645,9 @@
   kind: number
   stated: 8.37
   tolerance: 0.005
-  status: pending
-  reason: 'pending (#6): the paper''s specimens are not available; our own specimens will be compared, an exact match is not expected'
-  notebook: notebooks/09-random-packings.ipynb
+  status: not reproducible here
+  reason: 'a property of the paper''s Specimen 2 and of its dynamic runs (time-averaged angular speeds); chapter 10 prints beside it the ratio max / rms of the particle rotations of our stand-in (measurements.SIX[1] at g = 0.02, quasi-static, z load, alpha = 1), for comparison only'
+  notebook: notebooks/10-section4-random-specimens.ipynb
 
 - id: s4-omega-spec3
   where: Section 4
@@ -1654,9 +1655,9 @@
   kind: number
   stated: 9.31
   tolerance: 0.005
-  status: pending
-  reason: 'pending (#6): the paper''s specimens are not available; our own specimens will be compared, an exact match is not expected'
-  notebook: notebooks/09-random-packings.ipynb
+  status: not reproducible here
+  reason: 'a property of the paper''s Specimen 3 and of its dynamic runs (time-averaged angular speeds); chapter 10 prints beside it the ratio max / rms of the particle rotations of our stand-in (measurements.SIX[2] at g = 0.02, quasi-static, z load, alpha = 1), for comparison only'
+  notebook: notebooks/10-section4-random-specimens.ipynb
 
 - id: s4-omega-spec4
   where: Section 4
@@ -1664,9 +1665,9 @@
   kind: number
   stated: 32.9
   tolerance: 0.05
-  status: pending
-  reason: 'pending (#6): the paper''s specimens are not available; our own specimens will be compared, an exact match is not expected'
-  notebook: notebooks/09-random-packings.ipynb
+  status: not reproducible here
+  reason: 'a property of the paper''s Specimen 4 and of its dynamic runs (time-averaged angular speeds); chapter 10 prints beside it the ratio max / rms of the particle rotations of our stand-in (measurements.SIX[3] at g = 0.02, quasi-static, z load, alpha = 1), for comparison only'
+  notebook: notebooks/10-section4-random-specimens.ipynb
 
 - id: s4-omega-spec5
   where: Section 4
@@ -1674,9 +1675,9 @@
   kind: number
   stated: 70.0
   tolerance: 0.05
-  status: pending
-  reason: 'pending (#6): the paper''s specimens are not available; our own specimens will be compared, an exact match is not expected'
-  notebook: notebooks/09-random-packings.ipynb
+  status: not reproducible here
+  reason: 'a property of the paper''s Specimen 5 and of its dynamic runs (time-averaged angular speeds); chapter 10 prints beside it the ratio max / rms of the particle rotations of our stand-in (measurements.SIX[4] at g = 0.02, quasi-static, z load, alpha = 1), for comparison only'
+  notebook: notebooks/10-section4-random-specimens.ipynb
 
 - id: s4-omega-spec6
   where: Section 4
@@ -1684,9 +1685,9 @@
   kind: number
   stated: 36.4
   tolerance: 0.05
-  status: pending
-  reason: 'pending (#6): the paper''s specimens are not available; our own specimens will be compared, an exact match is not expected'
-  notebook: notebooks/09-random-packings.ipynb
+  status: not reproducible here
+  reason: 'a property of the paper''s Specimen 6 and of its dynamic runs (time-averaged angular speeds); chapter 10 prints beside it the ratio max / rms of the particle rotations of our stand-in (measurements.SIX[5] at g = 0.02, quasi-static, z load, alpha = 1), for comparison only'
+  notebook: notebooks/10-section4-random-specimens.ipynb
 
 - id: s4-omega-gt10
   where: Section 4
@@ -1694,9 +1695,9 @@
   kind: claim
   stated: true
   tolerance: 0
-  status: pending
-  reason: 'pending (#6): the paper''s specimens are not available; our own specimens will be compared, an exact match is not expected'
-  notebook: notebooks/09-random-packings.ipynb
+  status: reproduced
+  reason: ''
+  notebook: notebooks/10-section4-random-specimens.ipynb
 
 - id: s4-omega-no-corr
   where: Section 4
@@ -1704,9 +1705,9 @@
   kind: claim
   stated: true
   tolerance: 0
-  status: pending
-  reason: 'pending (#6): the paper''s specimens are not available; our own specimens will be compared, an exact match is not expected'
-  notebook: notebooks/09-random-packings.ipynb
+  status: reproduced
+  reason: ''
+  notebook: notebooks/10-section4-random-specimens.ipynb
 
 - id: fig9-clusters
   where: Section 4; Fig. 9 caption
@@ -1714,9 +1715,9 @@
   kind: claim
   stated: true
   tolerance: 0
-  status: pending
-  reason: 'pending (#6): the paper''s specimens are not available; our own specimens will be compared, an exact match is not expected'
-  notebook: notebooks/09-random-packings.ipynb
+  status: reproduced
+  reason: ''
+  notebook: notebooks/10-section4-random-specimens.ipynb
 
 - id: s5-specimen3
   where: Section 5
@@ -1724,9 +1725,9 @@
   kind: claim
   stated: true
   tolerance: 0
-  status: pending
-  reason: 'pending (#6): the paper''s specimens are not available; our own specimens will be compared, an exact match is not expected'
-  notebook: notebooks/09-random-packings.ipynb
+  status: not reproducible here
+  reason: 'a comparison among the paper''s own six specimens; chapter 10 uses the one of our six with the smallest xi in Specimen 3''s place (Figs. 10 and 11 redone)'
+  notebook: notebooks/10-section4-random-specimens.ipynb
 
 - id: s5-quartz-sand-agree
   where: Section 5; Fig. 10 caption
@@ -1734,9 +1735,9 @@
   kind: claim
   stated: true
   tolerance: 0
-  status: pending
-  reason: 'pending (#6): the paper''s specimens are not available; our own specimens will be compared, an exact match is not expected'
-  notebook: notebooks/09-random-packings.ipynb
+  status: not reproducible here
+  reason: 'a comparison with the paper''s Specimen 3, which is not available; chapter 10 draws our smallest-xi specimen against the quartz-sand range (Fig. 10 redone), for comparison only'
+  notebook: notebooks/10-section4-random-specimens.ipynb
 
 - id: s5-cambou-no-match
   where: Section 5; Fig. 11 caption
@@ -1744,9 +1745,9 @@
   kind: claim
   stated: true
   tolerance: 0
-  status: pending
-  reason: 'pending (#6): the paper''s specimens are not available; our own specimens will be compared, an exact match is not expected'
-  notebook: notebooks/09-random-packings.ipynb
+  status: reproduced
+  reason: ''
+  notebook: notebooks/10-section4-random-specimens.ipynb
 
 - id: s3-prior-models-miss
   where: Abstract; Section 1; Section 3 (end); Section 6
@@ -1754,9 +1755,9 @@
   kind: claim
   stated: true
   tolerance: 0
-  status: pending
-  reason: 'pending (#6): the paper''s specimens are not available; our own specimens will be compared, an exact match is not expected'
-  notebook: notebooks/09-random-packings.ipynb
+  status: reproduced
+  reason: ''
+  notebook: notebooks/10-section4-random-specimens.ipynb
 
 - id: s6-chang-not-upper-bound
   where: Section 6
@@ -1764,9 +1765,9 @@
   kind: claim
   stated: true
   tolerance: 0
-  status: pending
-  reason: 'pending (#6): the paper''s specimens are not available; our own specimens will be compared, an exact match is not expected'
-  notebook: notebooks/09-random-packings.ipynb
+  status: reproduced
+  reason: ''
+  notebook: notebooks/10-section4-random-specimens.ipynb
 
 - id: s5-xi-beta-corr
   where: Section 5; Fig. 12 caption
@@ -1774,9 +1775,9 @@
   kind: claim
   stated: true
   tolerance: 0
-  status: pending
-  reason: 'pending (#6): the paper''s specimens are not available; our own specimens will be compared, an exact match is not expected'
-  notebook: notebooks/09-random-packings.ipynb
+  status: reproduced
+  reason: ''
+  notebook: notebooks/10-section4-random-specimens.ipynb
 
 - id: s5-size-indep
   where: Section 5
@@ -1784,9 +1785,9 @@
   kind: claim
   stated: true
   tolerance: 0
-  status: pending
-  reason: 'pending (#6): the paper''s specimens are not available; our own specimens will be compared, an exact match is not expected'
-  notebook: notebooks/09-random-packings.ipynb
+  status: reproduced
+  reason: 'reproduced at the resolution of a straight line through the points, as in the paper''s Fig. 12 (the large specimens lie within 3 rms residuals of the small ones'' line); at equal radius growth the 29 660-sphere specimens'' xi is a little higher than the 3430-sphere ones'', by up to a few times the seed-to-seed scatter: a small size effect, shown in chapter 10'
+  notebook: notebooks/10-section4-random-specimens.ipynb
 
 - id: eq20-fit
   where: Section 5, Eq. (20); Fig. 12 caption
@@ -1794,9 +1795,9 @@
   kind: claim
   stated: xi = 0.164*beta*D**3 - 0.143
   tolerance: 0
-  status: pending
-  reason: 'pending (#6): the paper''s specimens are not available; our own specimens will be compared, an exact match is not expected'
-  notebook: notebooks/09-random-packings.ipynb
+  status: differs
+  reason: 'the line through (beta D^3, xi) of every one of our box specimens (both sizes, radius growths 0 to 0.12; xi fitted with Eq. 15) is flatter than Eq. (20) and our xi bends over towards 1 at large beta D^3: Eq. (20) describes the paper''s six specimens, not ours (chapter 10, Fig. 12 redone)'
+  notebook: notebooks/10-section4-random-specimens.ipynb
 
 - id: eq20-slope
   where: Section 5, Eq. (20)
@@ -1804,9 +1805,9 @@
   kind: number
   stated: 0.164
   tolerance: 0.0005
-  status: pending
-  reason: 'pending (#6): the paper''s specimens are not available; our own specimens will be compared, an exact match is not expected'
-  notebook: notebooks/09-random-packings.ipynb
+  status: differs
+  reason: 'the line through (beta D^3, xi) of every one of our box specimens (both sizes, radius growths 0 to 0.12; xi fitted with Eq. 15) is flatter than Eq. (20) and our xi bends over towards 1 at large beta D^3: Eq. (20) describes the paper''s six specimens, not ours (chapter 10, Fig. 12 redone)'
+  notebook: notebooks/10-section4-random-specimens.ipynb
 
 - id: eq20-intercept
   where: Section 5, Eq. (20)
@@ -1814,9 +1815,9 @@
   kind: number
   stated: -0.143
   tolerance: 0.0005
-  status: pending
-  reason: 'pending (#6): the paper''s specimens are not available; our own specimens will be compared, an exact match is not expected'
-  notebook: notebooks/09-random-packings.ipynb
+  status: differs
+  reason: 'the line through (beta D^3, xi) of every one of our box specimens (both sizes, radius growths 0 to 0.12; xi fitted with Eq. 15) is flatter than Eq. (20) and our xi bends over towards 1 at large beta D^3: Eq. (20) describes the paper''s six specimens, not ours (chapter 10, Fig. 12 redone)'
+  notebook: notebooks/10-section4-random-specimens.ipynb
 
 - id: eq20-r2
   where: Section 5, Eq. (20)
@@ -1824,6 +1825,6 @@
   kind: number
   stated: 0.905
   tolerance: 0.0005
-  status: pending
-  reason: 'pending (#6): the paper''s specimens are not available; our own specimens will be compared, an exact match is not expected'
-  notebook: notebooks/09-random-packings.ipynb
+  status: differs
+  reason: 'the line through (beta D^3, xi) of every one of our box specimens (both sizes, radius growths 0 to 0.12; xi fitted with Eq. 15) is flatter than Eq. (20) and our xi bends over towards 1 at large beta D^3: Eq. (20) describes the paper''s six specimens, not ours (chapter 10, Fig. 12 redone)'
+  notebook: notebooks/10-section4-random-specimens.ipynb

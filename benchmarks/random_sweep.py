@@ -1,0 +1,77 @@
+"""Benchmark of a random specimen's alpha sweep (issue 6): 29 660 spheres, 11 alphas, rotation free, in <= 60 s?
+
+    PYTHONPATH=. python benchmarks/random_sweep.py            # 3430 and 29 660 spheres, one axis and three
+    PYTHONPATH=. python benchmarks/random_sweep.py --large    # only the 29 660-sphere specimen
+
+Timings are printed, never asserted (no timed tests). Each step is timed
+separately: the specimen (rattlers removed) and its contacts, the assembly
+and boundary, the zero-energy-mode search (whose PARDISO analysis the sweep
+reuses), and the Krylov sweep over alpha = 0.2, 0.4, ..., 2.0 plus the
+separate alpha = 0 solve. The sweep is checked against one direct PARDISO
+solve at alpha = 1.
+
+Measured on the project's 2-core machine (2026-12-13), box-29660-s1 at g = 0.02,
+172 387 free dofs: 49 s for the 11-alpha sweep of one load (modes 24 s, sweep 20 s,
+assembly 5 s; one factorisation of K(alpha) costs about 17 s, so the mechanism search's
+factorisation of K(1) is reused by the sweep), 79 s for the three loads together;
+3430 spheres: 2.6 s, so the time grows about 19-fold for 8.7 times the spheres.
+"""
+import argparse
+import resource
+import time
+
+import numpy as np
+
+from derivations import measurements, packing, sparse
+
+ALPHAS = [round(0.2 * k, 10) for k in range(11)]
+
+
+def peak_mb():
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+
+
+def run(name, g=0.02, axes=1):
+    t0 = time.perf_counter()
+    atoms = measurements.specimen_atoms(name, g)
+    contacts = packing.atoms_contacts(atoms)
+    t1 = time.perf_counter()
+    problems = measurements.uniaxial_problems(atoms, "free")
+    problems = problems[2:] if axes == 1 else problems  # the z load alone, or x, y and z together
+    t2 = time.perf_counter()
+    mech = problems[0].mechanisms(1.0)
+    t3 = time.perf_counter()
+    solutions, failed = measurements.solve_all(problems, ALPHAS)
+    t4 = time.perf_counter()
+    nu = [s.poisson_ratio() for s in solutions[-1] if s is not None]
+    direct = problems[-1].solve(1.0).poisson_ratio()
+    problems[-1].free_memory()
+    total = t4 - t0
+    print(f"{name} at g = {g}: {len(atoms)} spheres, {len(contacts)} contacts, {len(problems[0].free)} free dofs, "
+          f"{len(problems)} load(s), 11 alphas in [0, 2], rotation free")
+    print(f"  specimen + contacts {t1 - t0:.1f} s, assembly + boundary {t2 - t1:.1f} s, "
+          f"zero-energy modes {t3 - t2:.1f} s ({mech.count} found), sweep {t4 - t3:.1f} s "
+          f"(Krylov dimension {problems[0].krylov_dimension}){'; ' + failed if failed else ''}")
+    print(f"  total {total:.1f} s; peak memory {peak_mb():.0f} MB; nu(alpha = 1) = {nu[5]:.6f}, "
+          f"a direct solve gives {direct:.6f} (difference {abs(nu[5] - direct):.1e})")
+    return total
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--large", action="store_true", help="only the 29 660-sphere specimen, one axis")
+    args = parser.parse_args(argv)
+    if args.large:
+        run("box-29660-s1")
+        return
+    small = run("box-3430-s1")
+    large = run("box-29660-s1")
+    print(f"scaling: {large / small:.1f} x the time for "
+          f"{len(measurements.specimen_atoms('box-29660-s1', 0.02)) / len(measurements.specimen_atoms('box-3430-s1', 0.02)):.1f} x the spheres")
+    run("box-3430-s1", axes=3)
+    run("box-29660-s1", axes=3)
+
+
+if __name__ == "__main__":
+    np.set_printoptions(precision=4)
+    main()
