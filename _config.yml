@@ -4,7 +4,7 @@ author: granular-rotation-book
 copyright: "2026"
 logo: ""
 only_build_toc_files: true
-exclude_patterns: [".venv/*", "_build/*", "tests/*", "benchmarks/*", "scripts/*", "README.md", "**.ipynb_checkpoints"]
+exclude_patterns: [".venv/*", "_build/*", "tests/*", "benchmarks/*", "scripts/*", "README.md", "**.ipynb_checkpoints", ".pytest_cache/*", "derivations/*"]
 
 execute:
   execute_notebooks: cache        # re-executes a notebook only when its code changed
