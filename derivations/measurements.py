@@ -17,7 +17,7 @@ initial contact forces K_n (2R - d) of the grown radii enter only the slip
 check, not the stiffness (no geometric stiffness; the grown state is not
 brought to equilibrium).
 
-    python -m derivations.measurements --rebuild-cache      # every stored specimen (about 45 minutes)
+    python -m derivations.measurements --rebuild-cache      # every stored specimen (about an hour)
     python -m derivations.measurements --rebuild-cache --only box-3430-s1
 """
 import argparse
