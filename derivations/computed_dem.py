@@ -9,7 +9,7 @@ import sympy
 
 from . import cells, dem, precompression, response
 from .computed import computes
-from .symbols import K_n, K_t, alpha
+from .symbols import K_n, K_t, alpha, delta11
 
 #: |nu_DEM - nu_linear| allowed for "agrees": the DEM's preload (overlap 1e-5 D) shifts nu by about 0.75e-5.
 DEM_AGREEMENT = 1e-4
@@ -72,13 +72,15 @@ def no_slip(claim_id):
 
 @computes("appA-lone-dem")
 def lone_fcc_face_forces(claim_id):
-    """DEM face-force increments of the lone FCC cell without rotation equal -3(K_n + K_t) and -(3/2)(K_n - K_t)."""
+    """DEM face-force increments of the lone FCC cell without rotation equal the exact cell's (Appendix A's
+    -3(K_n + K_t) and -(3/2)(K_n - K_t), derived in ``cells``), per unit wall displacement, K_n = 1."""
+    exact = cells.face_forces("fcc", "lone", "prohibited")
     ok = True
     for a in dem.ALPHAS:
-        dF = dem.cached("fcc", 1, "prohibited", a)["dF"]  # per unit wall displacement, K_n = 1
-        scale = 3 * (1 + a)
-        ok &= abs(dF[0] + 3 * (1 + a)) < DEM_AGREEMENT * scale
-        ok &= all(abs(f + 1.5 * (1 - a)) < DEM_AGREEMENT * scale for f in dF[1:])
+        dF = dem.cached("fcc", 1, "prohibited", a)["dF"]
+        expected = [float(F.subs({K_n: 1, K_t: a, delta11: 1})) for F in exact]
+        scale = max(abs(e) for e in expected)
+        ok &= all(abs(f - e) < DEM_AGREEMENT * scale for f, e in zip(dF, expected))
     return bool(ok)
 
 

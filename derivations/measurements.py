@@ -23,13 +23,12 @@ brought to equilibrium).
 import argparse
 import json
 import math
-import sys
 import os
+import sys
 import time
 from contextlib import contextmanager
 from functools import lru_cache
 from pathlib import Path
-from types import SimpleNamespace
 
 import numpy as np
 import scipy.optimize
@@ -195,7 +194,15 @@ def initial_normal_forces(atoms, contacts):
     return np.clip(2 * float(atoms.info["R"]) - d, 0.0, None)
 
 
-def slip_free_displacement(solution, f0, friction=FRICTION):
+def contact_increments(solution):
+    """(d_n, |d_t|) of every contact: the compressive normal and the tangential force per unit load of a solution."""
+    f = solution.contact_forces()
+    n = solution.problem.assembly.normals
+    fn = np.einsum("mi,mi->m", f, n)
+    return -fn, np.linalg.norm(f - fn[:, None] * n, axis=1)
+
+
+def slip_free_displacement(dn, dt, f0, friction=FRICTION):
     """The largest wall displacement delta for which no contact slips or opens (Coulomb, coefficient ``friction``),
     and how many contacts limit it.
 
@@ -205,11 +212,7 @@ def slip_free_displacement(solution, f0, friction=FRICTION):
     over the contacts with |d_t| > friction d_n (infinite if there are none).
     A contact with f0 = 0 (touching within the contact tolerance) among those makes delta* = 0.
     """
-    f = solution.contact_forces()
-    n = solution.problem.assembly.normals
-    fn = np.einsum("mi,mi->m", f, n)
-    dn = -fn  # compression positive
-    dt = np.linalg.norm(f - fn[:, None] * n, axis=1)
+    dn, dt, f0 = (np.asarray(v, float) for v in (dn, dt, f0))
     critical = dt > friction * dn
     if not critical.any():
         return math.inf, 0
@@ -217,27 +220,18 @@ def slip_free_displacement(solution, f0, friction=FRICTION):
     return float(limits.min()), int(critical.sum())
 
 
-# ------------------------------------------------------------------ one specimen
-
-
 def slip_check(atoms, rotation="free", friction=FRICTION, alpha=1.0):
     """The slip check of one specimen under the z load: the strain up to which no *compressed* contact slips or
     opens, and the number of touching contacts (f0 = 0, within the contact tolerance) that would at once."""
-    contacts = packing.atoms_contacts(atoms)
-    f0 = initial_normal_forces(atoms, contacts)
+    f0 = initial_normal_forces(atoms, packing.atoms_contacts(atoms))
     problem = uniaxial_problems(atoms, rotation)[2]
     try:
-        solution = problem.solve(alpha)
+        dn, dt = contact_increments(problem.solve(alpha))
     finally:
         problem.free_memory()
     loaded = f0 > 0
-    f = solution.contact_forces()
-    n = solution.problem.assembly.normals
-    fn = np.einsum("mi,mi->m", f, n)
-    slips_at_once = ~loaded & (np.linalg.norm(f - fn[:, None] * n, axis=1) > friction * -fn)
-    sub = SimpleNamespace(contact_forces=lambda: f[loaded],
-                          problem=SimpleNamespace(assembly=SimpleNamespace(normals=n[loaded])))
-    delta, critical = slip_free_displacement(sub, f0[loaded], friction)
+    slips_at_once = ~loaded & (dt > friction * dn)
+    delta, critical = slip_free_displacement(dn[loaded], dt[loaded], f0[loaded], friction)
     height = 1.0 if atoms.pbc.all() else float(np.diff(atoms.info["wall_planes"], axis=1).ravel()[2])
     return {"strain": delta / height, "critical": critical, "loaded": int(loaded.sum()),
             "touching": int((~loaded).sum()), "touching_slip": int(slips_at_once.sum()),
@@ -249,6 +243,7 @@ def measure(name, g, alphas=ALPHAS):
     atoms = specimen_atoms(name, g)
     contacts = packing.atoms_contacts(atoms)
     row = {"name": name, "g": g, "spheres": len(atoms), "contacts": len(contacts), "alphas": list(alphas)}
+    unit = list(alphas).index(1.0)
     for rotation in ("free", "prohibited"):
         start = time.perf_counter()
         problems = uniaxial_problems(atoms, rotation)
@@ -256,13 +251,11 @@ def measure(name, g, alphas=ALPHAS):
         solutions, failed = solve_all(problems, alphas)
         row[f"forces_{rotation}"] = wall_forces(solutions)
         row[f"alpha0_failure_{rotation}"] = failed
-        at_1 = solutions[2][list(alphas).index(1.0)]  # load along z, alpha = 1
-        if rotation == "free":
-            m = rotation_magnitudes(at_1)
-            row["_magnitudes"] = m
-            row["omega_ratio"] = [max_over_rms(rotation_magnitudes(solutions[k][list(alphas).index(1.0)]))
-                                  for k in range(3)]
-            row["clusters"] = {str(f): clustering(m, contacts.i, contacts.j, f) for f in (2.0, 5.0, 10.0)}
+        if rotation == "free":  # rotations at alpha = 1: per load, and per sphere under the z load
+            magnitudes = [rotation_magnitudes(solutions[k][unit]) for k in range(3)]
+            row["_magnitudes"] = magnitudes[2]
+            row["omega_ratio"] = [max_over_rms(m) for m in magnitudes]
+            row["clusters"] = {str(f): clustering(magnitudes[2], contacts.i, contacts.j, f) for f in (2.0, 5.0, 10.0)}
         row[f"seconds_{rotation}"] = round(time.perf_counter() - start, 1)
     return row
 
@@ -378,8 +371,8 @@ def statistics(name, g):
 def poisson_ratios(row, rotation="free"):
     """(alphas, nu) with nu of shape (6, n_alpha): the six lateral ratios of the stored measurement.
 
-    The alphas without a solution (alpha = 0 of a floppy frictionless network,
-    ``row['alpha0_failure_...']``) are left out.
+    The alphas at which the specimen carries no stress (``stressed``: alpha = 0
+    of a hypostatic frictionless network) are left out.
     """
     a = np.array(row["alphas"])
     use = stressed(row, rotation)
@@ -474,7 +467,7 @@ def six(g=FIG9_GROWTH):
 
 
 def summary(row):
-    """One specimen in numbers: beta D^3, the fits of Eqs. (10), (13), (15), (16), (19), nu at alpha = 1, rotations, slip."""
+    """One specimen in numbers: beta D^3, the fits of Eqs. (10), (13), (15), (16), (19), nu at alpha = 1, rotations."""
     if row is _cache()["specimens"].get(key(row["name"], row["g"])):
         return dict(_stored_summary(row["name"], row["g"]))  # a stored measurement: fitted once
     return _summary(row)
@@ -561,7 +554,7 @@ def nu1_nu2_close(rows, limit=NU12_LIMIT):
 
 def chang_not_upper_bound(rows):
     """Does the measured nu exceed Chang et al.'s static result (Eq. 13 with xi = 1) at some alpha, on every specimen?"""
-    return all(np.any(fit_range(r)[1].mean(axis=0) > curve("13", fit_range(r)[0], 1.0)) for r in rows)
+    return all(np.any(nu.mean(axis=0) > curve("13", a, 1.0)) for a, nu in map(fit_range, rows))
 
 
 def prior_models_miss(rows):
@@ -623,8 +616,8 @@ def eq20_line(rows, equation="15"):
 def size_deviation(rows, equation="15"):
     """How far the 29 660-sphere specimens' xi lie from the line fitted to the 3430-sphere ones, in units of that
     line's rms residual: (largest |deviation| / rms residual)."""
-    small = [r for r in rows if statistics(r["name"], r["g"])["n"] < 10000]
-    large = [r for r in rows if statistics(r["name"], r["g"])["n"] >= 10000]
+    groups = by_size(rows)
+    small, large = groups[min(groups)], groups[max(groups)] if len(groups) > 1 else []
     if len(small) < 3 or not large:
         raise ValueError(f"need at least 3 small and 1 large specimen ({len(small)} and {len(large)} given)")
     x, y = xi_beta_points(small, equation)
@@ -640,7 +633,7 @@ def size_offset(rows, equation="15"):
     """At each radius growth measured at both sizes: (g, mean xi of the large minus of the small specimens, the
     standard deviation of xi over the small specimens' seeds)."""
     groups = by_size(rows)
-    small, large = groups.get(3430, []), groups.get(29660, [])
+    small, large = groups[min(groups)], groups[max(groups)] if len(groups) > 1 else []
     out = []
     for g in sorted({r["g"] for r in small} & {r["g"] for r in large}):
         xs = [summary(r)[f"fit_{equation}"] for r in small if r["g"] == g]

@@ -678,7 +678,9 @@ def krylov_sweep(problems, alphas, tol=1e-13, max_dim=1000):
     K(alpha) = A + alpha B and b(alpha) = bA + alpha bB on the kept dofs, one
     pair (bA, bB) per problem (they share their regimes, ``share_regimes``);
     the space is spanned by (M^-1 B)^j M^-1 [bA, bB, ...], M = K(alpha_0), with
-    alpha_0 the geometric mean of the extreme alphas; it grows until every
+    alpha_0 the alpha of the regime's factorisation when it lies among the
+    alphas (the mechanism search's K(1)), else the geometric mean of the
+    extreme alphas; it grows until every
     load's residual |b - K x| is below tol |b| at every alpha.
     Returns one list of solutions (one per alpha) per problem.
     """

@@ -130,10 +130,13 @@ def test_slip_free_displacement_of_one_contact():
     n = np.array([[0.0, 0.0, 1.0]])
     force = np.array([[2.0, 0.0, -1.0]])  # on sphere i: tangential 2, normal -1 (compressive increment 1)
     sol = SimpleNamespace(contact_forces=lambda: force, problem=SimpleNamespace(assembly=SimpleNamespace(normals=n)))
-    delta, critical = M.slip_free_displacement(sol, np.array([1.0]), friction=0.5)
+    dn, dt = M.contact_increments(sol)
+    assert dn == pytest.approx([1.0]) and dt == pytest.approx([2.0])
+    delta, critical = M.slip_free_displacement(dn, dt, [1.0], friction=0.5)
     assert delta == pytest.approx(1 / 3) and critical == 1
-    delta, _ = M.slip_free_displacement(sol, np.array([0.0]), friction=0.5)
+    delta, _ = M.slip_free_displacement(dn, dt, [0.0], friction=0.5)
     assert delta == 0.0  # a touching contact (no initial force) slips at once
+    assert M.slip_free_displacement([1.0], [0.4], [0.0], friction=0.5) == (math.inf, 0)  # sticks at any delta
 
 
 def test_the_cache_holds_every_specimen_and_the_six():
