@@ -125,3 +125,113 @@ def test_command_line_prints_table_counts_and_json(capsys):
     by_id = {e["id"]: e for e in entries}
     assert by_id["count-bcc-27"]["computed"] == "41635" and by_id["count-bcc-27"]["stated"] == "41635"
     assert all(e["computed"] is not None for e in entries if e["status"] in ("reproduced", "differs"))
+
+
+# ledger.agrees, the comparison of a computed value with the stated one, branch by branch.
+# A number agrees when |computed - stated| <= tolerance: the tolerance is absolute (the
+# ledger has no relative one) and its boundary is inclusive.
+def number_claim(stated, tolerance, status="reproduced"):
+    """A number claim of the ledger with another stated value and tolerance."""
+    return dataclasses.replace(CLAIMS["s21-fcc-xi-decimal"], stated=stated, tolerance=tolerance, status=status)
+
+
+def test_a_number_just_inside_its_tolerance_agrees_and_just_outside_does_not():
+    entry = CLAIMS["s21-fcc-xi-decimal"]  # 0.733, tolerance 0.0005
+    assert (entry.kind, entry.value, entry.tolerance) == ("number", 0.733, 0.0005)
+    for computed in (0.733, 0.7334, 0.7326, 0.73349, 0.73251):
+        assert ledger.agrees(entry, computed), computed
+    for computed in (0.7336, 0.7324, 0.73351, 0.73249, 0.733 + 1, -0.733, 0.0):
+        assert not ledger.agrees(entry, computed), computed
+
+
+def test_a_number_exactly_at_its_tolerance_agrees():
+    entry = number_claim(0.5, 0.25)  # every value here is a binary fraction: no rounding at the boundary
+    assert ledger.agrees(entry, 0.75) and ledger.agrees(entry, 0.25)
+    assert not ledger.agrees(entry, float.fromhex("0x1.8000000000001p-1"))  # the next float above 0.75
+    # two floats below 0.25 (0.5 minus the next one rounds back to exactly 0.25 from above)
+    assert not ledger.agrees(entry, float.fromhex("0x1.ffffffffffffep-3"))
+
+
+def test_the_tolerance_of_a_number_is_absolute_not_relative():
+    assert ledger.agrees(number_claim(1000.0, 0.5), 1000.4)  # off by 4e-4 of the stated value
+    assert not ledger.agrees(number_claim(1000.0, 0.5), 1000.6)  # 6e-4 of it, but beyond 0.5
+    assert ledger.agrees(number_claim(0.001, 0.5), 0.4)  # 400 times the stated value, yet within 0.5
+    assert not ledger.agrees(number_claim(0.001, 0.5), 0.502)
+
+
+def test_a_number_accepts_exact_and_numeric_computed_values():
+    entry = CLAIMS["s21-fcc-xi-decimal"]  # 0.733 +- 0.0005: 11/15 = 0.7333... is within it
+    for computed in (sympy.Rational(11, 15), sympy.Float(0.7333), sympy.sympify("11/15"), 11 / 15):
+        assert ledger.agrees(entry, computed), computed
+    assert ledger.agrees(number_claim(0.7071, 1e-4), sympy.sqrt(2) / 2)  # an exact irrational, evaluated
+    boundary = number_claim(0.5, 0.25)
+    assert ledger.agrees(boundary, sympy.Rational(3, 4)) and ledger.agrees(boundary, sympy.Integer(1) / 4)
+    assert ledger.agrees(boundary, 1 - sympy.Rational(1, 4)) and ledger.agrees(number_claim(2.0, 0.5), 2)
+    assert not ledger.agrees(boundary, sympy.Rational(3, 4) + sympy.Rational(1, 10**9))
+    assert not ledger.agrees(boundary, sympy.Rational(4, 5))  # 0.3 from 0.5
+    assert not ledger.agrees(entry, sympy.Rational(3, 4))
+
+
+def test_a_number_read_as_text_is_compared_as_a_float():
+    # YAML reads 1e-3 (no decimal point) as text; the ledger's float() of stated and tolerance copes with it
+    entry = number_claim("0.5", "2.5e-1")
+    assert ledger.agrees(entry, 0.75) and not ledger.agrees(entry, 0.76)
+
+
+def test_a_number_that_is_not_a_number_never_agrees():
+    entry = number_claim(0.5, 0.25)
+    for computed in (float("nan"), float("inf"), -float("inf"), sympy.nan, sympy.oo):
+        assert not ledger.agrees(entry, computed), computed
+    with pytest.raises(TypeError):  # a value still in symbols cannot be compared with a number
+        ledger.agrees(entry, sympy.Symbol("alpha") / 2)
+
+
+def test_given_applies_to_exact_claims_only():
+    with pytest.raises(ValueError, match="exact claims only"):
+        ledger.agrees(CLAIMS["s21-fcc-xi-decimal"], 0.733, {"xi": 0})
+    with pytest.raises(ValueError, match="exact claims only"):
+        ledger.agrees(CLAIMS["count-bcc-cell"], 9, {"xi": 0})
+
+
+def test_an_exact_claim_with_given_parameters_is_compared_after_substituting_them():
+    entry = CLAIMS["s21-eq4star"]  # (1 - alpha_star)/(3 + alpha_star)
+    alpha = sympy.Symbol("alpha")
+    computed = (15 - 11 * alpha) / (45 + 11 * alpha)  # the same with alpha_star = 11 alpha / 15
+    assert ledger.agrees(entry, computed, {"alpha_star": sympy.Rational(11, 15) * alpha})
+    assert not ledger.agrees(entry, computed)
+    assert not ledger.agrees(entry, computed, {"alpha_star": alpha})
+    assert ledger.agrees(entry, "(15 - 11*alpha)/(45 + 11*alpha)", {"alpha_star": "11*alpha/15"})  # text is sympified
+    assert not ledger.agrees(entry, computed.subs(alpha, 1.0), {"alpha_star": sympy.Rational(11, 15)})  # a float
+
+
+def test_an_exact_claim_agrees_with_an_exact_equal_value_only():
+    entry = CLAIMS["eq3-sc-C2"]  # 0
+    assert ledger.agrees(entry, 0) and ledger.agrees(entry, sympy.Integer(0)) and ledger.agrees(entry, "0")
+    assert ledger.agrees(entry, sympy.sqrt(2) ** 2 - 2)  # equal after simplification
+    assert not ledger.agrees(entry, 0.0) and not ledger.agrees(entry, sympy.Float(0))  # a float, even zero
+    assert not ledger.agrees(entry, sympy.Rational(1, 10**12))
+
+
+def test_a_count_agrees_with_the_same_whole_number_only():
+    entry = CLAIMS["count-bcc-cell"]  # 9
+    for computed in (9, sympy.Integer(9), 9.0):
+        assert ledger.agrees(entry, computed), computed
+    for computed in (8, 10, 9.5, 8.999999, sympy.Rational(19, 2)):
+        assert not ledger.agrees(entry, computed), computed
+
+
+def test_a_statement_agrees_with_an_equal_value_only():
+    assert ledger.agrees(CLAIMS["appA-eq-a14"], True) and not ledger.agrees(CLAIMS["appA-eq-a14"], False)
+    entry = CLAIMS["s3-xi-limits"]
+    assert ledger.agrees(entry, entry.stated) and not ledger.agrees(entry, entry.stated + " ")
+
+
+def test_check_of_a_number_within_and_beyond_its_tolerance():
+    assert ledger.check("s21-fcc-xi-decimal", sympy.Rational(11, 15)).status == "reproduced"
+    with pytest.raises(AssertionError, match=r"does NOT reproduce \(tolerance 0.0005\)"):
+        ledger.check("s21-fcc-xi-decimal", 0.7336)
+    differs = CLAIMS["fig5-bcc-zeta-18"]  # 0.98 +- 0.005, marked differs: 0.964 is what the package fits
+    assert (differs.status, differs.tolerance) == ("differs", 0.005)
+    assert ledger.check(differs.id, 0.964).status == "differs"
+    with pytest.raises(AssertionError, match="now reproduces"):
+        ledger.check(differs.id, 0.976)
