@@ -13,7 +13,7 @@ import time
 import numpy as np
 import scipy.sparse.linalg as spla
 
-from derivations import arrays, boundary, lattice, sparse
+from derivations import arrays, boundary, lattice, solve
 
 ALPHAS = np.array(arrays.ALPHAS)
 
@@ -24,13 +24,13 @@ def peak_mb():
 
 def whole_array_free_dofs(atoms, rotation="free"):
     """Free dofs of the whole array between the walls (before the octant reduction)."""
-    return len(boundary.walls(atoms, (-1.0, 0.0, 0.0), rotation).free)
+    return len(boundary.walls(atoms, (-1.0, 0.0, 0.0), rotation=rotation).free)
 
 
 def bcc27(check_direct=True):
     t0 = time.perf_counter()
     atoms = lattice.array("bcc", 27)
-    problem = sparse.octant(atoms, "x", "free")
+    problem = solve.octant_problem(atoms, axis="x", rotation="free")
     t1 = time.perf_counter()
     m_pos, m_zero = problem.mechanisms(1.0), problem.mechanisms(0.0)
     t2 = time.perf_counter()
@@ -61,7 +61,7 @@ def scaling():
     for kind, sizes in arrays.ARRAYS.items():
         for n in sizes:
             t0 = time.perf_counter()
-            problem = sparse.octant(lattice.array(kind, n), "x", "free")
+            problem = solve.octant_problem(lattice.array(kind, n), axis="x", rotation="free")
             problem.sweep(ALPHAS, "krylov")
             dt = time.perf_counter() - t0
             rows.append((lattice.sphere_count(kind, n), dt))
@@ -75,9 +75,9 @@ def against_spsolve(kind="bcc", n=9):
     """Our sweep against scipy.sparse.linalg.spsolve on the whole array's reduced stiffness, per alpha."""
     atoms = lattice.array(kind, n)
     t0 = time.perf_counter()
-    ours = sparse.octant(atoms, "x", "free").sweep(ALPHAS, "krylov")
+    ours = solve.octant_problem(atoms, axis="x", rotation="free").sweep(ALPHAS, "krylov")
     t1_ours = time.perf_counter()
-    whole = sparse.uniaxial(atoms, "x", "free")
+    whole = solve.uniaxial_problem(atoms, axis="x", rotation="free")
     whole.mechanisms(1.0), whole.mechanisms(0.0)  # the zero-energy modes, found before the clock starts
     t1 = time.perf_counter()
     plain = []
@@ -86,7 +86,7 @@ def against_spsolve(kind="bcc", n=9):
         K = (reg.A_kept + a * reg.B_kept).tocsc()
         b = (whole.bA + a * whole.bB)[reg.active][reg.kept]
         x = spla.spsolve(K, b)
-        plain.append(whole._assemble_solution(reg, a, x).poisson_ratio())
+        plain.append(whole.solution_from(reg, a, x).poisson_ratio())
     t2 = time.perf_counter()
     plain = np.array(plain)
     print(f"\n{kind.upper()} {n}^3 ({len(atoms)} spheres, {len(whole.free)} free dofs): ours (octant + Krylov, PARDISO) "

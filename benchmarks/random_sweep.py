@@ -22,7 +22,7 @@ import time
 
 import numpy as np
 
-from derivations import measurements, packing, sparse
+from derivations import measurements, packing
 
 ALPHAS = [round(0.2 * k, 10) for k in range(11)]
 

@@ -3,7 +3,7 @@
 The sweeps are those of Section 2: uniaxial strain along x between
 frictionless walls through the outer centres, lateral walls fixed, rotation
 free or prohibited, 21 values of alpha in [0, 2]. They are solved on one
-octant (``sparse.octant``) with the Krylov sweep, and stored in
+octant (``solve.octant_problem``) with the Krylov sweep, and stored in
 ``data/cache/arrays.json`` keyed by their inputs. Rebuild:
 
     python -m derivations.arrays --rebuild-cache
@@ -15,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import lattice, sparse
+from . import contacts, lattice, response, solve, stiffness
 
 CACHE_FILE = Path(__file__).with_name("data") / "cache" / "arrays.json"
 #: The paper's arrays: FCC n = 1, 2, 3, 7 (Fig. 3) and BCC n = 1, 9, 18, 27 (Fig. 5), and the sizes between.
@@ -32,7 +32,7 @@ def key(kind, n, rotation, alphas=ALPHAS):
 
 def sweep(kind, n, rotation, alphas=ALPHAS):
     """nu(alpha) of the n x n x n array, computed now (octant, Krylov sweep)."""
-    return sparse.octant(lattice.array(kind, n), "x", rotation).sweep(alphas, method="krylov")
+    return solve.octant_problem(lattice.array(kind, n), axis="x", rotation=rotation).sweep(alphas, method="krylov")
 
 
 def rebuild_cache(path=CACHE_FILE, progress=None):
@@ -65,21 +65,21 @@ def cached(kind, n, rotation, path=CACHE_FILE):
 
 def eq_no_rotation(alpha, kind):
     """Eq. (4) (FCC) or Eq. (6) (BCC): nu of the lone cell with rotation prohibited."""
-    return sparse.nu_eq4star(alpha, 1.0, kind)
+    return response.nu_eq4star(alpha, 1.0, kind)
 
 
 def pointwise_zeta(kind, n, rotation="free"):
     """zeta(alpha) = (1 - c nu) / (alpha (1 + nu)) at every cached alpha > 0."""
     alphas, nu = cached(kind, n, rotation)
     keep = alphas > 0
-    return alphas[keep], sparse.zeta_eq4star(nu[keep], alphas[keep], kind)
+    return alphas[keep], response.zeta_eq4star(nu[keep], alphas[keep], kind)
 
 
 def fitted_zeta(kind, n, rotation="free", alpha_max=2.0):
     """Least-squares zeta of Eq. (4)* / (6)* over the cached alphas in (0, alpha_max]."""
     alphas, nu = cached(kind, n, rotation)
     keep = (alphas > 0) & (alphas <= alpha_max + 1e-12)
-    return sparse.fit_zeta(nu[keep], alphas[keep], kind)
+    return response.fit_zeta(nu[keep], alphas[keep], kind)
 
 
 def smallest_array_with_zeta(kind, threshold, rotation="free", alpha_max=2.0):
@@ -99,10 +99,10 @@ def boundary_planes(atoms):
 def affine_moments(atoms, alpha=1.0):
     """|moment| / R on every sphere under the affine uniaxial strain u_x = -x / L with no rotation (Section 2)."""
     g = lattice.grid_coordinates(atoms)
-    asm = sparse.assemble(atoms)
+    asm = stiffness.assemble(contacts.network(atoms))
     q = np.zeros(6 * len(atoms))
     q.reshape(-1, 6)[:, 0] = -g[:, 0] / g[:, 0].max()
-    f = asm.A @ q + sparse.check_alpha(alpha) * (asm.B @ q)
+    f = asm.A @ q + stiffness.check_alpha(alpha) * (asm.B @ q)
     return np.linalg.norm(f.reshape(-1, 6)[:, 3:], axis=1)
 
 

@@ -1,25 +1,78 @@
-"""Boundary conditions of the paper's cells and arrays: which degrees of freedom are prescribed.
+"""The boundary stage: which degrees of freedom are prescribed, and where the reported forces act.
 
 Every sphere has six degrees of freedom, (u_x, u_y, u_z, R theta_x, R theta_y,
 R theta_z); dof 6 s + k is component k of sphere s. A ``Boundary`` prescribes
-some of them (a value each, sympy or float) and leaves the rest free.
+some of them (a value each, sympy or float) and leaves the rest free; it also
+records how the response is read: the spheres whose reactions make the wall
+force on each high face (``wall_mask``), an imposed mean strain for a
+periodic cell, and, for a mirror octant, the factors back to the whole array.
+
+- ``walls``: frictionless rigid walls through the outer centres (Section 2.1);
+- ``affine``: boundary spheres moved affinely (the shear states of Section 2.3);
+- ``periodic``: a periodic cell under a mean strain (the bulk material);
+- ``octant``: a cube array between walls reduced to one octant by its mirror planes;
+- ``prohibit_rotations``: the paper's "rotation prohibited", for all or some spheres.
+
+>>> from derivations import boundary, lattice
+>>> b = boundary.walls(lattice.cell("sc"), [-1, 0, 0], rotation="prohibited")
+>>> len(b.prescribed), len(b.free)
+(48, 0)
 """
 from dataclasses import dataclass, field
 
 import numpy as np
 
+from . import contacts as _contacts
 from . import lattice
 
+__all__ = ["AXES", "Boundary", "Octant", "ROTATION_CHOICES", "affine", "check_axis", "check_rotation", "octant",
+           "periodic", "prohibit_rotations", "wall_masks", "walls"]
+
+#: The paper's two rotation conditions (a collection of sphere indices prohibits the rotation of those only).
 ROTATION_CHOICES = ("free", "prohibited")
+AXES = {"x": 0, "y": 1, "z": 2, 0: 0, 1: 1, 2: 2}
+
+
+def check_axis(axis):
+    """The strain axis as 0, 1, 2 from 0/1/2 or 'x'/'y'/'z', else ValueError.
+
+    >>> check_axis("y")
+    1
+    """
+    if isinstance(axis, bool) or not isinstance(axis, (int, str, np.integer)) or axis not in AXES:
+        raise ValueError(f"strain axis = {axis!r}: allowed are 'x', 'y', 'z' (or 0, 1, 2)")
+    return AXES[axis]
+
+
+def check_rotation(rotation):
+    """Return ``rotation`` if it is 'free' or 'prohibited', else raise ValueError.
+
+    >>> check_rotation("free")
+    'free'
+    """
+    if not isinstance(rotation, str) or rotation not in ROTATION_CHOICES:
+        raise ValueError(f"rotation = {rotation!r}: allowed are 'free' and 'prohibited'")
+    return rotation
 
 
 @dataclass
 class Boundary:
-    """Prescribed dofs (dof -> value) of a set of ``n_spheres`` spheres; all others are free."""
+    """Prescribed dofs (dof -> value) of ``n_spheres`` spheres, all others free, and how forces are read.
+
+    ``wall_mask`` (N, 3): the spheres whose reactions along axis k sum to the
+    force on the wall of axis k, times ``factor``; ``strain``: the imposed mean
+    strain of a periodic cell (its stress replaces the wall forces);
+    ``copies``: how many such pieces make the whole (8 for an octant).
+    """
 
     n_spheres: int
     prescribed: dict = field(default_factory=dict)
     description: str = ""
+    wall_mask: np.ndarray = None
+    factor: float = 1
+    copies: int = 1
+    strain: np.ndarray = None
+    axis: int = None
 
     @property
     def free(self):
@@ -27,14 +80,20 @@ class Boundary:
         return [d for d in range(6 * self.n_spheres) if d not in self.prescribed]
 
 
-def _rotations(boundary, rotation):
-    """Prescribe zero rotation: for every sphere ("prohibited"), none ("free"), or the given spheres."""
+def prohibit_rotations(boundary, rotation):
+    """Prescribe zero rotation: for every sphere ("prohibited"), none ("free"), or the spheres named; returns ``boundary``.
+
+    >>> b = prohibit_rotations(Boundary(2), [1])
+    >>> sorted(b.prescribed)
+    [9, 10, 11]
+    """
     if isinstance(rotation, str):
-        if rotation not in ROTATION_CHOICES:
-            raise ValueError(f"rotation = {rotation!r}: allowed are 'free', 'prohibited' or a collection of sphere indices")
-        spheres = range(boundary.n_spheres) if rotation == "prohibited" else ()
+        spheres = range(boundary.n_spheres) if check_rotation(rotation) == "prohibited" else ()
     else:
-        spheres = sorted(set(int(s) for s in rotation))
+        try:
+            spheres = sorted(set(int(s) for s in rotation))
+        except (TypeError, ValueError):
+            raise ValueError(f"rotation = {rotation!r}: allowed are 'free', 'prohibited' or a collection of sphere indices") from None
         bad = [s for s in spheres if not 0 <= s < boundary.n_spheres]
         if bad:
             raise ValueError(f"spheres {bad} named in rotation do not exist: allowed are 0 to {boundary.n_spheres - 1}")
@@ -45,53 +104,153 @@ def _rotations(boundary, rotation):
 
 
 def wall_masks(atoms):
-    """Which spheres lie on which wall, (N, 3, 2): the lattice's faces, or a random specimen's recorded wall masks."""
-    if atoms.info.get("kind") == "random":
-        from .packing import atoms_wall_masks
+    """Which spheres lie on which wall, (N, 3, 2): a random specimen's recorded masks, or the lattice's faces.
 
-        return atoms_wall_masks(atoms)
+    >>> from derivations import lattice
+    >>> wall_masks(lattice.cell("sc"))[:, 0, 1].sum()  # the face x = a of the SC cell
+    4
+    """
+    if "wall_masks" in atoms.info:
+        masks = np.asarray(atoms.info["wall_masks"], dtype=bool)
+        if masks.shape != (len(atoms), 3, 2):
+            raise ValueError(f"atoms.info['wall_masks'] has shape {masks.shape}, expected ({len(atoms)}, 3, 2)")
+        return masks
+    if atoms.info.get("kind") not in lattice.KINDS:
+        raise ValueError(f"atoms {atoms.info.get('name', '')!r} carry no wall masks (a periodic specimen has no walls)")
     return lattice.face_masks(atoms)
 
 
-def walls(atoms, displacement, rotation="free", masks=None):
+def walls(atoms, displacement, *, rotation="free", masks=None):
     """Frictionless rigid walls through the centres of the outermost spheres (Section 2.1).
 
     The wall on the low face of axis k is fixed; the wall on the high face moves
     by ``displacement[k]`` along axis k. A sphere on a wall has its normal
     translation prescribed; its tangential translations and its rotations are
     free, so the walls carry no tangential force. ``masks`` (N, 3, 2) names the
-    spheres on each wall; by default ``wall_masks(atoms)``.
+    spheres on each wall; by default ``wall_masks(atoms)``. The strain axis
+    is the one whose wall moves.
+
+    >>> from derivations import lattice
+    >>> b = walls(lattice.cell("fcc"), [-1, 0, 0])
+    >>> b.axis, int(b.wall_mask[:, 0].sum())
+    (0, 5)
     """
     if len(displacement) != 3:
         raise ValueError(f"displacement = {displacement!r}: give one wall displacement per axis (3 values)")
     masks = wall_masks(atoms) if masks is None else np.asarray(masks, dtype=bool)
     if masks.shape != (len(atoms), 3, 2):
         raise ValueError(f"wall masks have shape {masks.shape}: expected ({len(atoms)}, 3, 2)")
-    boundary = Boundary(len(atoms), description=f"frictionless walls, high faces moved by {tuple(displacement)}")
+    moved = [k for k in range(3) if displacement[k] != 0]
+    b = Boundary(len(atoms), description=f"frictionless walls, high faces moved by {tuple(displacement)}",
+                 wall_mask=masks[:, :, 1], axis=moved[0] if len(moved) == 1 else None)
     for s in range(len(atoms)):
         for k in range(3):
             if masks[s, k, 1]:
-                boundary.prescribed[6 * s + k] = displacement[k]
+                b.prescribed[6 * s + k] = displacement[k]
             elif masks[s, k, 0]:
-                boundary.prescribed[6 * s + k] = 0
-    return _rotations(boundary, rotation)
+                b.prescribed[6 * s + k] = 0
+    return prohibit_rotations(b, rotation)
 
 
-def affine(atoms, gradient, rotation="free"):
+def affine(atoms, gradient, *, rotation="free"):
     """Boundary spheres translated affinely, u = H g (g: centre in grid steps a/2); interior spheres free.
 
     ``gradient`` H is the displacement per grid step (3 x 3), i.e. the strain
     times a/2. Used for the shear states of Section 2.3, which frictionless
     walls cannot impose.
+
+    >>> from derivations import lattice
+    >>> b = affine(lattice.cell("sc"), [[0, 1, 0], [0, 0, 0], [0, 0, 0]])
+    >>> b.prescribed[6 * 2]  # sphere 2 sits at grid (0, 2, 0): u_x = 2
+    2
     """
     H = np.asarray(gradient, dtype=object)
     if H.shape != (3, 3):
         raise ValueError(f"gradient has shape {H.shape}: a 3 x 3 displacement gradient is needed")
     grid = lattice.grid_coordinates(atoms)
     on_boundary = lattice.face_masks(atoms).any(axis=(1, 2))
-    boundary = Boundary(len(atoms), description="affine translation of the boundary spheres")
+    b = Boundary(len(atoms), description="affine translation of the boundary spheres",
+                 wall_mask=lattice.face_masks(atoms)[:, :, 1])
     for s in np.where(on_boundary)[0]:
         u = H.dot(grid[s])
         for k in range(3):
-            boundary.prescribed[6 * s + k] = u[k]
-    return _rotations(boundary, rotation)
+            b.prescribed[6 * s + k] = u[k]
+    return prohibit_rotations(b, rotation)
+
+
+def periodic(atoms, strain, *, rotation="free"):
+    """A periodic cell (the bulk material) under the mean strain ``strain``: sphere 0 holds the rigid translation.
+
+    >>> from derivations import lattice
+    >>> b = periodic(lattice.unit_cell("fcc"), -np.eye(3)[[0]].T @ np.eye(3)[[0]])
+    >>> sorted(b.prescribed), b.axis
+    ([0, 1, 2], 0)
+    """
+    if not all(atoms.pbc):
+        raise ValueError("a periodic boundary needs a periodic cell (atoms.pbc all True), e.g. lattice.unit_cell")
+    E = np.asarray(strain, float)
+    if E.shape != (3, 3) or not np.all(np.isfinite(E)):
+        raise ValueError(f"strain has shape {E.shape}: a finite 3 x 3 mean strain is needed")
+    diagonal = [k for k in range(3) if E[k, k] != 0]
+    b = prohibit_rotations(Boundary(len(atoms), description="periodic cell under a mean strain", strain=E,
+                                    axis=diagonal[0] if len(diagonal) == 1 else None), rotation)
+    for k in range(3):
+        b.prescribed[k] = 0.0
+    return b
+
+
+@dataclass
+class Octant:
+    """One octant of a cube array: its spheres (indices in the whole array), network and boundary."""
+
+    spheres: np.ndarray
+    network: object
+    boundary: Boundary
+
+
+def octant(atoms, *, axis="x", rotation="free"):
+    """Uniaxial strain of a cube array between walls, reduced to one octant: the mid-planes are mirror planes.
+
+    The cube and its load are symmetric under the three reflections through
+    the mid-planes once both walls of ``axis`` move inward by 1/2 (the rigid
+    translation that turns this into the paper's fixed-low-wall load carries no
+    energy). On a mid-plane normal to k a symmetric field has u_k = 0 and
+    R theta_j = 0 for j != k (rotation is an axial vector); a contact lying in
+    m mid-planes is shared by 2^m octants and weighs 1/2^m. The octant's low
+    walls carry a quarter of each wall's force: F = -4 (octant's low-wall force).
+    ``rotation``: "free", "prohibited", or indices of the whole array's spheres.
+
+    >>> from derivations import lattice
+    >>> part = octant(lattice.array("bcc", 2))
+    >>> len(part.spheres), part.boundary.copies
+    (14, 8)
+    """
+    axis = check_axis(axis)
+    grid = lattice.grid_coordinates(atoms)
+    mid = grid.max(axis=0)
+    if np.any(mid % 2) or np.any(grid.min(axis=0) != 0) or len(set(mid.tolist())) != 1:
+        raise ValueError("octant needs a cube array from derivations.lattice.array (mid-planes on the grid)")
+    mid = mid // 2
+    keep = np.where(np.all(grid <= mid, axis=1))[0]
+    sub = atoms[keep]
+    sub.info.update(atoms.info)
+    g = grid[keep]
+    found = _contacts.find_contacts(sub)
+    on_mid = (g[found.i] == mid) & (g[found.j] == mid)
+    net = _contacts.network(sub, found=found, weights=0.5 ** on_mid.sum(axis=1))
+    b = Boundary(len(sub), description="one octant of a cube array between frictionless walls",
+                 wall_mask=g == 0, factor=-4.0, copies=8, axis=axis)
+    for k in range(3):
+        for s in np.where(g[:, k] == 0)[0]:
+            b.prescribed[6 * int(s) + k] = 0.5 if k == axis else 0.0
+        for s in np.where(g[:, k] == mid[0])[0]:
+            b.prescribed[6 * int(s) + k] = 0.0
+            for j in range(3):
+                if j != k:
+                    b.prescribed[6 * int(s) + 3 + j] = 0.0
+    if isinstance(rotation, str):
+        prohibit_rotations(b, rotation)
+    else:
+        position = {int(s): t for t, s in enumerate(keep)}
+        prohibit_rotations(b, [position[int(s)] for s in rotation if int(s) in position])
+    return Octant(keep, net, b)

@@ -6,7 +6,7 @@ the boundary, and solves; the notebooks and the ledger call these.
 """
 import sympy
 
-from . import boundary, lattice, response, solve
+from . import boundary, contacts, lattice, response, solve
 from .symbols import R, delta11
 
 ELEMENTS = ("lone", "material")
@@ -26,7 +26,8 @@ def uniaxial(kind, element="lone", rotation="free", gaps=(), axis=0):
     atoms = lattice.cell(kind)
     displacement = [0, 0, 0]
     displacement[axis] = -delta11
-    return solve.solve_exact(solve.network(atoms, element, gaps), boundary.walls(atoms, displacement, rotation))
+    return solve.solve_exact(contacts.network(atoms, element=element, gaps=gaps),
+                             boundary.walls(atoms, displacement, rotation=rotation))
 
 
 def shear(kind, element="lone", rotation="free", gaps=(), gamma=sympy.Symbol("gamma"), simple=False, plane=(0, 1)):
@@ -40,7 +41,8 @@ def shear(kind, element="lone", rotation="free", gaps=(), gamma=sympy.Symbol("ga
     else:
         H[a][b] = H[b][a] = gamma * step / 2
     atoms = lattice.cell(kind)
-    return solve.solve_exact(solve.network(atoms, element, gaps), boundary.affine(atoms, H, rotation))
+    return solve.solve_exact(contacts.network(atoms, element=element, gaps=gaps),
+                             boundary.affine(atoms, H, rotation=rotation))
 
 
 def face_forces(kind, element="lone", rotation="free", gaps=(), axis=0):
@@ -83,15 +85,15 @@ def face_force_contribution(solution, c, axis, rotations=None):
     touches that wall: a contact between two spheres on the same wall
     contributes nothing (equal and opposite forces), as (A.6), (A.10), (A.11) say.
     """
-    masks = lattice.face_masks(solution.net.atoms)
-    ends = (int(solution.net.contacts.i[c]), int(solution.net.contacts.j[c]))
+    masks = lattice.face_masks(solution.network.atoms)
+    ends = (int(solution.network.contacts.i[c]), int(solution.network.contacts.j[c]))
     total = sum((-solution.force_on(c, s, rotations)[axis] for s in ends if masks[s, axis, 1]), sympy.Integer(0))
     return sympy.expand(total)
 
 
 def tetrahedron(solution, corner=(2, 2, 2)):
     """Appendix A's four spheres at a corner of the lone FCC cell, loaded along e1: {1: face x, 2: face y, 3: face z, 4: corner}."""
-    grid = {tuple(g): s for s, g in enumerate(lattice.grid_coordinates(solution.net.atoms).tolist())}
+    grid = {tuple(g): s for s, g in enumerate(lattice.grid_coordinates(solution.network.atoms).tolist())}
     x, y, z = corner
     if corner not in grid or x != 2:
         raise ValueError(f"corner {corner}: a corner of the loaded face x = a, in grid steps, is needed, e.g. (2, 2, 2)")
@@ -100,7 +102,4 @@ def tetrahedron(solution, corner=(2, 2, 2)):
 
 def contact_between(solution, a, b):
     """Index of the active contact between spheres a and b."""
-    for c, (i, j) in enumerate(zip(solution.net.contacts.i, solution.net.contacts.j)):
-        if {int(i), int(j)} == {a, b}:
-            return c
-    raise ValueError(f"spheres {a} and {b} are not in contact")
+    return solution.network.index(a, b)

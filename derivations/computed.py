@@ -275,7 +275,7 @@ def _sc_top_stress(case):
 def _sc_delta_t():
     """Tangential slide of the contacts across the shear plane, and the clockwise rotation theta."""
     sol = _sc_shear("all")
-    vertical = [c for c in range(len(sol.net.contacts)) if sol.net.branch_grid[c][1] != 0]
+    vertical = [c for c in range(len(sol.network.contacts)) if sol.network.grid()[0][c][1] != 0]
     return sol.tangential_displacement(vertical[0])[0], -sol.rotation(0)[2] / R
 
 

@@ -102,3 +102,134 @@ def beta_D3(kind):
     from .symbols import R
 
     return sympy.simplify(contact_density(kind, R) * (2 * R) ** 3)
+
+
+@dataclass(frozen=True)
+class Network:
+    """The active contacts of a set of spheres, with one weight each: what the stiffness is assembled from.
+
+    ``weights`` are floats; for the paper's elements they are 1, 1/2 or 1/4
+    (and 1/2^m on an octant's mirror planes), exact in binary, so
+    ``exact_weights`` recovers them as sympy Rationals.
+    """
+
+    atoms: object
+    contacts: Contacts
+    weights: np.ndarray
+
+    @property
+    def n_spheres(self):
+        return len(self.atoms)
+
+    @property
+    def normals(self):
+        """Unit normals from i to j, (m, 3)."""
+        return self.contacts.normals
+
+    def __len__(self):
+        return len(self.contacts)
+
+    def contact_dofs(self):
+        """(m, 12) dof indices (u_i, R theta_i, u_j, R theta_j) of each contact: dof 6 s + k is component k of sphere s."""
+        k = np.arange(6)
+        return np.concatenate([6 * self.contacts.i[:, None] + k, 6 * self.contacts.j[:, None] + k], axis=1)
+
+    def exact_weights(self):
+        """The weights as sympy Rationals (exact: they are dyadic)."""
+        return [sympy.Rational(float(w)) for w in self.weights]
+
+    def grid(self):
+        """(g, s): the branch vectors in grid steps a/2 (integer, (m, 3)) and their common length s = |g| (sympy).
+
+        Only for the paper's lattices (``atoms.info['kind']`` in fcc, bcc, sc):
+        the exact backend works on these integers.
+        """
+        kind = self.atoms.info.get("kind")
+        if kind not in lattice.KINDS:
+            raise ValueError(f"atoms of kind {kind!r} are not on a lattice grid: the exact backend needs fcc, bcc or sc")
+        step = lattice.grid_step(kind, float(self.atoms.info["R"]))
+        g = np.rint(self.contacts.branch / step).astype(int)
+        if not np.allclose(self.contacts.branch / step, g, atol=1e-6):
+            raise ValueError("contact branch vectors are not on the lattice grid a/2")
+        lengths2 = set((g**2).sum(axis=1).tolist())
+        if len(lengths2) > 1:
+            raise ValueError(f"unequal contact lengths {sorted(lengths2)} (in grid steps): equal spheres are assumed")
+        s = sympy.sqrt(lengths2.pop()) if len(g) else sympy.Integer(1)
+        return g, s
+
+    def index(self, a, b):
+        """Index of the active contact between spheres a and b (ValueError if they do not touch)."""
+        hit = np.where(((self.contacts.i == a) & (self.contacts.j == b)) | ((self.contacts.i == b) & (self.contacts.j == a)))[0]
+        if not len(hit):
+            raise ValueError(f"spheres {a} and {b} are not in contact")
+        return int(hit[0])
+
+
+def check_equal_spheres(atoms, found):
+    """Equal spheres, and contacts of length 2R: or, for a random specimen, of length <= 2R (1 + tol) (overlaps).
+
+    The dofs are (u, R theta) with R the sphere radius, so the contact point
+    sits R from each centre along n whatever the centre distance: the lever
+    arm of LAMMPS's granular pair styles (``derivations.dem``), not d/2.
+    """
+    R = float(atoms.info["R"])
+    radii = atoms.arrays.get("radii")
+    if radii is not None and not np.allclose(radii, radii[0], rtol=1e-12, atol=0):
+        raise ValueError(f"unequal radii {radii.min():g} to {radii.max():g}: the solver assumes equal spheres")
+    if radii is not None and not np.isclose(radii[0], R, rtol=1e-12):
+        raise ValueError(f"radii {radii[0]:g} differ from atoms.info['R'] = {R:g}: the solver assumes equal spheres")
+    lengths = np.linalg.norm(found.branch, axis=1)
+    if not len(lengths):
+        return
+    if atoms.info.get("kind") == "random":
+        tol = float(atoms.info["tol"])
+        if lengths.max() > 2 * R * (1 + tol) * (1 + 1e-12) or lengths.min() <= 0:
+            raise ValueError(f"contact lengths {lengths.min():g} to {lengths.max():g}: a random specimen's contacts "
+                             f"must have 0 < length <= 2R (1 + tol) = {2 * R * (1 + tol):g}")
+    elif not np.allclose(lengths, 2 * R, rtol=1e-6, atol=0):
+        raise ValueError(f"contact lengths {lengths.min():g} to {lengths.max():g} differ from 2R = {2 * R:g}: "
+                         "equal spheres in contact are assumed")
+
+
+def network(atoms, *, element="lone", gaps=(), found=None, weights=None):
+    """The contact network of a cell, array or specimen, with the contacts of ``gaps`` removed.
+
+    ``element``: "lone" (every contact at full weight) or "material" (face
+    contacts at half weight, Section 2.1); ``gaps``: sphere pairs (i, j) whose
+    contact is removed; ``found``: a ``Contacts`` to use instead of detecting
+    them (a random specimen's, from ``packing.atoms_contacts``); ``weights``:
+    one positive weight per contact of ``found``, replacing ``element``'s.
+
+    >>> from derivations import contacts, lattice
+    >>> net = contacts.network(lattice.cell("fcc"), element="material")
+    >>> len(net), sorted(set(net.weights.tolist()))
+    (36, [0.25, 0.5, 1.0])
+    """
+    if "R" not in atoms.info:
+        raise ValueError("atoms.info has no sphere radius 'R': build the spheres with derivations.lattice")
+    found = find_contacts(atoms) if found is None else found
+    if len(found) == 0:
+        raise ValueError("the contact list is empty: no contact carries load, so there is nothing to solve")
+    check_equal_spheres(atoms, found)
+    if weights is not None:
+        w = np.asarray(weights, float)
+        if w.shape != (len(found),) or np.any(~np.isfinite(w)) or np.any(w <= 0):
+            raise ValueError(f"weights: one positive finite weight per contact is needed ({len(found)} contacts)")
+    elif element not in ("material", "lone"):
+        raise ValueError(f"element = {element!r}: allowed are 'material' (face contacts at half weight) and 'lone'")
+    elif element == "lone" or all(atoms.pbc):
+        w = np.ones(len(found))
+    else:
+        w = np.array([float(x) for x in face_weights(atoms, found, element)])
+    keep = np.ones(len(found), bool)
+    if gaps:
+        index = {frozenset((int(i), int(j))): c for c, (i, j) in enumerate(zip(found.i, found.j))}
+        for gap in gaps:
+            key = frozenset(int(s) for s in gap)
+            if key not in index:
+                raise ValueError(f"gap {tuple(gap)}: spheres {tuple(gap)} are not in contact, so no contact can be removed")
+            keep[index[key]] = False
+    if not keep.any():
+        raise ValueError("every contact was removed as a gap: the contact list is empty")
+    kept = Contacts(i=found.i[keep], j=found.j[keep], branch=found.branch[keep])
+    return Network(atoms, kept, w[keep])

@@ -32,7 +32,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import lattice
+from . import boundary, lattice
 
 CACHE = Path(__file__).parent / "data" / "cache" / "dem.json"
 
@@ -41,13 +41,6 @@ def _check_positive(name, value):
     if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) or value <= 0:
         raise ValueError(f"{name} = {value!r} must be a finite number > 0")
     return float(value)
-
-
-def check_rotation(rotation):
-    """Return ``rotation`` if it is 'free' or 'prohibited', else raise ValueError."""
-    if rotation not in ("free", "prohibited"):
-        raise ValueError(f"rotation = {rotation!r}: allowed are 'free' and 'prohibited'")
-    return rotation
 
 
 def default_settings(atoms):
@@ -65,7 +58,7 @@ def default_settings(atoms):
 
 def lammps_input(atoms, rotation="free", **settings):
     """The LAMMPS input (a string) of the uniaxial-strain test of a sphere set between frictionless walls."""
-    check_rotation(rotation)
+    boundary.check_rotation(rotation)
     s = default_settings(atoms)
     unknown = set(settings) - set(s)
     if unknown:

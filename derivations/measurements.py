@@ -9,7 +9,7 @@ each of the two lateral directions (the paper's nu_1 and nu_2), so six values
 per alpha. The walls are the cube's faces, of equal area, so forces stand for
 stresses.
 
-The response is the linear, quasi-static one of ``sparse.py`` (the DEM in its
+The response is the linear, quasi-static one of the sparse solver (``solve.Problem``) (the DEM in its
 small-strain limit): every contact of the specimen is a pair of springs K_n,
 K_t = alpha K_n, its normal along the centre line and the contact point R
 from each centre (LAMMPS's lever arm, also for overlapping spheres); the
@@ -37,7 +37,8 @@ import scipy.stats
 import sympy
 from scipy.sparse.csgraph import connected_components
 
-from . import homogenize, literature, packing, sparse
+from . import arrays, boundary, homogenize, literature, packing, solve, stiffness
+from . import contacts as _contacts
 from .symbols import alpha as alpha_symbol
 from .symbols import mu as mu_symbol
 
@@ -45,7 +46,7 @@ CACHE_FILE = Path(__file__).with_name("data") / "cache" / "measurements.json"
 ROTATIONS_FILE = Path(__file__).with_name("data") / "cache" / "rotations.npz"
 
 #: The alphas = K_t / K_n of every sweep: 0 to 2 in steps of 0.1 (as the arrays of Section 2).
-ALPHAS = tuple(round(0.1 * k, 10) for k in range(21))
+ALPHAS = arrays.ALPHAS
 #: The alphas the internal parameter xi (and Cambou's mu) is fitted over: 0 < alpha <= 1.
 FIT_ALPHAS = tuple(a for a in ALPHAS if 0 < a <= 1.0)
 #: The friction coefficient of the slip check (stated by the book; the paper does not give its value).
@@ -63,28 +64,21 @@ SIX = ("box-3430-s1", "box-3430-s2", "box-3430-s3", "box-29660-s1", "box-29660-s
 # ------------------------------------------------------------------ the loads
 
 
-def check_rotation(rotation):
-    """Return rotation if it is 'free' or 'prohibited'."""
-    if rotation not in ("free", "prohibited"):
-        raise ValueError(f"rotation = {rotation!r}: allowed are 'free' and 'prohibited'")
-    return rotation
-
-
 def specimen_atoms(name, g):
     """The mechanical network of configuration ``name`` at radius growth g (``packing.to_atoms``)."""
     return packing.to_atoms(packing.specimen(name, g))
 
 
 def uniaxial_problems(atoms, rotation="free"):
-    """Uniaxial strain along x, y and z of one specimen: three ``sparse.Problem`` sharing one factorisation."""
-    check_rotation(rotation)
+    """Uniaxial strain along x, y and z of one specimen: three ``solve.Problem`` sharing one factorisation."""
+    boundary.check_rotation(rotation)
     found = packing.atoms_contacts(atoms)
-    asm = sparse.assemble(atoms, found=found)
+    asm = stiffness.assemble(_contacts.network(atoms, found=found))
     if atoms.pbc.all():
-        problems = [sparse.periodic_uniaxial(atoms, k, rotation, assembly=asm) for k in range(3)]
+        problems = [solve.periodic_problem(atoms, axis=k, rotation=rotation, assembly=asm) for k in range(3)]
     else:
-        problems = [sparse.uniaxial(atoms, k, rotation, assembly=asm) for k in range(3)]
-    return sparse.share_regimes(problems)
+        problems = [solve.uniaxial_problem(atoms, axis=k, rotation=rotation, assembly=asm) for k in range(3)]
+    return solve.share_regimes(problems)
 
 
 def solve_all(problems, alphas=ALPHAS):
@@ -97,11 +91,11 @@ def solve_all(problems, alphas=ALPHAS):
     zero-energy-mode check trips on that round-off; then the error is returned
     as the reason and the alpha = 0 solutions are None, never a NaN.
     """
-    alphas = [sparse.check_alpha(a) for a in alphas]
+    alphas = [stiffness.check_alpha(a) for a in alphas]
     positive = [a for a in alphas if a > 0]
     failed = None
     try:
-        swept = sparse.krylov_sweep(problems, positive) if positive else [[] for _ in problems]
+        swept = solve.krylov_sweep(problems, positive) if positive else [[] for _ in problems]
         out = []
         for p, solutions in zip(problems, swept):
             by_alpha = dict(zip(positive, solutions))
@@ -388,7 +382,7 @@ NO_STRESS = 1e-8
 def stressed(row, rotation="free"):
     """Per alpha: did every load find an equilibrium that stresses the specimen? (False at alpha = 0 of a hypostatic
     frictionless network: no solution, or wall forces below ``NO_STRESS`` of the largest.)"""
-    forces = row[f"forces_{check_rotation(rotation)}"]
+    forces = row[f"forces_{boundary.check_rotation(rotation)}"]
     scale = max(abs(f) for load in forces for at in load if at is not None for f in at)
     return np.array([all(forces[k][m] is not None and max(abs(f) for f in forces[k][m]) > NO_STRESS * scale
                          for k in range(3)) for m in range(len(row["alphas"]))])

@@ -1,24 +1,98 @@
-"""What a solved cell answers: wall forces, Poisson's ratio, the internal parameter xi, energies, rotations."""
+"""The response stage: what a solution answers, for exact and sparse solutions alike.
+
+Wall forces, Poisson's ratio, the internal parameters xi (exact) and zeta
+(numerical, Eqs. (4)* and (6)*), the boundary's work, rotations. A solution
+of either solver (``solve.ExactSolution``, ``solve.ArraySolution``) carries
+its ``boundary``, which says where the walls are; the exact solution's
+values are sympy expressions in K_n, K_t, the sparse one's floats at K_n = 1.
+
+>>> from derivations import cells, response
+>>> from derivations.symbols import K_n, K_t
+>>> response.poisson_ratio(cells.uniaxial("fcc", rotation="prohibited"))
+(K_n - K_t)/(3*K_n + K_t)
+"""
+import numpy as np
 import sympy
 
-from . import boundary
 from .symbols import K_n, K_t
+
+__all__ = ["Solution", "wall_sum", "boundary_work", "fit_zeta", "nu_eq4star", "poisson_ratio", "rotating_spheres", "tangential_displacements",
+           "wall_forces", "xi", "zeta_eq4star"]
+
+#: c of Eqs. (4)* and (6)*: nu = (1 - zeta alpha) / (c + zeta alpha).
+_EQ4STAR_C = {"fcc": 3.0, "bcc": 2.0}
+
+
+class Solution:
+    """What both kinds of solution answer, as methods (``solve.ExactSolution``, ``solve.ArraySolution``).
+
+    A subclass has ``boundary``, ``network``, ``q`` and ``reactions``.
+    """
+
+    def wall_forces(self):
+        """(F11, F22, F33): ``response.wall_forces`` of this solution."""
+        return wall_forces(self)
+
+    def poisson_ratio(self):
+        """nu under lateral confinement: ``response.poisson_ratio`` of this solution."""
+        return poisson_ratio(self)
+
+
+def wall_sum(values, boundary):
+    """The one wall-force sum: per axis k, ``values`` (one per dof) summed over the wall spheres' dof k, times the factor.
+
+    ``values``: a dict {dof: value} (exact) or an array of 6N floats.
+    ``boundary``: its ``wall_mask`` (N, 3) names the spheres on the wall of
+    each axis and ``factor`` scales to the whole wall (-4 for an octant).
+
+    >>> from derivations import boundary, lattice
+    >>> b = boundary.walls(lattice.cell("sc"), [-1, 0, 0])
+    >>> wall_sum(np.ones(48), b)
+    (4.0, 4.0, 4.0)
+    """
+    if isinstance(values, dict):
+        return tuple(sympy.factor(boundary.factor * sum((values[6 * int(s) + k] for s in np.where(boundary.wall_mask[:, k])[0]),
+                                                        sympy.Integer(0)))
+                     for k in range(3))
+    r = np.asarray(values, float).reshape(-1, 6)
+    return tuple(boundary.factor * float(r[boundary.wall_mask[:, k], k].sum()) for k in range(3))
 
 
 def wall_forces(solution):
-    """(F11, F22, F33): the normal force the wall on each high face exerts on the spheres touching it."""
-    masks = boundary.wall_masks(solution.net.atoms)  # a lattice's faces, or a random specimen's recorded walls
-    return tuple(
-        sympy.factor(sum(solution.reactions[6 * s + k] for s in range(solution.net.n_spheres) if masks[s, k, 1]))
-        for k in range(3)
-    )
+    """(F11, F22, F33): the normal force the wall on each high face exerts on the spheres touching it.
+
+    ``wall_sum`` of the solution's reactions over its boundary's walls; for a
+    periodic cell, the mean stresses sigma_kk instead. Exact solutions give
+    factored sympy expressions, sparse ones floats.
+
+    >>> from derivations import cells
+    >>> from derivations.symbols import K_n, K_t, delta11
+    >>> wall_forces(cells.uniaxial("sc"))
+    (-4*K_n*delta11, 0, 0)
+    """
+    if solution.boundary.strain is not None:
+        sigma = solution.stress()
+        return tuple(float(sigma[k, k]) for k in range(3))
+    return wall_sum(solution.reactions, solution.boundary)
 
 
-def poisson_ratio(forces, axis=0):
-    """nu = d sigma_lateral / (d sigma_lateral + d sigma_axial) under lateral confinement (Part I Eq. 44)."""
-    axial = forces[axis]
-    lateral = forces[(axis + 1) % 3]
-    return sympy.factor(sympy.cancel(lateral / (axial + lateral)))
+def poisson_ratio(forces, axis=None):
+    """nu = d sigma_lateral / (d sigma_lateral + d sigma_axial) under lateral confinement (Part I Eq. 44).
+
+    ``forces``: a solution (its wall forces and strain axis are used) or the
+    three wall forces (F11, F22, F33), with ``axis`` the strain axis (0 if not given).
+
+    >>> poisson_ratio((-3.0, -1.0, -1.0))
+    0.25
+    """
+    if hasattr(forces, "boundary"):
+        axis = forces.boundary.axis if axis is None else axis
+        forces = wall_forces(forces)
+    axis = 0 if axis is None else axis
+    axial, lateral = forces[axis], forces[(axis + 1) % 3]
+    if isinstance(axial, sympy.Basic) or isinstance(lateral, sympy.Basic):
+        return sympy.factor(sympy.cancel(lateral / (axial + lateral)))
+    return lateral / (axial + lateral)
 
 
 def xi(with_rotation, reference):
@@ -26,6 +100,9 @@ def xi(with_rotation, reference):
 
     Both expressions must be linear in K_n and K_t with the same K_n term;
     otherwise no single xi describes the change, and a ValueError says so.
+
+    >>> xi(3 * K_n + 2 * K_t, 3 * K_n + 3 * K_t)
+    2/3
     """
     a, b = sympy.expand(with_rotation), sympy.expand(reference)
     for expr in (a, b):
@@ -38,16 +115,64 @@ def xi(with_rotation, reference):
     return sympy.nsimplify(sympy.simplify(a.coeff(K_t) / b.coeff(K_t)))
 
 
+def _c(kind):
+    if kind not in _EQ4STAR_C:
+        raise ValueError(f"kind = {kind!r}: Eqs. (4)* and (6)* are for 'fcc' and 'bcc'")
+    return _EQ4STAR_C[kind]
+
+
+def nu_eq4star(alpha, zeta, kind):
+    """Eqs. (4)* and (6)*: nu = (1 - zeta alpha) / (3 + zeta alpha) FCC, (1 - zeta alpha) / (2 + zeta alpha) BCC.
+
+    >>> float(nu_eq4star(0.5, 1.0, "bcc"))
+    0.2
+    """
+    a = zeta * np.asarray(alpha, float)
+    return (1 - a) / (_c(kind) + a)
+
+
+def zeta_eq4star(nu, alpha, kind):
+    """Pointwise zeta from Eqs. (4)* / (6)*: the zeta at which ``nu_eq4star`` gives nu at this alpha.
+
+    >>> float(zeta_eq4star(0.2, 0.5, "bcc"))
+    1.0
+    """
+    nu, alpha = np.asarray(nu, float), np.asarray(alpha, float)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return (1 - _c(kind) * nu) / (alpha * (1 + nu))
+
+
+def fit_zeta(nu, alpha, kind):
+    """Least-squares zeta of Eq. (4)*/(6)* over the given points (exact: 1 - c nu = zeta alpha (1 + nu)).
+
+    >>> round(fit_zeta([0.2, 0.0], [0.5, 1.0], "bcc"), 12)
+    1.0
+    """
+    nu, alpha = np.asarray(nu, float), np.asarray(alpha, float)
+    x, y = alpha * (1 + nu), 1 - _c(kind) * nu
+    return float(x @ y / (x @ x))
+
+
 def boundary_work(solution):
-    """Work of the boundary on the cell, 1/2 sum_p q_p r_p (equals the stored energy at equilibrium)."""
+    """Work of the boundary on an exact solution, 1/2 sum_p q_p r_p (equals the stored energy at equilibrium).
+
+    >>> from derivations import cells
+    >>> boundary_work(cells.uniaxial("sc"))
+    K_n*delta11**2
+    """
     return sympy.factor(sympy.Rational(1, 2) * sum(solution.q[d] * r for d, r in solution.reactions.items()))
 
 
 def rotating_spheres(solution):
-    """Indices of the spheres whose rotation is not zero."""
-    return [s for s in range(solution.net.n_spheres) if any(sympy.simplify(x) != 0 for x in solution.rotation(s))]
+    """Indices of the spheres whose rotation is not zero (exact solution).
+
+    >>> from derivations import cells
+    >>> rotating_spheres(cells.uniaxial("sc"))
+    []
+    """
+    return [s for s in range(solution.network.n_spheres) if any(sympy.simplify(x) != 0 for x in solution.rotation(s))]
 
 
 def tangential_displacements(solution):
-    """The tangential relative displacement of every active contact (list of 3-vectors)."""
-    return [solution.tangential_displacement(c) for c in range(len(solution.net.contacts))]
+    """The tangential relative displacement of every active contact (exact solution; list of 3-vectors)."""
+    return [solution.tangential_displacement(c) for c in range(len(solution.network.contacts))]

@@ -1,14 +1,59 @@
-"""The one linear contact law: normal spring K_n, tangential spring K_t (Section 2, Part I Section 2).
+"""The stiffness stage: the one linear contact law (K_n, K_t) and the two backends that assemble it.
 
-Written once for sympy and numpy alike: ``n`` is a unit normal, a sympy
-Matrix (3 x 1) for the exact cells or a numpy array (3,) or (m, 3) for arrays.
+Every contact has a normal spring K_n and a tangential spring K_t (Section 2;
+Part I Section 2). The law is written once, here, for sympy and numpy alike:
+``n`` is a unit normal, a sympy Matrix (3 x 1) for the exact cells or a numpy
+array (3,) or (m, 3) for arrays. Both backends assemble the stiffness
+K = K_n A + K_t B = sum_c w_c B_c^T D_c B_c from ``contact_block``:
+
+- ``assemble_exact(network)``: rational matrices (sympy ``DomainMatrix``) for
+  the exact solver (``derivations.solve.solve_exact``);
+- ``assemble(network)``: scipy CSR matrices for the sparse solver
+  (``derivations.solve.Problem``).
+
+The degrees of freedom of a sphere are (u, R theta), its translation and its
+rotation times the radius (the paper's R delta theta, Appendix A).
+
+>>> import sympy
+>>> from derivations import stiffness
+>>> from derivations.symbols import K_n, K_t
+>>> stiffness.contact_matrix(sympy.Matrix([1, 0, 0]), K_n, K_t)
+Matrix([
+[K_n,   0,   0],
+[  0, K_t,   0],
+[  0,   0, K_t]])
 """
+import math
+import numbers
+from dataclasses import dataclass
+
 import numpy as np
+import scipy.sparse as sp
 import sympy
+from sympy import QQ
+from sympy.polys.matrices import DomainMatrix
+
+__all__ = ["Assembly", "assemble", "assemble_exact", "check_alpha", "compatibility_exact", "contact_block", "contact_force",
+           "contact_matrix", "cross_matrix", "relative_displacement_operator"]
+
+
+def check_alpha(alpha):
+    """Return alpha = K_t / K_n as a float if it is finite and >= 0, else raise ValueError.
+
+    >>> check_alpha(0.5)
+    0.5
+    """
+    if isinstance(alpha, bool) or not isinstance(alpha, numbers.Real) or not math.isfinite(alpha) or alpha < 0:
+        raise ValueError(f"alpha = K_t/K_n = {alpha!r} must be a finite number with alpha >= 0")
+    return float(alpha)
 
 
 def contact_matrix(n, K_n, K_t):
-    """The 3 x 3 contact stiffness D = K_n n n^T + K_t (I - n n^T) of one contact of unit normal n."""
+    """The 3 x 3 contact stiffness D = K_n n n^T + K_t (I - n n^T) of one contact of unit normal n.
+
+    >>> contact_matrix([0.0, 0.0, 1.0], 2.0, 1.0).diagonal().tolist()
+    [1.0, 1.0, 2.0]
+    """
     if isinstance(n, sympy.MatrixBase):
         nn = n * n.T
         return K_n * nn + K_t * (sympy.eye(3) - nn)
@@ -22,6 +67,9 @@ def contact_force(n, relative_displacement, K_n, K_t):
 
     Positive along n for a stretched contact (j moved away from i), so that the
     contact's tension is f . n and the contact stress is sum f (x) l / V.
+
+    >>> contact_force([1.0, 0.0, 0.0], [0.5, 1.0, 0.0], 2.0, 1.0).tolist()
+    [1.0, 1.0, 0.0]
     """
     D = contact_matrix(n, K_n, K_t)
     if isinstance(D, sympy.MatrixBase):
@@ -30,7 +78,11 @@ def contact_force(n, relative_displacement, K_n, K_t):
 
 
 def cross_matrix(n):
-    """The matrix [n]x with [n]x v = n x v."""
+    """The matrix [n]x with [n]x v = n x v.
+
+    >>> cross_matrix([0.0, 0.0, 1.0]) @ [1.0, 0.0, 0.0]
+    array([0., 1., 0.])
+    """
     if isinstance(n, sympy.MatrixBase):
         return sympy.Matrix([[0, -n[2], n[1]], [n[2], 0, -n[0]], [-n[1], n[0], 0]])
     n = np.asarray(n, dtype=float)
@@ -41,26 +93,176 @@ def cross_matrix(n):
     return out
 
 
-def relative_displacement_operator(n):
-    """The 3 x 12 matrix B of a contact (i, j): Delta = u_j - u_i + n x (R theta_i + R theta_j).
+def relative_displacement_operator(n, lever=1):
+    """The 3 x 12 matrix B of a contact (i, j): Delta = u_j - u_i + lever n x (R theta_i + R theta_j).
 
-    The degrees of freedom of a sphere are (u, R theta): its translation and its
-    rotation times the radius (the paper's R delta theta, Appendix A), so R
-    does not appear. Delta is the displacement of j's contact point relative to i's.
+    Delta is the displacement of j's contact point relative to i's, on the
+    dofs (u_i, R theta_i, u_j, R theta_j). ``lever`` is the distance of the
+    contact point from each centre in units of R: 1 for touching spheres
+    (and LAMMPS's lever arm for overlapping ones), L/2R for the midpoint of
+    a shortened branch (``derivations.precompression``), or a scale of the
+    rotation dofs (the exact backend's phi = R theta / s).
+
+    >>> relative_displacement_operator([1.0, 0.0, 0.0]).shape
+    (3, 12)
     """
     if isinstance(n, sympy.MatrixBase):
-        I, X = sympy.eye(3), cross_matrix(n)
+        I, X = sympy.eye(3), lever * cross_matrix(n)
         return sympy.Matrix.hstack(-I, X, I, X)
     n = np.asarray(n, dtype=float)
     I = np.broadcast_to(np.eye(3), n.shape[:-1] + (3, 3))
-    X = cross_matrix(n)
+    X = np.asarray(lever, dtype=float)[..., None, None] * cross_matrix(n)
     return np.concatenate([-I, X, I, X], axis=-1)
 
 
-def contact_block(n, K_n, K_t, weight=1):
-    """The 12 x 12 stiffness w B^T D B of one contact, on the dofs (u_i, R theta_i, u_j, R theta_j)."""
-    B = relative_displacement_operator(n)
+def contact_block(n, K_n, K_t, weight=1, lever=1):
+    """The 12 x 12 stiffness w B^T D B of one contact, on the dofs (u_i, R theta_i, u_j, R theta_j).
+
+    >>> import numpy as np
+    >>> K = contact_block([1.0, 0.0, 0.0], 1.0, 0.5)
+    >>> bool(np.allclose(K, K.T)), bool(np.all(np.linalg.eigvalsh(K) > -1e-12))
+    (True, True)
+    """
+    B = relative_displacement_operator(n, lever)
     D = contact_matrix(n, K_n, K_t)
     if isinstance(B, sympy.MatrixBase):
         return weight * B.T * D * B
-    return np.asarray(weight)[..., None, None] * np.einsum("...ki,...kl,...lj->...ij", B, D, B)
+    return np.asarray(weight, dtype=float)[..., None, None] * np.einsum("...ki,...kl,...lj->...ij", B, D, B)
+
+
+# ---------------------------------------------------------------- the exact backend
+def _to_domain(entries, shape):
+    rows = {}
+    for (p, q), v in entries.items():
+        if v != 0:
+            v = sympy.Rational(v)
+            rows.setdefault(p, {})[q] = QQ(int(v.p), int(v.q))
+    return DomainMatrix(rows, shape, QQ)
+
+
+def compatibility_exact(network):
+    """The rational compatibility matrix C (3m x 6N) on the scaled dofs (u, phi): Delta_c = C_c q.
+
+    Row block c is ``relative_displacement_operator`` of contact c with the
+    rotation dofs scaled by s (phi = R theta / s, ``assemble_exact``).
+
+    >>> from derivations import contacts, lattice
+    >>> compatibility_exact(contacts.network(lattice.cell("sc"))).shape
+    (36, 48)
+    """
+    g, s = network.grid()
+    entries = {}
+    for c, dofs in enumerate(network.contact_dofs().tolist()):
+        B = relative_displacement_operator(sympy.Matrix(g[c].tolist()) / s, lever=s)
+        for a in range(3):
+            for b, q in enumerate(dofs):
+                if B[a, b] != 0:
+                    entries[(3 * c + a, q)] = entries.get((3 * c + a, q), 0) + B[a, b]
+    return _to_domain(entries, (3 * len(network), 6 * network.n_spheres))
+
+
+def assemble_exact(network):
+    """(A, B): K = K_n A + K_t B as rational 6N x 6N DomainMatrices on the scaled dofs (u, phi), phi = R theta / s.
+
+    s = |g| is the branch length in grid steps a/2 (the same for every contact
+    of a lattice): with the rotation dofs scaled by it every entry is rational
+    (the irrational s cancels against the unit normal g / s).
+
+    >>> from derivations import contacts, lattice
+    >>> A, B = assemble_exact(contacts.network(lattice.cell("sc")))
+    >>> A.shape, A.domain
+    ((48, 48), QQ)
+    """
+    g, s = network.grid()
+    weights = network.exact_weights()
+    size = 6 * network.n_spheres
+    parts = ({}, {})
+    for c, dofs in enumerate(network.contact_dofs().tolist()):
+        n = sympy.Matrix(g[c].tolist()) / s
+        for entries, (kn, kt) in zip(parts, ((1, 0), (0, 1))):
+            block = contact_block(n, kn, kt, weights[c], lever=s)
+            for a, p in enumerate(dofs):
+                for b, q in enumerate(dofs):
+                    if block[a, b] != 0:
+                        entries[(p, q)] = entries.get((p, q), 0) + block[a, b]
+    return tuple(_to_domain(entries, (size, size)) for entries in parts)
+
+
+# ---------------------------------------------------------------- the sparse backend
+@dataclass
+class Assembly:
+    """A network and its stiffness K = K_n A + K_t B (6N x 6N, CSR, one sparsity pattern for both)."""
+
+    network: object
+    A: sp.csr_matrix
+    B: sp.csr_matrix
+    lever: object = 1.0  # the contact point's distance from each centre, in R (``relative_displacement_operator``)
+
+    @property
+    def atoms(self):
+        return self.network.atoms
+
+    @property
+    def contacts(self):
+        return self.network.contacts
+
+    @property
+    def weights(self):
+        return self.network.weights
+
+    @property
+    def normals(self):
+        return self.network.normals
+
+    @property
+    def n_spheres(self):
+        return self.network.n_spheres
+
+    def contact_dofs(self):
+        """(m, 12) dof indices of each contact (``contacts.Network.contact_dofs``)."""
+        return self.network.contact_dofs()
+
+    def stiffness(self, alpha):
+        """K at K_n = 1, K_t = alpha (CSR, on A's pattern)."""
+        K = self.A.copy()
+        K.data = self.A.data + check_alpha(alpha) * self.B.data
+        return K
+
+
+def assemble(network, lever=1.0, extra=None):
+    """The sparse K_n A + K_t B = sum_c w_c B_c^T D_c B_c over the contacts, vectorised (Part I Section 2; Appendix A).
+
+    ``lever``: the contact point's distance from each centre in units of R
+    (``relative_displacement_operator``), a number or one per contact;
+    ``extra``: (m, 12, 12) blocks added to A (per unit K_n), e.g. the
+    geometric stiffness of a preload (``derivations.precompression``).
+
+    >>> from derivations import contacts, lattice
+    >>> asm = assemble(contacts.network(lattice.cell("bcc")))
+    >>> asm.A.shape, bool(abs(asm.A - asm.A.T).max() < 1e-15)
+    ((54, 54), True)
+    """
+    n = network.normals
+    lever = np.broadcast_to(np.asarray(lever, float), (len(n),))
+    blocks_A = contact_block(n, 1.0, 0.0, network.weights, lever)
+    blocks_B = contact_block(n, 0.0, 1.0, network.weights, lever)
+    if extra is not None:
+        extra = np.asarray(extra, float)
+        if extra.shape != blocks_A.shape:
+            raise ValueError(f"extra blocks have shape {extra.shape}: one 12 x 12 block per contact, {blocks_A.shape}")
+        blocks_A = blocks_A + extra
+    dofs = network.contact_dofs()
+    rows = np.repeat(dofs, 12, axis=1).ravel()
+    cols = np.tile(dofs, (1, 12)).ravel()
+    size = 6 * network.n_spheres
+    # one pattern for A and B: assemble their sum's pattern, then each data array on it
+    pattern = sp.csr_matrix((np.ones(len(rows)), (rows, cols)), shape=(size, size))
+    pattern.sum_duplicates()
+    keys = np.repeat(np.arange(size, dtype=np.int64), np.diff(pattern.indptr)) * size + pattern.indices
+    position = np.searchsorted(keys, rows.astype(np.int64) * size + cols)
+
+    def on_pattern(values):
+        data = np.bincount(position, weights=values, minlength=pattern.nnz)
+        return sp.csr_matrix((data, pattern.indices.copy(), pattern.indptr.copy()), shape=pattern.shape)
+
+    return Assembly(network, on_pattern(blocks_A.ravel()), on_pattern(blocks_B.ravel()), lever)

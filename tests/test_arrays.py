@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 import sympy
 
-from derivations import arrays, cells, contacts, lattice, sparse
+from derivations import arrays, cells, contacts, lattice, response, solve, stiffness
 from derivations.symbols import K_n, K_t, delta11
 
 ALPHAS = (0.0, 0.25, 0.5, 1.0, 1.5, 2.0)
@@ -20,7 +20,7 @@ def exact_forces(kind, element, rotation, alpha):
     ("fcc", "material", "prohibited"), ("bcc", "lone", "free"), ("bcc", "lone", "prohibited"),
 ])
 def test_wall_forces_equal_the_exact_cells(kind, element, rotation):
-    problem = sparse.uniaxial(lattice.cell(kind), "x", rotation, element)
+    problem = solve.uniaxial_problem(lattice.cell(kind), axis="x", rotation=rotation, element=element)
     for alpha in ALPHAS:
         np.testing.assert_allclose(problem.solve(alpha).wall_forces(), exact_forces(kind, element, rotation, alpha),
                                    rtol=0, atol=1e-10)
@@ -28,31 +28,31 @@ def test_wall_forces_equal_the_exact_cells(kind, element, rotation):
 
 @pytest.mark.parametrize("alpha", ALPHAS)
 def test_lone_cells_nu_by_the_papers_formulas(alpha):
-    fcc = sparse.uniaxial(lattice.cell("fcc"), "x", "free").solve(alpha).poisson_ratio()
+    fcc = solve.uniaxial_problem(lattice.cell("fcc"), axis="x", rotation="free").solve(alpha).poisson_ratio()
     assert abs(fcc - (1 - 11 * alpha / 15) / (3 + 11 * alpha / 15)) < 1e-10  # Eq. (4)*, xi = 11/15
-    bcc = sparse.uniaxial(lattice.cell("bcc"), "x", "free").solve(alpha).poisson_ratio()
+    bcc = solve.uniaxial_problem(lattice.cell("bcc"), axis="x", rotation="free").solve(alpha).poisson_ratio()
     assert abs(bcc - 0.5) < 1e-10  # Section 2.2: nu = 1/2 for every alpha
     for kind, c in (("fcc", 3), ("bcc", 2)):  # rotation prohibited: Eqs. (4) and (6)
-        nu = sparse.uniaxial(lattice.cell(kind), "x", "prohibited").solve(alpha).poisson_ratio()
+        nu = solve.uniaxial_problem(lattice.cell(kind), axis="x", rotation="prohibited").solve(alpha).poisson_ratio()
         assert abs(nu - (1 - alpha) / (c + alpha)) < 1e-10
 
 
 def test_material_element_xi_is_four_fifths():
     for alpha in (0.5, 1.0, 2.0):
-        F = sparse.uniaxial(lattice.cell("fcc"), "x", "free", "material").solve(alpha).wall_forces()
+        F = solve.uniaxial_problem(lattice.cell("fcc"), axis="x", rotation="free", element="material").solve(alpha).wall_forces()
         assert abs(F[0] + 2 * (1 + 0.8 * alpha)) < 1e-10 and abs(F[1] + (1 - 0.8 * alpha)) < 1e-10
 
 
 def test_rotations_and_translations_equal_the_exact_solution():
     exact = cells.uniaxial("fcc", "lone", "free")
     q_exact = np.array([float(v.subs({K_n: 1, K_t: 1, delta11: 1})) for v in exact.q])
-    q = sparse.uniaxial(lattice.cell("fcc"), "x", "free").solve(1.0).q
+    q = solve.uniaxial_problem(lattice.cell("fcc"), axis="x", rotation="free").solve(1.0).q
     np.testing.assert_allclose(q, q_exact, rtol=0, atol=1e-10)
     assert np.abs(q.reshape(-1, 6)[:, 3:]).max() > 0.1  # the corners do rotate: R theta = 1/(5 sqrt 2)
 
 
 def test_energy_equals_boundary_work_and_contact_outputs_are_consistent():
-    s = sparse.uniaxial(lattice.array("fcc", 2), "x", "free").solve(0.7)
+    s = solve.uniaxial_problem(lattice.array("fcc", 2), axis="x", rotation="free").solve(0.7)
     assert abs(s.energy() - 0.5 * s.reactions @ s.q) < 1e-10
     d, n = s.relative_displacements(), s.problem.assembly.normals
     t = s.tangential_displacements()
@@ -61,7 +61,7 @@ def test_energy_equals_boundary_work_and_contact_outputs_are_consistent():
 
 
 def test_bcc_lone_cell_mechanisms_counted_and_named():
-    problem = sparse.uniaxial(lattice.cell("bcc"), "x", "free")
+    problem = solve.uniaxial_problem(lattice.cell("bcc"), axis="x", rotation="free")
     mech = problem.mechanisms(1.0)
     assert mech.count == 11
     assert len(mech.spins(problem.assembly.contacts)) == 8  # the corner spheres spin about their one normal
@@ -77,18 +77,18 @@ def test_a_load_that_excites_a_mechanism_is_an_error_naming_it():
     c = int(np.where((found.i == corner) | (found.j == corner))[0][0])
     forces = np.zeros(6 * len(atoms))
     forces[6 * corner + 3:6 * corner + 6] = found.normals[c]  # a moment about the contact normal
-    problem = sparse.uniaxial(atoms, "x", "free", forces=forces)
+    problem = solve.uniaxial_problem(atoms, axis="x", rotation="free", forces=forces)
     with pytest.raises(ValueError, match="excites a zero-energy mode"):
         problem.solve(1.0)
     forces[6 * corner + 3:6 * corner + 6] = 0
     forces[6 * 8 + 1] = 0.0  # no load on a mode: solves
-    assert abs(sparse.uniaxial(atoms, "x", "free", forces=forces).solve(1.0).poisson_ratio() - 0.5) < 1e-10
+    assert abs(solve.uniaxial_problem(atoms, axis="x", rotation="free", forces=forces).solve(1.0).poisson_ratio() - 0.5) < 1e-10
 
 
 def test_prohibiting_the_corner_rotations_of_the_lone_fcc_cell_removes_the_effect():
     atoms = lattice.cell("fcc")
     corners = [s for s, g in enumerate(lattice.grid_coordinates(atoms).tolist()) if set(g) <= {0, 2}]
-    nu = sparse.uniaxial(atoms, "x", corners).solve(1.0).poisson_ratio()
+    nu = solve.uniaxial_problem(atoms, axis="x", rotation=corners).solve(1.0).poisson_ratio()
     assert abs(nu - 0.0) < 1e-10  # Eq. (4) at alpha = 1
 
 
@@ -100,17 +100,17 @@ def test_rotation_starts_at_the_edges_and_corners(kind, n):
     driven = np.where(M > 1e-12)[0]
     assert set(planes[driven]) == {2, 3} and np.all(M[planes <= 1] < 1e-12)
     for alpha in (0.5, 1.5):
-        nu = sparse.uniaxial(atoms, "x", driven).solve(alpha).poisson_ratio()
-        assert abs(sparse.zeta_eq4star(nu, alpha, kind) - 1) < 1e-10
-        nu_free = sparse.uniaxial(atoms, "x", "free").solve(alpha).poisson_ratio()
-        assert sparse.zeta_eq4star(nu_free, alpha, kind) < 0.99
+        nu = solve.uniaxial_problem(atoms, axis="x", rotation=driven).solve(alpha).poisson_ratio()
+        assert abs(response.zeta_eq4star(nu, alpha, kind) - 1) < 1e-10
+        nu_free = solve.uniaxial_problem(atoms, axis="x", rotation="free").solve(alpha).poisson_ratio()
+        assert response.zeta_eq4star(nu_free, alpha, kind) < 0.99
 
 
 @pytest.mark.parametrize("kind, n", [("fcc", 1), ("fcc", 2), ("fcc", 3), ("bcc", 1), ("bcc", 2), ("bcc", 3)])
 def test_octant_equals_the_whole_array(kind, n):
     atoms = lattice.array(kind, n)
     for rotation in ("free", "prohibited"):
-        whole, part = sparse.uniaxial(atoms, "x", rotation), sparse.octant(atoms, "x", rotation)
+        whole, part = solve.uniaxial_problem(atoms, axis="x", rotation=rotation), solve.octant_problem(atoms, axis="x", rotation=rotation)
         for alpha in (0.0, 0.4, 1.3):
             a, b = whole.solve(alpha), part.solve(alpha)
             np.testing.assert_allclose(b.wall_forces(), a.wall_forces(), rtol=0, atol=1e-9)
@@ -118,20 +118,20 @@ def test_octant_equals_the_whole_array(kind, n):
 
 
 def test_krylov_sweep_equals_direct_sweep():
-    problem = sparse.octant(lattice.array("bcc", 5), "x", "free")
+    problem = solve.octant_problem(lattice.array("bcc", 5), axis="x", rotation="free")
     alphas = np.linspace(0, 2, 21)
     np.testing.assert_allclose(problem.sweep(alphas, "krylov"), problem.sweep(alphas, "direct"), rtol=0, atol=1e-10)
 
 
 def test_strain_axis_does_not_matter_for_a_cube():
     atoms = lattice.array("fcc", 2)
-    nus = [sparse.uniaxial(atoms, axis, "free").solve(0.8).poisson_ratio() for axis in ("x", "y", "z")]
+    nus = [solve.uniaxial_problem(atoms, axis=axis, rotation="free").solve(0.8).poisson_ratio() for axis in ("x", "y", "z")]
     np.testing.assert_allclose(nus, nus[0], atol=1e-10)
 
 
 @pytest.mark.parametrize("kind, c", [("fcc", 3), ("bcc", 2)])
 def test_periodic_bulk_has_no_rotation_effect(kind, c):
-    problem = sparse.periodic_uniaxial(lattice.unit_cell(kind), "x", "free")
+    problem = solve.periodic_problem(lattice.unit_cell(kind), axis="x", rotation="free")
     for alpha in (0.3, 1.0, 1.7):
         s = problem.solve(alpha)
         assert abs(s.poisson_ratio() - (1 - alpha) / (c + alpha)) < 1e-10
@@ -142,23 +142,23 @@ def test_bad_input_is_a_clear_error():
     atoms = lattice.cell("fcc")
     empty = contacts.Contacts(i=np.zeros(0, int), j=np.zeros(0, int), branch=np.zeros((0, 3)))
     with pytest.raises(ValueError, match="contact list is empty"):
-        sparse.assemble(atoms, found=empty)
+        stiffness.assemble(contacts.network(atoms, found=empty))
     unequal = atoms.copy()
     unequal.info.update(atoms.info)
     unequal.set_array("radii", np.r_[np.ones(len(atoms) - 1), 1.1])
     with pytest.raises(ValueError, match="unequal radii"):
-        sparse.assemble(unequal)
+        stiffness.assemble(contacts.network(unequal))
     for axis in ("w", 3, -1, True):
         with pytest.raises(ValueError, match="strain axis"):
-            sparse.uniaxial(atoms, axis)
-    problem = sparse.uniaxial(atoms)
+            solve.uniaxial_problem(atoms, axis=axis)
+    problem = solve.uniaxial_problem(atoms)
     for alpha in (-0.1, float("nan"), float("inf"), "1"):
         with pytest.raises(ValueError, match="alpha"):
             problem.solve(alpha)
     with pytest.raises(ValueError, match="method"):
         problem.sweep([1.0], "lu")
     with pytest.raises(ValueError, match="periodic"):
-        sparse.periodic_uniaxial(atoms)
+        solve.periodic_problem(atoms)
 
 
 def test_cache_holds_the_recomputed_sweep():
@@ -171,6 +171,6 @@ def test_cache_holds_the_recomputed_sweep():
 def test_zeta_fit_inverts_eq4star():
     a = np.linspace(0.1, 2, 20)
     for kind in ("fcc", "bcc"):
-        nu = sparse.nu_eq4star(a, 0.87, kind)
-        assert abs(sparse.fit_zeta(nu, a, kind) - 0.87) < 1e-12
-        np.testing.assert_allclose(sparse.zeta_eq4star(nu, a, kind), 0.87)
+        nu = response.nu_eq4star(a, 0.87, kind)
+        assert abs(response.fit_zeta(nu, a, kind) - 0.87) < 1e-12
+        np.testing.assert_allclose(response.zeta_eq4star(nu, a, kind), 0.87)

@@ -21,7 +21,7 @@ def numeric_F11(kind, element, rotation, gaps=(), Kn=1.0, Kt=1.0, d=1e-3):
             continue
         idx = np.r_[6 * found.i[c]:6 * found.i[c] + 6, 6 * found.j[c]:6 * found.j[c] + 6]
         K[np.ix_(idx, idx)] += stiffness.contact_block(found.normals[c], Kn, Kt, w[c])
-    b = boundary.walls(atoms, (-d, 0, 0), rotation)
+    b = boundary.walls(atoms, (-d, 0, 0), rotation=rotation)
     P = sorted(b.prescribed)
     q = np.zeros(6 * N)
     q[P] = [float(b.prescribed[p]) for p in P]
@@ -55,8 +55,8 @@ def test_rotation_terms_matter_in_the_fcc_cell():
 def test_walls_carry_no_tangential_force():
     # a sphere on a wall is free to slide along it: no reaction on its tangential dofs
     sol = cells.uniaxial("fcc", "lone", "free")
-    masks = lattice.face_masks(sol.net.atoms)
-    for s in range(sol.net.n_spheres):
+    masks = lattice.face_masks(sol.network.atoms)
+    for s in range(sol.network.n_spheres):
         for k in range(3):
             if not masks[s, k].any():
                 assert 6 * s + k not in sol.reactions
@@ -65,7 +65,7 @@ def test_walls_carry_no_tangential_force():
 def test_bcc_mechanisms_are_counted_and_unloaded():
     sol = cells.uniaxial("bcc", "lone", "free")
     assert sol.mechanisms.count == 11
-    assert all(solve.is_zero_energy(sol.net, mode) for mode in sol.mechanisms.basis)
+    assert all(solve.is_zero_energy(sol.network, mode) for mode in (sol.mechanisms.mode(k) for k in range(sol.mechanisms.count)))
     assert response.poisson_ratio(response.wall_forces(sol)) == sympy.Rational(1, 2)
     assert cells.uniaxial("bcc", "lone", "prohibited").mechanisms.count == 0
 
@@ -79,19 +79,18 @@ def test_sc_shear_loses_half_its_stiffness_with_one_gap():
 
 def test_removing_a_missing_contact_is_an_error():
     with pytest.raises(ValueError, match=r"gap \(0, 13\): spheres .* are not in contact"):
-        solve.network(lattice.cell("fcc"), "lone", gaps=[(0, 13)])
+        contacts.network(lattice.cell("fcc"), element="lone", gaps=[(0, 13)])
 
 
 def test_empty_network_and_bad_options_are_errors():
     atoms = lattice.cell("sc")
     all_pairs = [(int(i), int(j)) for i, j in zip(*[contacts.find_contacts(atoms).i, contacts.find_contacts(atoms).j])]
-    net = solve.network(atoms, "lone", gaps=all_pairs)
     with pytest.raises(ValueError, match="empty"):
-        solve.solve_exact(net, boundary.walls(atoms, (-delta11, 0, 0)))
+        contacts.network(atoms, element="lone", gaps=all_pairs)
     with pytest.raises(ValueError, match="rotation = 'sometimes'"):
-        boundary.walls(atoms, (-delta11, 0, 0), "sometimes")
+        boundary.walls(atoms, (-delta11, 0, 0), rotation="sometimes")
     with pytest.raises(ValueError, match=r"spheres \[99\]"):
-        boundary.walls(atoms, (-delta11, 0, 0), [99])
+        boundary.walls(atoms, (-delta11, 0, 0), rotation=[99])
     with pytest.raises(ValueError, match="element = 'big'"):
         cells.uniaxial("fcc", "big")
     with pytest.raises(ValueError, match="strain axis = 3"):
@@ -115,7 +114,7 @@ def test_numpy_and_sympy_contact_blocks_agree():
 def test_rigid_body_motions_strain_no_contact(kind):
     """A rigid rotation (u = w x x, R theta = R w) and a rigid translation cost no energy; a lone spin does."""
     atoms = lattice.cell(kind, R=1.0)
-    net = solve.network(atoms)
+    net = contacts.network(atoms)
     x = lattice.exact_positions(atoms, 1)
     for w in (sympy.Matrix([1, 0, 0]), sympy.Matrix([0, 2, -1])):
         motion = {}
@@ -141,5 +140,5 @@ def test_sc_shear_rotations_and_force_in_absolute_terms():
 
     sol = _sc_shear("all")
     assert {sol.rotation(s)[2] for s in range(8)} == {-Delta / 4}
-    top = [s for s, p in enumerate(lattice.grid_coordinates(sol.net.atoms).tolist()) if p[1] == 2]
+    top = [s for s, p in enumerate(lattice.grid_coordinates(sol.network.atoms).tolist()) if p[1] == 2]
     assert sympy.factor(sum(sol.reactions[6 * s] for s in top)) == 2 * Delta * K_t

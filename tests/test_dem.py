@@ -157,12 +157,19 @@ def test_dem_agreement_tolerance_is_not_trivially_met():
 
 
 def test_prestressed_solve_reports_an_excited_zero_energy_mode():
-    """A singular pre-stressed system: solved orthogonal to its mode when the load spares it, an error otherwise."""
+    """The pre-stressed cell goes through the common solver: its spins are reported, and a load on one is an error."""
     import numpy as np
-    from derivations import precompression
+    from derivations import boundary, lattice, precompression, solve
 
-    K = np.diag([2.0, 1.0, 0.0])  # the third dof is a zero-energy mode
-    x = precompression._solve(K, np.array([2.0, 1.0, 0.0]))
-    assert np.allclose(x, [1.0, 1.0, 0.0])
-    with pytest.raises(ValueError, match="excites a zero-energy mode"):
-        precompression._solve(K, np.array([2.0, 1.0, 0.5]))
+    atoms = lattice.cell("bcc")
+    asm = precompression.prestressed_assembly(atoms, 0.02)
+    walls = boundary.walls(atoms, [-1.0, 0.0, 0.0])
+    problem = solve.Problem(asm, walls)
+    mechanisms = problem.mechanisms(0.5)
+    assert mechanisms.count == 11 and len(mechanisms.spins(asm.contacts)) == 8  # 8 corner spins, 3 other (as unstressed)
+    corner = int(np.where(np.bincount(np.r_[asm.contacts.i, asm.contacts.j]) == 1)[0][0])
+    c = int(np.where((asm.contacts.i == corner) | (asm.contacts.j == corner))[0][0])
+    forces = np.zeros(6 * len(atoms))
+    forces[6 * corner + 3:6 * corner + 6] = asm.normals[c]  # a moment about the contact normal: it drives the spin
+    with pytest.raises(ValueError, match="excites a zero-energy mode: sphere .* spins about its contact normal"):
+        solve.Problem(asm, walls, forces=forces).solve(0.5)

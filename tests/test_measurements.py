@@ -5,7 +5,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from derivations import ledger, measurements as M, packing, sparse
+from derivations import contacts, ledger, measurements as M, packing, stiffness
 
 
 @pytest.fixture(scope="module")
@@ -51,7 +51,7 @@ def test_the_lever_arm_is_the_radius_even_for_overlapping_spheres(specimen):
     found = packing.atoms_contacts(specimen)
     lengths = np.linalg.norm(found.branch, axis=1)
     assert lengths.min() < 2 * specimen.info["R"] * (1 - 1e-3)  # there are overlaps
-    asm = sparse.assemble(specimen, found=found)
+    asm = stiffness.assemble(contacts.network(specimen, found=found))
     c = int(np.argmin(lengths))
     q = np.zeros(6 * len(specimen))
     q[6 * found.i[c] + 3: 6 * found.i[c] + 6] = [0.0, 0.0, 1e-3]  # R theta_z of sphere i
@@ -68,7 +68,7 @@ def test_a_random_specimen_with_a_contact_longer_than_allowed_is_refused(specime
     found = packing.atoms_contacts(specimen)
     stretched = packing.Contacts(i=found.i, j=found.j, branch=found.branch * 1.01)
     with pytest.raises(ValueError, match="random specimen's contacts"):
-        sparse.assemble(specimen, found=stretched)
+        stiffness.assemble(contacts.network(specimen, found=stretched))
 
 
 def test_lateral_ratios_pair_each_load_with_its_two_lateral_walls():
@@ -104,7 +104,7 @@ def test_bad_inputs_are_named():
     with pytest.raises(ValueError, match="mu = 1.5"):
         M.cambou([1.0], 1.5)
     with pytest.raises(ValueError, match="rotation = 'sometimes'"):
-        M.check_rotation("sometimes")
+        M.uniaxial_problems(None, rotation="sometimes")
     with pytest.raises(ValueError, match="every rotation is zero"):
         M.max_over_rms(np.zeros(4))
     with pytest.raises(KeyError, match="box-3430-s1-g0.3"):

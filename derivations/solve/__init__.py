@@ -1,0 +1,22 @@
+"""The solve stage: the exact solver (sympy Rationals) and the sparse solver (PARDISO), and the zero-energy-mode analysis they share.
+
+- ``exact``: ``solve_exact(network, boundary)`` for the paper's cells, every
+  result a rational function of K_n, K_t;
+- ``sparse``: ``Problem(assembly, boundary)`` for arrays and random specimens,
+  any alpha, one factorisation per alpha or one for a whole sweep
+  (``krylov_sweep``); ``uniaxial_problem``, ``periodic_problem`` and
+  ``octant_problem`` build the paper's loads;
+- ``mechanisms``: the one ``Mechanisms`` class both return;
+- ``pardiso``: MKL PARDISO and the BLAS threads.
+
+Both take their stiffness from ``derivations.stiffness`` (one contact law) and
+their boundary from ``derivations.boundary``; ``derivations.response`` reads
+both kinds of solution.
+"""
+from .exact import ExactSolution, is_zero_energy, solve_exact
+from .mechanisms import Mechanisms, find_mechanisms
+from .sparse import (ArraySolution, Problem, krylov_sweep, octant_problem, periodic_problem, share_regimes,
+                     uniaxial_problem)
+
+__all__ = ["ArraySolution", "ExactSolution", "Mechanisms", "Problem", "find_mechanisms", "is_zero_energy",
+           "krylov_sweep", "octant_problem", "periodic_problem", "share_regimes", "solve_exact", "uniaxial_problem"]

@@ -1,0 +1,244 @@
+"""Zero-energy modes (mechanisms): the one analysis both solvers share.
+
+A mechanism is a motion of the free dofs that strains no contact: the null
+space of the free-dof stiffness (for K_n, K_t > 0, that of the
+compatibility matrix). The exact solver finds it with rational arithmetic
+(``exact_mechanisms``), the sparse solver numerically (``find_mechanisms``,
+dense up to ``DENSE_LIMIT`` dofs, else subspace iteration on a PARDISO
+factorisation); both return a ``Mechanisms``: a basis, one pivot dof per
+mode that the solver holds at zero, and readable descriptions. A solver
+never solves around a mode silently: a load with a component along one is
+an error that names it.
+
+>>> import numpy as np, scipy.sparse as sp
+>>> K = sp.csr_matrix(np.diag([1.0, 0.0, 2.0]))  # dof 1 carries no stiffness
+>>> m = find_mechanisms(K, free=np.arange(3))
+>>> m.count, m.spheres(0)
+(1, {0: ['translation']})
+"""
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.linalg
+import sympy
+from sympy import QQ
+from sympy.polys.matrices import DomainMatrix
+
+from .pardiso import Factor, FactorisationError, one_blas_thread, upper
+
+__all__ = ["DENSE_LIMIT", "MECHANISM_TOLERANCE", "Mechanisms", "exact_mechanisms", "exact_null_space",
+           "find_mechanisms", "null_space"]
+
+#: Eigenvalues below this fraction of the largest diagonal entry are zero-energy modes.
+MECHANISM_TOLERANCE = 1e-9
+#: Up to this many free dofs the null space is found with a dense eigensolver.
+DENSE_LIMIT = 300
+
+
+@dataclass
+class Mechanisms:
+    """Zero-energy modes of the free dofs: a basis (columns on the free dofs) and readable modes.
+
+    ``basis`` (n_free x k) is orthonormal (sparse solver) or rational (exact
+    solver, rotations as R theta); ``local`` spans the same space with one
+    ``pivots`` dof per mode; ``free`` are the free dofs' global indices;
+    ``trivial`` names modes removed before the search (every rotation at alpha = 0).
+    """
+
+    basis: object
+    local: object
+    pivots: np.ndarray
+    free: np.ndarray
+    trivial: str = ""
+
+    @property
+    def count(self):
+        return int(self.basis.shape[1])
+
+    def mode(self, k):
+        """Mode k as {dof: value} (rotations as R theta), nonzero entries only."""
+        column = self.local[:, k]
+        values = list(column) if isinstance(column, sympy.MatrixBase) else column.tolist()
+        scale = max((abs(float(v)) for v in values), default=1.0)
+        return {int(d): v for d, v in zip(self.free, values) if abs(float(v)) > 1e-8 * scale}
+
+    def spheres(self, mode):
+        """Spheres that move in a mode: {sphere: ['rotation'] / ['translation'] / both}."""
+        out = {}
+        for dof in self.mode(mode):
+            out.setdefault(dof // 6, set()).add("rotation" if dof % 6 >= 3 else "translation")
+        return {s: sorted(k) for s, k in sorted(out.items())}
+
+    def spins(self, contacts):
+        """Spheres with one contact whose free spin about that contact's normal is one of the modes."""
+        basis = np.array(self.basis.tolist(), dtype=float) if isinstance(self.basis, sympy.MatrixBase) else self.basis
+        if basis.shape[1] == 0:
+            return []
+        Q = scipy.linalg.orth(basis)
+        coordination = np.bincount(np.concatenate([contacts.i, contacts.j]), minlength=int(self.free.max()) // 6 + 1)
+        position = {int(d): k for k, d in enumerate(self.free)}
+        out = []
+        for s in np.where(coordination == 1)[0]:
+            dofs = [6 * int(s) + 3 + a for a in range(3)]
+            if not all(d in position for d in dofs):
+                continue
+            c = int(np.where((contacts.i == s) | (contacts.j == s))[0][0])
+            v = np.zeros(len(self.free))
+            v[[position[d] for d in dofs]] = contacts.normals[c]
+            if np.linalg.norm(v - Q @ (Q.T @ v)) < 1e-8:
+                out.append(int(s))
+        return out
+
+    def describe(self, mode, contacts=None):
+        """A short sentence for one mode: which spheres, how (a lone spin about a contact normal is named)."""
+        spheres = self.spheres(mode)
+        kinds = sorted({k for v in spheres.values() for k in v})
+        if len(spheres) == 1 and kinds == ["rotation"] and contacts is not None:
+            (s,) = spheres
+            if s in self.spins(contacts):
+                return f"sphere {s} (one contact) spins about its contact normal"
+        return f"{len(spheres)} spheres ({' and '.join(kinds)}): {sorted(spheres)[:8]}{' ...' if len(spheres) > 8 else ''}"
+
+    def summary(self, contacts=None):
+        """The count and nature of the modes; with ``contacts``, how many are spins of one-contact spheres."""
+        pure = sum(all(d % 6 >= 3 for d in self.mode(k)) for k in range(self.count))
+        text = f"{self.count} zero-energy modes ({pure} of them rotations only)"
+        if contacts is not None:
+            spins = len(self.spins(contacts))
+            text = (f"{self.count} zero-energy modes: {spins} one-contact spheres spinning about their contact normal"
+                    f", {self.count - spins} other")
+        return text + (f"; besides, {self.trivial}" if self.trivial else "")
+
+
+# ---------------------------------------------------------------- exact
+def exact_null_space(M):
+    """A basis of the null space of a rational DomainMatrix, as the columns of a DomainMatrix.
+
+    >>> M = DomainMatrix([[QQ(1), QQ(1)]], (1, 2), QQ)
+    >>> exact_null_space(M).to_Matrix().T
+    Matrix([[-1, 1]])
+    """
+    if M.shape[1] == 0:
+        return DomainMatrix.zeros((0, 0), QQ)
+    if M.shape[0] == 0:
+        return DomainMatrix.eye(M.shape[1], QQ)
+    N = M.to_field().nullspace()  # rows are basis vectors
+    return N.transpose() if N.shape[0] else DomainMatrix.zeros((M.shape[1], 0), QQ)
+
+
+def exact_mechanisms(C_free, free, rotation_scale=1):
+    """The modes of a rational compatibility matrix on the free dofs, exact (rotations scaled back by ``rotation_scale``).
+
+    The basis is sympy's (reduced: each mode is 1 on a dof of its own, its pivot; ``local`` = ``basis``).
+
+    >>> C = DomainMatrix([[QQ(1), QQ(-1), QQ(0)]], (1, 3), QQ)  # one contact, three dofs of sphere 0
+    >>> exact_mechanisms(C, np.arange(3)).count
+    2
+    """
+    free = np.asarray(free)
+    N = exact_null_space(C_free)
+    if N.shape[1] == 0:
+        empty = sympy.zeros(len(free), 0)
+        return Mechanisms(empty, empty, np.zeros(0, int), free)
+    _, pivots = N.transpose().rref()  # one pivot dof per mode
+    basis = N.to_Matrix()
+    for k, d in enumerate(free):
+        if d % 6 >= 3:
+            basis[k, :] = basis[k, :] * rotation_scale
+    return Mechanisms(basis, basis, np.array(pivots, int), free)
+
+
+# ---------------------------------------------------------------- numerical
+def _subspace_modes(K, shift, tol, scale):
+    """Zero modes of K by subspace iteration with a PARDISO factorisation of K + shift I.
+
+    Returns (basis of the modes, factor); the factor is None when the
+    factorisation fails or perturbs a pivot (K singular, shift = 0), which the
+    caller answers with a shift.
+    """
+    n = K.shape[0]
+    M = K.copy()
+    if shift:
+        M.setdiag(M.diagonal() + shift)  # on the stored pattern (its diagonal is there): K's own structure
+    try:
+        factor = Factor(upper(M), allow_perturbed=bool(shift))
+    except FactorisationError:
+        return None, None
+    rng = np.random.default_rng(0)
+    k = 16
+    try:
+        while True:
+            k = min(k, n)
+            X = rng.standard_normal((n, k))
+            for _ in range(5):  # subspace iteration: zero modes grow by 1/s per step, the others by < 1/lambda_1
+                X = factor.solve(X)
+                X /= np.linalg.norm(X, axis=0)
+            g, W = np.linalg.eigh(X.T @ X)  # orthonormalise once: X W / sqrt(g), dropping collapsed columns
+            rank = g > 1e-12 * g.max()
+            X = X @ (W[:, rank] / np.sqrt(g[rank]))
+            lam, V = np.linalg.eigh(X.T @ (K @ X))  # Rayleigh-Ritz: upper bounds of the smallest eigenvalues
+            zero = lam < tol * scale
+            if rank.sum() < k or not zero.all() or k >= n:  # fewer modes than columns: all found
+                break
+            k *= 2
+    except BaseException:
+        factor.free()
+        raise
+    return (X @ V)[:, zero], factor
+
+
+@one_blas_thread
+def null_space(K, tol=MECHANISM_TOLERANCE, keep=None):
+    """Orthonormal basis of the null space of a symmetric positive semidefinite sparse K.
+
+    Dense eigenvalues up to ``DENSE_LIMIT`` dofs; beyond, subspace iteration
+    on a PARDISO factorisation. With ``keep`` (a dict), K itself is factorised
+    first: when it is positive definite (no pivot perturbed, no mode found)
+    that ``Factor`` is handed over as ``keep['factor']`` (the caller owns and
+    frees it) and serves the solves that follow. Otherwise the modes are found
+    by shift-invert on K + s I, s = 1e-7 of the largest diagonal entry.
+
+    >>> import scipy.sparse as sp
+    >>> null_space(sp.csr_matrix(np.array([[1.0, -1.0], [-1.0, 1.0]]))).shape
+    (2, 1)
+    """
+    n = K.shape[0]
+    if n == 0:
+        return np.zeros((0, 0))
+    scale = float(np.abs(K.diagonal()).max())
+    if n <= DENSE_LIMIT:
+        values, vectors = np.linalg.eigh(K.toarray())
+        if values[0] < -tol * scale:
+            raise ValueError(f"the stiffness has a negative eigenvalue {values[0]:.3g} (largest diagonal {scale:.3g}): "
+                             "it is not positive semidefinite, so the equilibrium is unstable (a buckling mode)")
+        return vectors[:, values < tol * scale]
+    if keep is not None:
+        basis, factor = _subspace_modes(K, 0.0, tol, scale)
+        if factor is not None and basis.shape[1] == 0:
+            keep["factor"] = factor
+            return basis
+        if factor is not None:
+            factor.free()
+    basis, factor = _subspace_modes(K, 1e-7 * scale, tol, scale)
+    if factor is None:
+        raise RuntimeError("PARDISO could not factorise the shifted stiffness K + s I")
+    factor.free()
+    basis = scipy.linalg.qr(basis, mode="economic")[0] if basis.shape[1] else basis
+    if basis.shape[1]:
+        residual = np.abs(K @ basis).max()
+        if residual > 1e-6 * scale:
+            raise RuntimeError(f"zero-energy modes not resolved: |K v| = {residual:.3g}")
+    return basis
+
+
+def find_mechanisms(K, free, trivial="", keep=None):
+    """The zero-energy modes of K (on the free dofs ``free``), with one pivot dof per mode to hold at zero."""
+    N = null_space(K, keep=keep)
+    free = np.asarray(free)
+    if N.shape[1] == 0:
+        return Mechanisms(N, N, np.zeros(0, int), free, trivial)
+    _, _, piv = scipy.linalg.qr(N.T, mode="economic", pivoting=True)
+    pivots = np.sort(piv[: N.shape[1]])
+    local = N @ np.linalg.inv(N[pivots, :])
+    local[np.abs(local) < 1e-12] = 0.0
+    return Mechanisms(N, local, pivots, free, trivial)

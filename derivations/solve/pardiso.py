@@ -1,0 +1,129 @@
+"""MKL PARDISO for a real symmetric positive definite matrix, and the threads it runs on.
+
+The one place that talks to ``pypardiso``: ``Factor`` analyses a sparsity
+pattern once, factorises numerically on it as often as needed, and solves.
+numpy's bundled OpenBLAS is held to one thread while PARDISO's OpenMP threads
+run (``one_blas_thread``): on two cores the two pools otherwise fight.
+
+>>> import numpy as np, scipy.sparse as sp
+>>> f = Factor(upper(sp.csr_matrix(np.array([[2.0, 1.0], [1.0, 2.0]]))))
+>>> f.solve(np.array([[3.0], [3.0]])).ravel().tolist()
+[1.0, 1.0]
+>>> f.free()
+"""
+import ctypes
+import glob
+import os
+import sys
+from functools import lru_cache, wraps
+from pathlib import Path
+
+import numpy as np
+import scipy
+import scipy.sparse as sp
+
+__all__ = ["Factor", "FactorisationError", "one_blas_thread", "upper"]
+
+
+class FactorisationError(RuntimeError):
+    """PARDISO could not factorise the matrix, or had to perturb a pivot (the matrix is singular)."""
+
+
+@lru_cache(maxsize=1)
+def _openblas_libraries():
+    """numpy's and scipy's bundled OpenBLAS (ctypes handles with their set/get-threads functions)."""
+    found = []
+    for package in (np, scipy):
+        libs = Path(package.__file__).resolve().parent.parent / f"{package.__name__}.libs"
+        for path in sorted(libs.glob("libscipy_openblas*.so*")):
+            lib = ctypes.CDLL(str(path))
+            for suffix in ("64_", ""):
+                get, put = (getattr(lib, f"scipy_openblas_{w}_num_threads{suffix}", None) for w in ("get", "set"))
+                if get is not None and put is not None:
+                    found.append((get, put))
+                    break
+    return found
+
+
+def one_blas_thread(function):
+    """Run ``function`` with numpy's OpenBLAS on one thread (PARDISO's OpenMP threads keep the cores)."""
+    @wraps(function)
+    def wrapper(*args, **kwargs):
+        libs = _openblas_libraries()
+        before = [get() for get, _ in libs]
+        for _, put in libs:
+            put(1)
+        try:
+            return function(*args, **kwargs)
+        finally:
+            for (_, put), n in zip(libs, before):
+                put(n)
+
+    return wrapper
+
+
+@lru_cache(maxsize=1)
+def _locate_mkl():
+    """Locate MKL's runtime once (pypardiso otherwise searches the whole venv for each new solver)."""
+    found = sorted(glob.glob(f"{sys.prefix}/lib/libmkl_rt.so*"), key=len)
+    found = found or sorted(glob.glob(f"{sys.prefix}/[Ll]ib*/**/*mkl_rt*", recursive=True), key=len)
+    if found and "PYPARDISO_MKL_RT" not in os.environ:
+        os.environ["PYPARDISO_MKL_RT"] = found[0]
+
+
+def upper(M):
+    """The upper triangle of a symmetric sparse matrix, CSR with sorted indices (what PARDISO reads)."""
+    U = sp.triu(M, format="csr")
+    U.sort_indices()
+    return U
+
+
+class Factor:
+    """A PARDISO factorisation of a symmetric positive definite matrix given by its upper triangle ``pattern``.
+
+    ``Factor(U)`` analyses and factorises U; ``refactor(data)`` factorises new
+    values on the same pattern (the analysis is kept); ``solve(b)`` solves for
+    the columns of b; ``free()`` releases PARDISO's memory. With
+    ``allow_perturbed=False`` a perturbed pivot (a singular matrix) raises
+    ``FactorisationError``.
+    """
+
+    def __init__(self, pattern, allow_perturbed=True):
+        _locate_mkl()
+        import pypardiso
+
+        self.pattern = pattern
+        self._solver = pypardiso.PyPardisoSolver(mtype=2)  # real symmetric positive definite
+        self._solver.set_iparm(1, 1)  # use the iparm values below rather than the defaults
+        self._solver.set_iparm(2, 3)  # parallel nested dissection ordering (METIS)
+        self._solver.set_iparm(10, 8)  # pivot perturbation 1e-8 (SPD: none expected)
+        self._solver.set_iparm(11, 0)
+        self._solver.set_iparm(13, 0)
+        try:
+            self._phase(12)
+        except Exception as error:  # noqa: BLE001 (pypardiso raises its own error type for a zero pivot)
+            self.free()
+            raise FactorisationError(f"PARDISO could not factorise the matrix: {error}") from error
+        if not allow_perturbed and self._solver.get_iparm(14) > 0:
+            self.free()
+            raise FactorisationError("PARDISO perturbed a pivot: the matrix is singular")
+
+    def _phase(self, phase, b=None):
+        self._solver.set_phase(phase)
+        n = self.pattern.shape[0]
+        return self._solver._call_pardiso(self.pattern, np.zeros((n, 1)) if b is None else np.asfortranarray(b))
+
+    def refactor(self, data):
+        """Factorise new values (same pattern) numerically, reusing the analysis."""
+        self.pattern.data = np.asarray(data, float)
+        self._phase(22)
+
+    def solve(self, b):
+        """Solve for the columns of b (n x k)."""
+        return self._phase(33, b)
+
+    def free(self):
+        """Release PARDISO's memory (its factorisations otherwise pile up)."""
+        if self._solver is not None:
+            self._solver.free_memory(everything=True)
+            self._solver = None

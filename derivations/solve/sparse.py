@@ -1,0 +1,419 @@
+"""The sparse solver: the equilibrium of any set of equal spheres at any alpha, with PARDISO (the DEM's small-strain limit).
+
+A ``Problem`` takes an assembly (``stiffness.assemble``) and a boundary
+(``derivations.boundary``). Each alpha = K_t / K_n costs one numerical
+factorisation of MKL PARDISO (SPD, upper triangle) on a sparsity pattern
+analysed once; for a sweep, one factorisation serves every alpha
+(``krylov_sweep``). Zero-energy modes are found once per regime (alpha > 0,
+alpha = 0; ``mechanisms.find_mechanisms``), reported, and removed: one dof
+per mode is held at zero, the reduced system is nonsingular, and the solution
+is projected orthogonal to the modes. A load with a component along a mode is
+an error that names the mode's spheres.
+
+``uniaxial_problem``, ``periodic_problem`` and ``octant_problem`` build the
+paper's loads from the atoms in one call.
+
+>>> from derivations import lattice, response
+>>> problem = uniaxial_problem(lattice.cell("bcc"), axis="x", rotation="prohibited")
+>>> round(float(response.poisson_ratio(problem.solve(0.5))), 12)  # Eq. (6): (1 - alpha) / (2 + alpha)
+0.2
+"""
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .. import boundary as _boundary
+from .. import contacts, response, stiffness
+from ..stiffness import check_alpha
+from .mechanisms import Mechanisms, find_mechanisms
+from .pardiso import Factor, one_blas_thread, upper
+
+__all__ = ["ArraySolution", "Problem", "Regime", "krylov_sweep", "octant_problem", "periodic_problem",
+           "share_regimes", "uniaxial_problem"]
+
+
+class Regime:
+    """The reduced system of one regime (alpha > 0 or alpha = 0): kept dofs, pattern, mechanisms, factor."""
+
+    def __init__(self, A, B, free, rotations_dropped):
+        self.free = np.asarray(free)
+        use = np.ones(len(free), bool)
+        if rotations_dropped:
+            use = self.free % 6 < 3
+        self.active = np.where(use)[0]  # positions in free
+        A_a = A[self.active][:, self.active]
+        B_a = B[self.active][:, self.active]
+        probe = A_a.copy()
+        if not rotations_dropped:  # A and B share one pattern: add the data, keeping its explicit zeros
+            probe.data = A_a.data + B_a.data
+        trivial = f"{int((~use).sum())} rotation dofs carry no stiffness at alpha = 0 (set to zero)" if rotations_dropped else ""
+        probe_factor = {}
+        self.mechanisms = find_mechanisms(probe, self.free[self.active], trivial, keep=probe_factor)
+        keep = np.ones(len(self.active), bool)
+        keep[self.mechanisms.pivots] = False
+        self.kept = np.where(keep)[0]  # positions in active
+        idx = self.active[self.kept]
+        # pattern of A + B restricted to the kept dofs, upper triangle, with the index of each entry in A's data
+        P = A.copy()
+        P.data = np.arange(1, P.nnz + 1, dtype=float)
+        Pk = upper(P[idx][:, idx])
+        self.source = Pk.data.astype(np.int64) - 1
+        self.pattern = Pk
+        self.A_data, self.B_data = A.data[self.source], B.data[self.source]
+        self.A_kept, self.B_kept = A[idx][:, idx].tocsr(), B[idx][:, idx].tocsr()
+        self.factor = None
+        self.factorised_at = None  # the alpha of the current numerical factorisation
+        self._adopt(probe_factor, alpha=0.0 if rotations_dropped else 1.0)
+
+    def _adopt(self, probe_factor, alpha):
+        """Keep the mechanism search's factorisation of K(alpha) (no mode found, so K is positive definite) when it
+        sits on this regime's pattern: it is this regime's factorisation at that alpha, and its analysis (ordering,
+        symbolic factorisation) serves every later numerical factorisation."""
+        if not probe_factor:
+            return
+        factor = probe_factor["factor"]
+        M = factor.pattern
+        same = (M.shape == self.pattern.shape and np.array_equal(M.indptr, self.pattern.indptr)
+                and np.array_equal(M.indices, self.pattern.indices))
+        if not same:
+            factor.free()
+            return
+        self.pattern.data = M.data.copy()  # the matrix PARDISO's refinement steps see is the one factorised
+        factor.pattern = self.pattern
+        self.factor, self.factorised_at = factor, alpha
+
+    def factorise(self, alpha):
+        """Numerical factorisation of K_n A + K_t B (K_n = 1, K_t = alpha) on the analysed pattern."""
+        if self.factor is not None and self.factorised_at == alpha:
+            return  # factorised at this alpha already
+        data = self.A_data + alpha * self.B_data
+        self.factorised_at = alpha
+        if self.pattern.shape[0] == 0:
+            self.pattern.data = data
+            return
+        if self.factor is None:
+            self.pattern.data = data
+            self.factor = Factor(self.pattern)
+        else:
+            self.factor.refactor(data)
+
+    def solve(self, b):
+        return self.solve_many(b.reshape(-1, 1)).ravel()
+
+    def solve_many(self, b):
+        """Solve with the current factorisation for the columns of b."""
+        if self.pattern.shape[0] == 0:
+            return np.zeros_like(b)
+        return self.factor.solve(b)
+
+    def free_memory(self):
+        if self.factor is not None:
+            self.factor.free()
+            self.factor = None
+            self.factorised_at = None
+
+
+# ---------------------------------------------------------------- the problem and its solution
+@dataclass
+class ArraySolution(response.Solution):
+    """The equilibrium at one alpha (K_n = 1, K_t = alpha; lengths in the imposed displacement)."""
+
+    problem: object
+    alpha: float
+    q: np.ndarray  # 6N: u, R theta per sphere
+    reactions: np.ndarray  # 6N: the boundary's force on each prescribed dof (0 on free dofs)
+    mechanisms: Mechanisms
+
+    @property
+    def boundary(self):
+        return self.problem.boundary
+
+    @property
+    def network(self):
+        return self.problem.assembly.network
+
+    @property
+    def rotations(self):
+        """(N, 3): R theta of every sphere."""
+        return self.q.reshape(-1, 6)[:, 3:]
+
+    @property
+    def translations(self):
+        return self.q.reshape(-1, 6)[:, :3]
+
+    def relative_displacements(self):
+        """(m, 3) Delta of every contact: j's contact point relative to i's (plus the imposed strain, periodic)."""
+        asm = self.problem.assembly
+        Bop = stiffness.relative_displacement_operator(asm.normals, asm.lever)
+        delta = np.einsum("mij,mj->mi", Bop, self.q[asm.contact_dofs()])
+        if self.problem.strain is not None:
+            delta = delta + asm.contacts.branch @ self.problem.strain.T
+        return delta
+
+    def normal_displacements(self):
+        """(m,) Delta . n: positive where a contact opens (tension), Section 2.1's gaps."""
+        return np.einsum("mi,mi->m", self.relative_displacements(), self.problem.assembly.normals)
+
+    def tangential_displacements(self):
+        """(m, 3) the tangential part of Delta."""
+        d, n = self.relative_displacements(), self.problem.assembly.normals
+        return d - n * np.einsum("mi,mi->m", d, n)[:, None]
+
+    def contact_forces(self):
+        """(m, 3) force w D Delta on sphere i of each contact (positive along n when stretched)."""
+        asm = self.problem.assembly
+        f = stiffness.contact_force(asm.normals, self.relative_displacements(), 1.0, self.alpha)
+        return asm.weights[:, None] * f
+
+    def energy(self):
+        """Stored energy 1/2 sum_c w Delta^T D Delta."""
+        e = 0.5 * float(np.einsum("mi,mi->", self.contact_forces(), self.relative_displacements()))
+        return e * self.problem.boundary.copies  # an octant holds 1/8 of the array's energy
+
+    def stress(self):
+        """Periodic cell: the mean stress sum_c l_c (x) f_c / V (tension positive)."""
+        asm = self.problem.assembly
+        return np.einsum("mi,mj->ij", self.contact_forces(), asm.contacts.branch) / asm.atoms.get_volume()
+
+
+class Problem:
+    """A network's sparse stiffness under a boundary: ``solve(alpha)`` for any alpha = K_t / K_n, K_n = 1.
+
+    ``assembly``: a ``stiffness.Assembly``; ``boundary``: a ``boundary.Boundary``
+    (walls, periodic strain or octant), which also says how its forces are
+    read; ``forces``: external forces on the dofs (6N), e.g. a preload.
+    Solutions are ``ArraySolution``; read them with ``derivations.response``.
+    """
+
+    def __init__(self, assembly, boundary, *, forces=None):
+        if boundary.n_spheres != assembly.n_spheres:
+            raise ValueError(f"boundary is for {boundary.n_spheres} spheres, the assembly has {assembly.n_spheres}")
+        self.assembly = assembly
+        self.boundary = boundary
+        self.axis = boundary.axis
+        self.strain = boundary.strain
+        prescribed = boundary.prescribed
+        size = 6 * assembly.n_spheres
+        self.prescribed_dofs = np.array(sorted(prescribed), dtype=np.int64)
+        self.q_prescribed = np.array([float(prescribed[d]) for d in self.prescribed_dofs])
+        is_free = np.ones(size, bool)
+        is_free[self.prescribed_dofs] = False
+        self.free = np.where(is_free)[0]
+        A, B = assembly.A, assembly.B
+        self.A_ff, self.B_ff = A[self.free][:, self.free].tocsr(), B[self.free][:, self.free].tocsr()
+        # loads on the free dofs, linear in (K_n, K_t): b = bA + alpha bB
+        qp = np.zeros(size)
+        qp[self.prescribed_dofs] = self.q_prescribed
+        self.bA, self.bB = -(A @ qp)[self.free], -(B @ qp)[self.free]
+        if self.strain is not None:
+            sA, sB = self._strain_loads(self.strain)
+            self.bA, self.bB = self.bA + sA[self.free], self.bB + sB[self.free]
+        self.forces = np.zeros(size) if forces is None else np.asarray(forces, float)
+        if self.forces.shape != (size,):
+            raise ValueError(f"forces have shape {self.forces.shape}: one value per dof, ({size},)")
+        self._regimes = {}
+        self.krylov_dimension = None
+
+    def _strain_loads(self, strain):
+        """-sum_c w B_c^T D_c (E l_c): the load of an imposed mean strain E on the fluctuations (periodic cell)."""
+        asm = self.assembly
+        n = asm.normals
+        El = asm.contacts.branch @ np.asarray(strain, float).T
+        Bop = stiffness.relative_displacement_operator(n, asm.lever)
+        out = []
+        for Kn, Kt in ((1.0, 0.0), (0.0, 1.0)):
+            f = asm.weights[:, None] * stiffness.contact_force(n, El, Kn, Kt)
+            g = -np.einsum("mki,mk->mi", Bop, f)
+            out.append(np.bincount(asm.contact_dofs().ravel(), weights=g.ravel(), minlength=6 * asm.n_spheres))
+        return out
+
+    def regime(self, alpha):
+        key = "alpha>0" if alpha > 0 else "alpha=0"
+        if key not in self._regimes:
+            self._regimes[key] = Regime(self.A_ff, self.B_ff, self.free, rotations_dropped=(alpha == 0))
+        return self._regimes[key]
+
+    def mechanisms(self, alpha=1.0):
+        """The zero-energy modes for this alpha's regime (alpha > 0 or alpha = 0)."""
+        return self.regime(check_alpha(alpha)).mechanisms
+
+    @one_blas_thread
+    def solve(self, alpha):
+        """The equilibrium at alpha = K_t / K_n (K_n = 1)."""
+        alpha = check_alpha(alpha)
+        reg = self.regime(alpha)
+        b = (self.bA + alpha * self.bB + self.forces[self.free])[reg.active]
+        mech = reg.mechanisms
+        if mech.count:
+            self._check_excitation(mech, b)
+        reg.factorise(alpha)
+        return self.solution_from(reg, alpha, reg.solve(b[reg.kept]))
+
+    def solution_from(self, reg, alpha, x_kept):
+        """The whole dof vector from the kept dofs' solution: projected off the modes, checked, with reactions."""
+        mech = reg.mechanisms
+        x_active = np.zeros(len(reg.active))
+        x_active[reg.kept] = x_kept
+        if mech.count:
+            x_active -= mech.basis @ (mech.basis.T @ x_active)
+        q = np.zeros(6 * self.assembly.n_spheres)
+        q[self.prescribed_dofs] = self.q_prescribed
+        q[self.free[reg.active]] = x_active
+        K_q = self.assembly.A @ q + alpha * (self.assembly.B @ q)
+        if self.strain is not None:
+            sA, sB = self._strain_loads(self.strain)
+            K_q -= sA + alpha * sB
+        residual = (K_q - self.forces)[self.free[reg.active]]
+        scale = max(1.0, np.abs(K_q).max())
+        if residual.size and np.abs(residual).max() > 1e-8 * scale:
+            raise RuntimeError(f"equilibrium not reached on the free dofs: residual {np.abs(residual).max():.3g}")
+        reactions = np.zeros_like(q)
+        reactions[self.prescribed_dofs] = K_q[self.prescribed_dofs] - self.forces[self.prescribed_dofs]
+        return ArraySolution(self, alpha, q, reactions, mech)
+
+    def sweep(self, alphas, method="direct"):
+        """nu(alpha) for each alpha: "direct" (one factorisation per alpha) or "krylov" (one factorisation in all)."""
+        alphas = [check_alpha(a) for a in alphas]
+        if method not in ("direct", "krylov"):
+            raise ValueError(f"method = {method!r}: allowed are 'direct' and 'krylov'")
+        try:
+            if method == "direct":
+                return np.array([response.poisson_ratio(self.solve(a)) for a in alphas])
+            positive = [a for a in alphas if a > 0]
+            solutions = dict(zip(positive, self.solve_krylov(positive))) if positive else {}
+            return np.array([response.poisson_ratio(solutions[a] if a > 0 else self.solve(a)) for a in alphas])
+        finally:
+            self.free_memory()
+
+    def solve_krylov(self, alphas, tol=1e-13, max_dim=1000):
+        """Solutions at many alpha > 0 from one factorisation of K(alpha_0) (``krylov_sweep`` of this problem alone)."""
+        return krylov_sweep([self], alphas, tol, max_dim)[0]
+
+    def _check_excitation(self, mech, b):
+        excitation = mech.basis.T @ b
+        if np.any(np.abs(excitation) > 1e-9 * max(1.0, np.abs(b).max())):
+            m = int(np.argmax(np.abs(excitation)))
+            raise ValueError(f"the load excites a zero-energy mode: {mech.describe(m, contacts=self.assembly.contacts)}")
+
+    def free_memory(self):
+        """Release PARDISO's factorisations (a new factorisation per alpha otherwise piles up)."""
+        for reg in self._regimes.values():
+            reg.free_memory()
+
+
+def share_regimes(problems):
+    """Let problems with the same spheres, contacts and free dofs (loads differ) share mechanisms and factorisations."""
+    first = problems[0]
+    for p in problems[1:]:
+        if p.assembly is not first.assembly or not np.array_equal(p.free, first.free):
+            raise ValueError("only problems on one assembly with the same free dofs can share a factorisation")
+        if p._regimes is not first._regimes:
+            p.free_memory()  # its own factorisations, if any, are replaced
+            p._regimes = first._regimes
+    return problems
+
+
+@one_blas_thread
+def krylov_sweep(problems, alphas, tol=1e-13, max_dim=1000):
+    """Solutions of each problem at many alpha > 0 from one factorisation of K(alpha_0): a Galerkin projection.
+
+    K(alpha) = A + alpha B and b(alpha) = bA + alpha bB on the kept dofs, one
+    pair (bA, bB) per problem (they share their regimes, ``share_regimes``);
+    the space is spanned by (M^-1 B)^j M^-1 [bA, bB, ...], M = K(alpha_0), with
+    alpha_0 the alpha of the regime's factorisation when it lies among the
+    alphas (the mechanism search's K(1)), else the geometric mean of the
+    extreme alphas; it grows until every
+    load's residual |b - K x| is below tol |b| at every alpha.
+    Returns one list of solutions (one per alpha) per problem.
+    """
+    alphas = [check_alpha(a) for a in alphas]
+    if not alphas or min(alphas) <= 0:
+        raise ValueError("krylov_sweep needs alphas > 0 (alpha = 0 is its own regime: use Problem.solve)")
+    if len(problems) > 1:
+        share_regimes(problems)
+    reg = problems[0].regime(alphas[0])
+    mech = reg.mechanisms
+    b0 = np.concatenate([np.stack([p.bA + p.forces[p.free], p.bB], axis=1)[reg.active] for p in problems], axis=1)
+    if mech.count:
+        for k, p in enumerate(problems):
+            for a in alphas:
+                p._check_excitation(mech, b0[:, 2 * k] + a * b0[:, 2 * k + 1])
+    bk = b0[reg.kept]
+    if len(bk) == 0 or not np.any(bk):  # nothing to solve for
+        for p in problems:
+            p.krylov_dimension = 0
+        return [[p.solution_from(reg, a, np.zeros(len(bk))) for a in alphas] for p in problems]
+    # M = K(alpha_0): the mechanism search's factorisation when it lies in the range, else the geometric mean
+    at = reg.factorised_at
+    reg.factorise(at if at is not None and min(alphas) <= at <= max(alphas) else math.sqrt(min(alphas) * max(alphas)))
+    A, B = reg.A_kept, reg.B_kept
+    cases = [(k, a) for k in range(len(problems)) for a in alphas]
+    scale = np.array([a for _, a in cases])
+    rhs = np.stack([bk[:, 2 * k] + a * bk[:, 2 * k + 1] for k, a in cases], axis=1)  # one column per case
+    norms = np.maximum(np.linalg.norm(rhs, axis=0), 1e-300)
+    V = np.zeros((len(bk), 0))
+    AV, BV = V.copy(), V.copy()
+    block = reg.solve_many(bk)
+    while True:
+        for _ in range(2):  # block Gram-Schmidt, twice
+            block -= V @ (V.T @ block)
+        u, sv, _ = np.linalg.svd(block, full_matrices=False)  # orthonormal, dropping dependent directions
+        q = u[:, sv > 1e-12 * max(sv.max(initial=0.0), 1e-300)] if sv.size and sv.max() > 0 else u[:, :0]
+        V, AV, BV = np.hstack([V, q]), np.hstack([AV, A @ q]), np.hstack([BV, B @ q])
+        VA, VB, Vb = V.T @ AV, V.T @ BV, V.T @ rhs
+        Y = np.stack([np.linalg.solve(VA + a * VB, Vb[:, c]) for c, a in enumerate(scale)], axis=1)
+        residual = rhs - AV @ Y - (BV @ Y) * scale
+        worst = float(np.max(np.linalg.norm(residual, axis=0) / norms))
+        if worst < tol or q.shape[1] == 0 or V.shape[1] >= max_dim:
+            break
+        block = reg.solve_many(B @ q)
+    if worst >= tol:
+        raise RuntimeError(f"the Krylov sweep stalled at a residual {worst:.3g} (dimension {V.shape[1]})")
+    for p in problems:
+        p.krylov_dimension = V.shape[1]
+    X = V @ Y
+    return [[p.solution_from(reg, a, X[:, k * len(alphas) + m]) for m, a in enumerate(alphas)]
+            for k, p in enumerate(problems)]
+
+
+def uniaxial_problem(atoms, *, axis="x", rotation="free", element="lone", gaps=(), forces=None, assembly=None,
+                     found=None):
+    """Uniaxial strain between frictionless walls through the outer centres, lateral walls fixed (Section 2.1).
+
+    The high wall of ``axis`` moves by -1 (a compression delta11 = 1); forces
+    come out in units of K_n delta11. ``rotation``: "free", "prohibited" or
+    the indices of the spheres whose rotation is prohibited; ``found``: the
+    contacts (``packing.atoms_contacts`` for a random specimen); ``assembly``:
+    a ready ``stiffness.Assembly`` of these atoms (``element``, ``gaps`` and
+    ``found`` are then not used).
+    """
+    axis = _boundary.check_axis(axis)
+    if assembly is None:
+        assembly = stiffness.assemble(contacts.network(atoms, element=element, gaps=gaps, found=found))
+    displacement = [0.0, 0.0, 0.0]
+    displacement[axis] = -1.0
+    return Problem(assembly, _boundary.walls(atoms, displacement, rotation=rotation), forces=forces)
+
+
+def periodic_problem(atoms, *, axis="x", rotation="free", found=None, assembly=None):
+    """A periodic cell (bulk material) under the mean uniaxial strain eps_axis = -1, others zero."""
+    axis = _boundary.check_axis(axis)
+    if not all(atoms.pbc):
+        raise ValueError("periodic_problem needs a periodic cell (atoms.pbc all True), e.g. lattice.unit_cell")
+    if assembly is None:
+        assembly = stiffness.assemble(contacts.network(atoms, found=found))
+    E = np.zeros((3, 3))
+    E[axis, axis] = -1.0
+    return Problem(assembly, _boundary.periodic(atoms, E, rotation=rotation))
+
+
+def octant_problem(atoms, *, axis="x", rotation="free"):
+    """Uniaxial strain of a cube array between walls, solved on one octant (``boundary.octant``).
+
+    ``problem.octant_of`` holds the octant's spheres as indices of the whole array.
+    """
+    part = _boundary.octant(atoms, axis=axis, rotation=rotation)
+    problem = Problem(stiffness.assemble(part.network), part.boundary)
+    problem.octant_of = part.spheres
+    return problem
