@@ -1,6 +1,6 @@
 """The ledger of the paper's stated numbers: what is stated, where, and what reproduces it.
 
-The claims live in ``data/claims.yaml``; ``computed.REGISTRY`` holds, for each
+The claims live in ``data/claims.yaml``; ``claims.REGISTRY`` holds, for each
 claim the book reproduces, the function that computes it from the package.
 Notebooks call ``check(claim_id, value)`` on the value they derived; the tests
 call ``verify(claim_id)``, which recomputes each claim and checks it.
@@ -157,11 +157,11 @@ def unchecked(*claim_ids):
 
 def compute(claim_id):
     """The value the package computes for a claim, and the parameters it is compared at: (value, given or None)."""
-    from .computed import REGISTRY
+    from .claims import REGISTRY
 
     claim(claim_id)
     if claim_id not in REGISTRY:
-        raise KeyError(f"nothing in derivations.computed computes {claim_id!r}")
+        raise KeyError(f"nothing in derivations.claims computes {claim_id!r}")
     result = REGISTRY[claim_id]()
     return result if isinstance(result, tuple) else (result, None)
 
@@ -189,7 +189,7 @@ def entries_with_values(*, values=None):
     ``values``: what :func:`computed_values` returned, to reuse computations already made
     (every claim the package computes must be in it); by default each is computed here.
     """
-    from .computed import REGISTRY
+    from .claims import REGISTRY
 
     out = []
     for entry in claims().values():
@@ -239,7 +239,7 @@ def computed_values(*, ids=None):
     >>> computed_values(ids=["count-bcc-cell", "s3-suiker-voigt"])
     {'count-bcc-cell': (9, None)}
     """
-    from .computed import REGISTRY
+    from .claims import REGISTRY
 
     wanted = claims() if ids is None else [claim(i).id for i in ids]
     return {i: compute(i) for i in wanted if i in REGISTRY}
@@ -264,7 +264,7 @@ def csv_table(*, values=None, statuses=STATUSES):
     >>> rows[0]["id"], rows[0]["computed"], rows[0]["chapter"][:3]
     ('s3-suiker-voigt', '', '11.')
     """
-    from .computed import REGISTRY
+    from .claims import REGISTRY
 
     out = io.StringIO()
     writer = csv.DictWriter(out, CSV_COLUMNS, lineterminator="\n")

@@ -177,7 +177,7 @@ def claim_markdown(claim_id, *, values=None):
     >>> "{bdg-success}`reproduced`" in text and "**Stated** $9$ · **Computed** $9$" in text
     True
     """
-    from .computed import REGISTRY
+    from .claims import REGISTRY
 
     entry = claim(claim_id)
     if entry.id not in REGISTRY:

@@ -4,7 +4,7 @@ import pytest
 import sympy
 
 from derivations import boundary, cells, contacts, lattice, response, solve, stiffness
-from derivations.computed import fcc_gaps
+from derivations.claims.ch02_fcc_rotation import fcc_gaps
 from derivations.symbols import K_n, K_t, delta11
 
 
@@ -71,7 +71,7 @@ def test_bcc_mechanisms_are_counted_and_unloaded():
 
 
 def test_sc_shear_loses_half_its_stiffness_with_one_gap():
-    from derivations.computed import sc_shear
+    from derivations.claims.ch04_sc_shear import sc_shear
 
     assert sympy.simplify(sc_shear("s23-sc-C3-gap") / sc_shear("s23-sc-C3-all")) == sympy.Rational(1, 2)
     assert sc_shear("fig7-sc-C3") == 0
@@ -135,7 +135,7 @@ def test_rigid_body_motions_strain_no_contact(kind):
 
 
 def test_sc_shear_rotations_and_force_in_absolute_terms():
-    from derivations.computed import _sc_shear
+    from derivations.claims.ch04_sc_shear import _sc_shear
     from derivations.symbols import Delta
 
     sol = _sc_shear("all")

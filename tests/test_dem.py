@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 import sympy
 
-from derivations import cells, computed_dem, dem, lattice, precompression, response
+from derivations import cells, dem, lattice, precompression, response
+from derivations.claims import ch08_dem
 from derivations.symbols import K_n, K_t
 
 
@@ -149,11 +150,11 @@ def test_bad_stress_lever_and_axis():
 
 def test_dem_agreement_tolerance_is_not_trivially_met():
     """A wrong reference (rotation prohibited for the free FCC cell) must fail the DEM comparison."""
-    exact_prohibited = computed_dem.linear_nu("fcc", "prohibited")
-    free = computed_dem.dem_nu("fcc", 1, "free")
+    exact_prohibited = ch08_dem.linear_nu("fcc", "prohibited")
+    free = ch08_dem.dem_nu("fcc", 1, "free")
     from derivations.symbols import alpha
     worst = max(abs(nu - float(exact_prohibited.subs(alpha, a))) for a, nu in free.items())
-    assert worst > 100 * computed_dem.DEM_AGREEMENT
+    assert worst > 100 * ch08_dem.DEM_AGREEMENT
 
 
 def test_prestressed_solve_reports_an_excited_zero_energy_mode():

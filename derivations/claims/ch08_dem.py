@@ -1,4 +1,4 @@
-"""What computes the DEM and pre-compression claims (Sections 2.1, 2.2, Appendix A), from the LAMMPS cache and the package.
+"""Chapter 8, DEM with LAMMPS (Sections 2.1, 2.2, Appendix A): the DEM claims, from the LAMMPS cache and the package.
 
 The LAMMPS runs are read from ``derivations/data/cache/dem.json`` (rebuild:
 ``python -m derivations.dem --rebuild-cache``), never rerun here.
@@ -7,9 +7,11 @@ from functools import lru_cache
 
 import sympy
 
-from . import cells, dem, precompression, response
-from .computed import computes
-from .symbols import K_n, K_t, alpha, delta11
+from .. import cells, dem, response
+from .registry import Claims
+from ..symbols import K_n, K_t, alpha, delta11
+
+CLAIMS = Claims()
 
 #: |nu_DEM - nu_linear| allowed for "agrees": the DEM's preload (overlap 1e-5 D) shifts nu by about 0.75e-5.
 DEM_AGREEMENT = 1e-4
@@ -50,27 +52,27 @@ def largest_force_ratio(kind):
     return max(dem.cached(kind, 1, r, a)["max_Ft_over_Fn"] for r in ("free", "prohibited") for a in dem.ALPHAS)
 
 
-@computes("s21-fcc-norot-dem", "s22-bcc-norot-dem")
+@CLAIMS.computes("s21-fcc-norot-dem", "s22-bcc-norot-dem")
 def dem_agrees_without_rotation(claim_id):
     """DEM with rotation prohibited reproduces Eq. (4) (FCC) or Eq. (6) (BCC) to DEM_AGREEMENT."""
     kind = "fcc" if claim_id.startswith("s21") else "bcc"
     return largest_deviation(kind, "prohibited") < DEM_AGREEMENT
 
 
-@computes("s21-fcc-rot-dem", "s22-bcc-rot-dem")
+@CLAIMS.computes("s21-fcc-rot-dem", "s22-bcc-rot-dem")
 def dem_agrees_with_rotation(claim_id):
     """DEM with rotation free is above Eq. (4)/(6) and matches Eq. (4)* with xi = 11/15 / Eq. (6)* with xi = 0."""
     kind = "fcc" if claim_id.startswith("s21") else "bcc"
     return rotation_raises_nu(kind) and largest_deviation(kind, "free") < DEM_AGREEMENT
 
 
-@computes("s21-fcc-noslip", "s22-bcc-noslip")
+@CLAIMS.computes("s21-fcc-noslip", "s22-bcc-noslip")
 def no_slip(claim_id):
     """|F_t| / |F_n| < SLIP_FREE_MU at every contact of every lone-cell run: no slip for any mu above that."""
     return largest_force_ratio("fcc" if claim_id.startswith("s21") else "bcc") < SLIP_FREE_MU
 
 
-@computes("appA-lone-dem")
+@CLAIMS.computes("appA-lone-dem")
 def lone_fcc_face_forces(claim_id):
     """DEM face-force increments of the lone FCC cell without rotation equal the exact cell's (Appendix A's
     -3(K_n + K_t) and -(3/2)(K_n - K_t), derived in ``cells``), per unit wall displacement, K_n = 1."""
@@ -84,29 +86,9 @@ def lone_fcc_face_forces(claim_id):
     return bool(ok)
 
 
-@computes("s21-fcc-gaps-form")
+@CLAIMS.computes("s21-fcc-gaps-form")
 def gaps_form(claim_id):
     """Whether the corner - face-centre contacts on the loaded faces lose normal force in the DEM (Section 2.1)."""
     runs = [dem.cached("fcc", 1, r, 0.5, {"overlap": 0.02, "increment": 0.009}) for r in ("free", "prohibited")]
     runs += [dem.cached("fcc", 1, r, a) for r in ("free", "prohibited") for a in dem.ALPHAS]
     return any(run["max_Fn_change_loaded_faces"] > 1e-6 for run in runs)
-
-
-@computes("s22-bcc-precomp-001", "s22-bcc-precomp-0001")
-def precompressed_bcc_nu(claim_id):
-    """nu of the lone BCC cell with rotation, pre-compressed to overlap 0.01 D or 0.001 D (Section 2.2)."""
-    fraction = 0.01 if claim_id.endswith("-001") else 0.001
-    return float(precompression.poisson_ratio("bcc", fraction * D, 0.5, "free", R=D / 2))
-
-
-OVERLAPS = (1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 1e-5, 1e-6)
-
-
-@computes("s22-bcc-precomp-limit")
-def precompression_limit(claim_id):
-    """nu - 1/2 falls with the overlap, linearly (its ratio to delta0/D settles), and is 0 at delta0 = 0."""
-    excess = [precompression.poisson_ratio("bcc", f * D, 0.5, "free", R=D / 2) - 0.5 for f in OVERLAPS]
-    slopes = [e / f for e, f in zip(excess, OVERLAPS)]
-    exact_at_zero = abs(precompression.poisson_ratio("bcc", 0.0, 0.5, "free", R=D / 2) - 0.5) < 1e-12
-    decreasing = all(a > b > 0 for a, b in zip(excess, excess[1:]))
-    return bool(exact_at_zero and decreasing and abs(slopes[-1] - slopes[-2]) < 1e-3 * slopes[-1])

@@ -5,12 +5,14 @@ The measurements are read from ``derivations/data/cache/measurements.json``
 here. "The six specimens" are ``measurements.SIX`` at ``FIG9_GROWTH``; the
 relations across specimens (Fig. 12, Eq. 20) use every box specimen measured.
 """
-from . import measurements as M
-from . import packing
-from .computed import computes
+from .. import measurements as M
+from .. import packing
+from .registry import Claims
+
+CLAIMS = Claims()
 
 
-@computes("s4-specimens")
+@CLAIMS.computes("s4-specimens")
 def specimen_count(claim_id):
     """Our box specimens of the paper's two sizes (three of 3430 spheres, three of 29 660), from the stored files."""
     sizes = {name: packing.load_configuration(name).n for name in M.SIX}
@@ -30,25 +32,25 @@ _SIX_CLAIMS = {
 }
 
 
-@computes(*_SIX_CLAIMS)
+@CLAIMS.computes(*_SIX_CLAIMS)
 def on_the_six(claim_id):
     """The claim tested on our six specimens."""
     return bool(_SIX_CLAIMS[claim_id](M.six()))
 
 
-@computes("s4-omega-no-corr")
+@CLAIMS.computes("s4-omega-no-corr")
 def omega_no_correlation(claim_id):
     """No significant correlation of <Omega>_max/<Omega>_avg with xi, over every box specimen."""
     return bool(M.omega_uncorrelated_with_xi(M.box_rows()))
 
 
-@computes("s5-xi-beta-corr")
+@CLAIMS.computes("s5-xi-beta-corr")
 def xi_beta_correlation(claim_id):
     """xi (Eq. 15) against beta D^3 over every box specimen: R^2 >= STRONG_R2."""
     return bool(M.eq20_line(M.box_rows())[2] >= M.STRONG_R2)
 
 
-@computes("s5-size-indep")
+@CLAIMS.computes("s5-size-indep")
 def size_independence(claim_id):
     """The 29 660-sphere specimens lie within 3 rms residuals of the 3430-sphere specimens' xi(beta D^3) line."""
     return bool(M.size_deviation(M.box_rows()) <= 3.0)
@@ -57,13 +59,13 @@ def size_independence(claim_id):
 _EQ20 = {"eq20-slope": 0, "eq20-intercept": 1, "eq20-r2": 2}
 
 
-@computes(*_EQ20)
+@CLAIMS.computes(*_EQ20)
 def eq20_number(claim_id):
     """Slope, intercept or R^2 of the line xi(beta D^3) through every box specimen."""
     return round(M.eq20_line(M.box_rows())[_EQ20[claim_id]], 6)
 
 
-@computes("eq20-fit")
+@CLAIMS.computes("eq20-fit")
 def eq20_formula(claim_id):
     """The fitted line written as the ledger states Eq. (20)."""
     slope, intercept, _ = M.eq20_line(M.box_rows())

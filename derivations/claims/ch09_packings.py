@@ -1,6 +1,8 @@
 """Registry of the Section 4 claims that our own random specimens check (sizes only; the measurements come later)."""
-from . import packing
-from .computed import computes
+from .. import packing
+from .registry import Claims
+
+CLAIMS = Claims()
 
 
 def _stored_size(size):
@@ -11,13 +13,13 @@ def _stored_size(size):
     return counts.pop()
 
 
-@computes("s4-spheres-small")
+@CLAIMS.computes("s4-spheres-small")
 def spheres_small(claim_id):
     """Spheres in our stored small specimens (Section 4: Specimens 1-3 have 3430)."""
     return _stored_size(3430)
 
 
-@computes("s4-spheres-large")
+@CLAIMS.computes("s4-spheres-large")
 def spheres_large(claim_id):
     """Spheres in our stored large specimen (Section 4: Specimens 4-6 have 29 660)."""
     return _stored_size(29660)

@@ -1,0 +1,33 @@
+"""The claims stage: what computes each reproduced claim of the ledger, from the package alone (never from the paper).
+
+One module per chapter, in the book's order (``ch01_cubic_cells`` ...
+``ch11_literature``); each holds the functions its chapter shows and calls,
+and a ``CLAIMS`` map from claim id to the computation of the value.
+``REGISTRY`` gathers them; ``derivations.ledger.compute(claim_id)`` calls it.
+Nothing here imports the ledger.
+
+>>> from derivations.claims import REGISTRY
+>>> REGISTRY["count-bcc-cell"]()
+9
+"""
+from . import (ch01_cubic_cells, ch02_fcc_rotation, ch03_bcc_rotation, ch04_sc_shear, ch05_homogenization, ch06_arrays,
+               ch07_precompression, ch08_dem, ch09_packings, ch10_specimens, ch11_literature)
+
+__all__ = ["CHAPTERS", "REGISTRY"]
+
+#: The chapter modules, in the book's order.
+CHAPTERS = (ch01_cubic_cells, ch02_fcc_rotation, ch03_bcc_rotation, ch04_sc_shear, ch05_homogenization, ch06_arrays,
+            ch07_precompression, ch08_dem, ch09_packings, ch10_specimens, ch11_literature)
+
+
+def _gather():
+    registry = {}
+    for chapter in CHAPTERS:
+        twice = set(registry) & set(chapter.CLAIMS)
+        if twice:
+            raise ValueError(f"claims {sorted(twice)} are computed in two chapters")
+        registry.update(chapter.CLAIMS)
+    return registry
+
+
+REGISTRY = _gather()
