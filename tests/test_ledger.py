@@ -1,5 +1,8 @@
 """The ledger: every stated number present, every reproduced claim checked by its notebook and recomputed."""
+import csv
 import dataclasses
+import functools
+import io
 import json
 import re
 import subprocess
@@ -10,7 +13,7 @@ import pytest
 import sympy
 
 from derivations import ledger
-from derivations.computed import REGISTRY
+from derivations.claims import REGISTRY
 
 ROOT = Path(__file__).resolve().parents[1]
 CLAIMS = ledger.claims()
@@ -42,9 +45,16 @@ def test_reproduced_claim_is_checked_by_its_notebook(claim_id):
     assert claim_id in checked_ids(entry.notebook), f"no ledger.check output for {claim_id} in {entry.notebook}"
 
 
+@pytest.fixture(scope="module")
+def computed_once():
+    """ledger.compute, each claim computed once for this module: verify and the command line share the values."""
+    return functools.lru_cache(maxsize=None)(ledger.compute)
+
+
 @pytest.mark.parametrize("claim_id", [i for i, c in CLAIMS.items() if c.status in ("reproduced", "differs")])
-def test_reproduced_claim_is_recomputed_by_the_package(claim_id):
-    assert claim_id in REGISTRY, f"{claim_id} is {CLAIMS[claim_id].status} but derivations.computed does not compute it"
+def test_reproduced_claim_is_recomputed_by_the_package(claim_id, computed_once, monkeypatch):
+    assert claim_id in REGISTRY, f"{claim_id} is {CLAIMS[claim_id].status} but derivations.claims does not compute it"
+    monkeypatch.setattr(ledger, "compute", computed_once)
     ledger.verify(claim_id)
 
 
@@ -113,18 +123,33 @@ def test_check_refuses_a_claim_neither_reproduced_nor_differing(status, monkeypa
         ledger.check(other.id, entry.value)
 
 
-def test_command_line_prints_table_counts_and_json(capsys):
+def test_command_line_prints_table_counts_and_json(capsys, computed_once, monkeypatch):
+    # the table computes nothing: run it as a user would (about a second), the exit code included
     table = subprocess.run([sys.executable, "-m", "derivations.ledger"], capture_output=True, text=True,
                            check=True, cwd=ROOT).stdout
     counts = ledger.status_counts()
     assert f"reproduced: {counts['reproduced']}" in table and f"(total {len(CLAIMS)})" in table
-    # --json in-process (the recomputations share the caches of the tests above)
+    # --json and --csv in-process, every claim computed once for the module (shared with the tests above)
+    monkeypatch.setattr(ledger, "compute", computed_once)
     assert ledger.main(["--json"]) == 0
-    entries = json.loads(capsys.readouterr().out)
+    text = capsys.readouterr().out
+    entries = json.loads(text)
     assert [e["id"] for e in entries] == list(CLAIMS)
     by_id = {e["id"]: e for e in entries}
     assert by_id["count-bcc-27"]["computed"] == "41635" and by_id["count-bcc-27"]["stated"] == "41635"
     assert all(e["computed"] is not None for e in entries if e["status"] in ("reproduced", "differs"))
+    assert all((e["computed"] is None) == (e["id"] not in REGISTRY) for e in entries)
+    assert text == ledger.json_text(values=ledger.computed_values())  # what --json prints is json_text
+    assert ledger.main(["--csv"]) == 0
+    rows = list(csv.DictReader(io.StringIO(capsys.readouterr().out)))
+    assert [r["id"] for r in rows] == list(CLAIMS) and tuple(rows[0]) == ledger.CSV_COLUMNS
+    assert all(r["computed"] == (by_id[r["id"]]["computed"] or "") for r in rows)
+
+
+def test_command_line_refuses_json_and_csv_together(capsys):
+    with pytest.raises(SystemExit) as exit_:
+        ledger.main(["--json", "--csv"])
+    assert exit_.value.code == 2 and "not allowed with argument" in capsys.readouterr().err
 
 
 # ledger.agrees, the comparison of a computed value with the stated one, branch by branch.
