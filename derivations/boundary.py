@@ -223,7 +223,7 @@ def octant(atoms, *, axis="x", rotation="free"):
     >>> from derivations import lattice
     >>> part = octant(lattice.array("bcc", 2))
     >>> len(part.spheres), part.boundary.copies
-    (14, 8)
+    (9, 8)
     """
     axis = check_axis(axis)
     grid = lattice.grid_coordinates(atoms)

@@ -1,14 +1,11 @@
-"""The LAMMPS input, its run and cache, and the pre-compressed cell's linearisation (Section 2.2)."""
+"""The LAMMPS input, its run and cache (the pre-compressed cell's linearisation is tests/test_precompression.py)."""
 import json
-import math
 
 import numpy as np
 import pytest
-import sympy
 
-from derivations import cells, dem, lattice, precompression, response
+from derivations import dem, lattice, precompression
 from derivations.claims import ch08_dem
-from derivations.symbols import K_n, K_t
 
 
 # ---------------------------------------------------------------- LAMMPS input generation
@@ -92,60 +89,6 @@ def test_cached_lone_fcc_with_rotation_is_eq4_star_with_xi_11_15():
 
 
 # ---------------------------------------------------------------- the pre-stressed linearisation
-@pytest.mark.parametrize("kind", ["fcc", "bcc"])
-@pytest.mark.parametrize("rotation", ["free", "prohibited"])
-def test_zero_overlap_is_the_exact_linear_cell(kind, rotation):
-    exact = response.poisson_ratio(response.wall_forces(cells.uniaxial(kind, "lone", rotation)))
-    for a in (0.25, 1.0, 1.75):
-        value = float(exact.subs(K_t, sympy.nsimplify(a) * K_n))
-        assert abs(precompression.poisson_ratio(kind, 0.0, a, rotation) - value) < 1e-12
-
-
-def test_overlap_to_zero_gives_one_half():
-    assert abs(precompression.poisson_ratio("bcc", 0.0, 0.7) - 0.5) < 1e-13
-    excess = [precompression.poisson_ratio("bcc", f * 2, 0.7) - 0.5 for f in (1e-3, 1e-4, 1e-5, 1e-6)]
-    assert all(a > b > 0 for a, b in zip(excess, excess[1:]))
-    assert abs(excess[-1] / 1e-6 - 0.75) < 1e-3
-
-
-def test_section_2_2_numbers():
-    assert round(precompression.poisson_ratio("bcc", 0.02, 0.5), 3) == 0.508
-    assert round(precompression.poisson_ratio("bcc", 0.002, 0.5), 4) == 0.5008
-
-
-def test_geometric_stiffness_is_what_moves_nu():
-    """Without the -(N0/L) term the pre-compressed BCC cell would stay at exactly 1/2."""
-    atoms = lattice.cell("bcc")
-    K, _ = precompression.prestressed_stiffness(atoms, 0.02, 1.0, 0.5)
-    K0, _ = precompression.prestressed_stiffness(atoms, 0.0, 1.0, 0.5)
-    assert not np.allclose(K, K0)
-    assert np.allclose(K, K.T)
-
-
-def test_tangent_stiffness_has_no_negative_mode():
-    eig = precompression.tangent_eigenvalues("bcc", 0.02, 0.5)
-    assert eig.min() > -1e-12 and (np.abs(eig) < 1e-12).sum() == 11
-
-
-@pytest.mark.parametrize("overlap", [-0.1, 2.0, float("nan"), math.inf, True])
-def test_bad_overlap(overlap):
-    with pytest.raises(ValueError, match="overlap"):
-        precompression.poisson_ratio("bcc", overlap, 0.5)
-
-
-@pytest.mark.parametrize("a", [-1, float("nan")])
-def test_bad_alpha(a):
-    with pytest.raises(ValueError, match="alpha"):
-        precompression.poisson_ratio("bcc", 0.01, a)
-
-
-def test_bad_stress_lever_and_axis():
-    with pytest.raises(ValueError, match="stress"):
-        precompression.poisson_ratio("bcc", 0.01, 0.5, stress="pk2")
-    with pytest.raises(ValueError, match="lever"):
-        precompression.poisson_ratio("bcc", 0.01, 0.5, lever="contact")
-    with pytest.raises(ValueError, match="axis"):
-        precompression.uniaxial_response("bcc", 0.01, 0.5, axis=5)
 
 
 def test_dem_agreement_tolerance_is_not_trivially_met():
@@ -157,20 +100,3 @@ def test_dem_agreement_tolerance_is_not_trivially_met():
     assert worst > 100 * ch08_dem.DEM_AGREEMENT
 
 
-def test_prestressed_solve_reports_an_excited_zero_energy_mode():
-    """The pre-stressed cell goes through the common solver: its spins are reported, and a load on one is an error."""
-    import numpy as np
-    from derivations import boundary, lattice, precompression, solve
-
-    atoms = lattice.cell("bcc")
-    asm = precompression.prestressed_assembly(atoms, 0.02)
-    walls = boundary.walls(atoms, [-1.0, 0.0, 0.0])
-    problem = solve.Problem(asm, walls)
-    mechanisms = problem.mechanisms(0.5)
-    assert mechanisms.count == 11 and len(mechanisms.spins(asm.contacts)) == 8  # 8 corner spins, 3 other (as unstressed)
-    corner = int(np.where(np.bincount(np.r_[asm.contacts.i, asm.contacts.j]) == 1)[0][0])
-    c = int(np.where((asm.contacts.i == corner) | (asm.contacts.j == corner))[0][0])
-    forces = np.zeros(6 * len(atoms))
-    forces[6 * corner + 3:6 * corner + 6] = asm.normals[c]  # a moment about the contact normal: it drives the spin
-    with pytest.raises(ValueError, match="excites a zero-energy mode: sphere .* spins about its contact normal"):
-        solve.Problem(asm, walls, forces=forces).solve(0.5)

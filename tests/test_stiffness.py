@@ -1,0 +1,90 @@
+"""The stiffness stage: one contact law, and the two backends (exact rational, sparse CSR) that assemble it."""
+import numpy as np
+import pytest
+import sympy
+
+from derivations import cells, contacts, lattice, response, solve, stiffness
+from derivations.symbols import K_n, K_t, delta11
+
+
+def test_one_contact_law_feeds_both_backends(monkeypatch):
+    """Change the law in its one place (K_t doubled): the exact cell and the sparse array both change, and agree."""
+    def nu_exact():
+        return response.poisson_ratio(cells.uniaxial("fcc", rotation="free"))
+
+    def nu_sparse(alpha):
+        return response.poisson_ratio(solve.uniaxial_problem(lattice.array("fcc", 2), rotation="free").solve(alpha))
+
+    exact_before, sparse_before = nu_exact(), nu_sparse(0.5)
+    law = stiffness.contact_matrix
+    monkeypatch.setattr(stiffness, "contact_matrix", lambda n, kn, kt: law(n, kn, 2 * kt))
+    exact_after, sparse_after = nu_exact(), nu_sparse(0.5)
+    assert sympy.simplify(exact_after - exact_before) != 0
+    assert abs(sparse_after - sparse_before) > 1e-3
+    # the doubled law is the old law at twice K_t, in both backends
+    assert sympy.simplify(exact_after - exact_before.subs(K_t, 2 * K_t)) == 0
+    monkeypatch.setattr(stiffness, "contact_matrix", law)
+    assert abs(sparse_after - nu_sparse(1.0)) < 1e-12
+
+
+@pytest.mark.parametrize("kind", ["fcc", "bcc", "sc"])
+@pytest.mark.parametrize("element", ["lone", "material"])
+def test_exact_and_sparse_assemblies_are_the_same_matrices(kind, element):
+    """The exact backend's rational A, B (rotation dofs scaled by s) are the sparse backend's, scaled back."""
+    net = contacts.network(lattice.cell(kind), element=element)
+    A_exact, B_exact = (np.array(M.to_Matrix(), dtype=float) for M in stiffness.assemble_exact(net))
+    _, s = net.grid()
+    scale = np.tile([1.0, 1.0, 1.0, float(s), float(s), float(s)], net.n_spheres)  # R theta = s phi
+    asm = stiffness.assemble(net)
+    for exact, sparse in ((A_exact, asm.A), (B_exact, asm.B)):
+        np.testing.assert_allclose(exact / np.outer(scale, scale), sparse.toarray(), rtol=0, atol=1e-14)
+
+
+def test_rigid_motions_strain_no_contact():
+    """A rigid translation and a rigid rotation of two touching spheres leave Delta = 0 (the law is objective)."""
+    rng = np.random.default_rng(1)
+    n = rng.standard_normal(3)
+    n /= np.linalg.norm(n)
+    B = stiffness.relative_displacement_operator(n)
+    omega, u = rng.standard_normal(3), rng.standard_normal(3)
+    R = 1.0
+    x_i, x_j = np.zeros(3), 2 * R * n
+    translation = np.r_[u, 0, 0, 0, u, 0, 0, 0]
+    rotation = np.r_[np.cross(omega, x_i), R * omega, np.cross(omega, x_j), R * omega]
+    assert np.allclose(B @ translation, 0)
+    assert np.allclose(B @ rotation, 0, atol=1e-14)
+    # a rolling motion (equal and opposite spins about an axis normal to n) is not rigid: it strains the contact
+    t = np.cross(n, rng.standard_normal(3))
+    assert np.linalg.norm(B @ np.r_[0, 0, 0, R * t, 0, 0, 0, -R * t]) == pytest.approx(0.0, abs=1e-14)
+    assert np.linalg.norm(B @ np.r_[0, 0, 0, R * t, 0, 0, 0, R * t]) > 1e-3
+
+
+def test_contact_block_has_the_rank_of_its_springs():
+    n = np.array([1.0, 2.0, 2.0]) / 3
+    normal = stiffness.contact_block(n, 1.0, 0.0)
+    tangential = stiffness.contact_block(n, 0.0, 1.0)
+    assert np.linalg.matrix_rank(normal, tol=1e-10) == 1
+    assert np.linalg.matrix_rank(tangential, tol=1e-10) == 2
+    assert np.linalg.eigvalsh(normal + 0.3 * tangential).min() > -1e-12
+
+
+def test_exact_and_numeric_laws_agree():
+    exact = stiffness.contact_block(sympy.Matrix([1, 1, 0]) / sympy.sqrt(2), 2, sympy.Rational(1, 3))
+    n = np.array([1.0, 1.0, 0.0]) / np.sqrt(2)
+    np.testing.assert_allclose(stiffness.contact_block(n, 2.0, 1 / 3), np.array(exact, dtype=float), atol=1e-14)
+    f = stiffness.contact_force(sympy.Matrix([1, 0, 0]), sympy.Matrix([-delta11, 0, 0]), K_n, K_t)
+    assert f == sympy.Matrix([-K_n * delta11, 0, 0])
+
+
+def test_assembly_options_are_checked():
+    net = contacts.network(lattice.cell("sc"))
+    with pytest.raises(ValueError, match="extra blocks have shape"):
+        stiffness.assemble(net, extra=np.zeros((3, 12, 12)))
+    asm = stiffness.assemble(net)
+    np.testing.assert_allclose(asm.stiffness(0.25).toarray(), (asm.A + 0.25 * asm.B).toarray())
+    with pytest.raises(ValueError, match="alpha = K_t/K_n = -1"):
+        asm.stiffness(-1)
+    with pytest.raises(ValueError, match="not on a lattice grid"):
+        ghost = lattice.unit_cell("fcc")
+        ghost.info["kind"] = "hcp"
+        contacts.network(ghost, found=contacts.find_contacts(lattice.unit_cell("fcc"))).grid()
