@@ -63,6 +63,10 @@ class Boundary:
     force on the wall of axis k, times ``factor``; ``strain``: the imposed mean
     strain of a periodic cell (its stress replaces the wall forces);
     ``copies``: how many such pieces make the whole (8 for an octant).
+
+    >>> b = Boundary(2, {0: 0.0, 6: -1.0})
+    >>> b.free[:3], len(b.free)
+    ([1, 2, 3], 10)
     """
 
     n_spheres: int
@@ -73,6 +77,10 @@ class Boundary:
     copies: int = 1
     strain: np.ndarray = None
     axis: int = None
+
+    def __post_init__(self):
+        if isinstance(self.n_spheres, bool) or not isinstance(self.n_spheres, (int, np.integer)) or self.n_spheres < 1:
+            raise ValueError(f"n_spheres = {self.n_spheres!r} must be a whole number >= 1")
 
     @property
     def free(self):
@@ -107,7 +115,7 @@ def wall_masks(atoms):
     """Which spheres lie on which wall, (N, 3, 2): a random specimen's recorded masks, or the lattice's faces.
 
     >>> from derivations import lattice
-    >>> wall_masks(lattice.cell("sc"))[:, 0, 1].sum()  # the face x = a of the SC cell
+    >>> int(wall_masks(lattice.cell("sc"))[:, 0, 1].sum())  # the face x = a of the SC cell
     4
     """
     if "wall_masks" in atoms.info:
@@ -201,7 +209,12 @@ def periodic(atoms, strain, *, rotation="free"):
 
 @dataclass
 class Octant:
-    """One octant of a cube array: its spheres (indices in the whole array), network and boundary."""
+    """One octant of a cube array: its spheres (indices in the whole array), network and boundary (``octant``).
+
+    >>> from derivations import lattice
+    >>> octant(lattice.array("fcc", 2)).network.n_spheres
+    14
+    """
 
     spheres: np.ndarray
     network: object

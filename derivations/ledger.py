@@ -15,13 +15,13 @@ import io
 import json
 import sys
 from collections import Counter
-from dataclasses import asdict, dataclass
+from dataclasses import asdict
 from functools import lru_cache
 from pathlib import Path
 
 import sympy
-import yaml
 
+from .paper import CLAIMS_FILE, KINDS, STATUSES, Claim, claim, claims
 from .ledger_display import STATUS_BADGES, Check, Checks, Unchecked, checks, claim_target, format_value, latex_value
 from .symbols import NAMESPACE
 
@@ -29,78 +29,15 @@ __all__ = ["Claim", "Check", "Checks", "Unchecked", "claims", "claim", "agrees",
            "status_counts", "ROOT", "entries_with_values", "computed_values", "json_text", "csv_table", "chapter_title",
            "format_value", "latex_value", "claim_target", "STATUS_BADGES", "main", "CLAIMS_FILE", "STATUSES", "KINDS", "CSV_COLUMNS"]
 
-CLAIMS_FILE = Path(__file__).with_name("data") / "claims.yaml"
-STATUSES = ("reproduced", "differs", "not reproducible here", "pending")
-KINDS = ("exact", "number", "count", "claim")
-FIELDS = ("id", "where", "statement", "kind", "stated", "tolerance", "status", "reason", "notebook")
-
-
-@dataclass(frozen=True)
-class Claim:
-    """One stated number or checkable statement of the paper."""
-
-    id: str
-    where: str
-    statement: str
-    kind: str
-    stated: object
-    tolerance: float
-    status: str
-    reason: str
-    notebook: str
-
-    @property
-    def value(self):
-        """The stated value: a sympy expression (exact), float (number), int (count) or the claim itself."""
-        if self.kind == "exact":
-            return sympy.sympify(str(self.stated), locals=NAMESPACE, rational=True)
-        if self.kind == "number":
-            return float(self.stated)
-        if self.kind == "count":
-            return int(self.stated)
-        return self.stated
-
-
-def _validate(entry, position):
-    keys = tuple(entry)
-    if keys != FIELDS:
-        raise ValueError(f"ledger entry {position} ({entry.get('id')!r}) has keys {keys}; expected {FIELDS}")
-    if entry["kind"] not in KINDS:
-        raise ValueError(f"ledger entry {entry['id']!r}: kind {entry['kind']!r} is not one of {KINDS}")
-    if entry["status"] not in STATUSES:
-        raise ValueError(f"ledger entry {entry['id']!r}: status {entry['status']!r} is not one of {STATUSES}")
-    if entry["kind"] == "number" and not float(entry["tolerance"]) > 0:
-        raise ValueError(f"ledger entry {entry['id']!r}: a number needs a positive tolerance, got {entry['tolerance']!r}")
-    if entry["status"] != "reproduced" and not entry["reason"]:
-        raise ValueError(f"ledger entry {entry['id']!r} is {entry['status']!r} and needs a reason")
-
-
-@lru_cache(maxsize=None)
-def claims(path=CLAIMS_FILE):
-    """All claims by id, in the order of the file, each entry validated."""
-    entries = yaml.safe_load(Path(path).read_text())
-    out = {}
-    for position, entry in enumerate(entries):
-        _validate(entry, position)
-        if entry["id"] in out:
-            raise ValueError(f"ledger id {entry['id']!r} appears twice")
-        out[entry["id"]] = Claim(**entry)
-    return out
-
-
-def claim(claim_id):
-    """The claim with this id (KeyError naming it if the ledger has none)."""
-    try:
-        return claims()[claim_id]
-    except KeyError:
-        raise KeyError(f"no claim {claim_id!r} in the ledger {CLAIMS_FILE.name}") from None
-
-
 def agrees(entry, computed, given=None):
     """Whether a computed value reproduces the stated one: exactly (sympy), or within the tolerance.
 
     ``given`` substitutes values for symbols of the stated expression first, for
     a claim stated as a formula with a parameter, e.g. Eq. (7) "with xi = 0".
+    A number agrees within its absolute tolerance (|computed - stated| <= tolerance).
+
+    >>> agrees(claim("s22-bcc-precomp-001"), 0.5076), agrees(claim("s22-bcc-precomp-001"), 0.51)
+    (True, False)
     """
     stated = entry.value
     if given:
@@ -156,7 +93,11 @@ def unchecked(*claim_ids):
 
 
 def compute(claim_id):
-    """The value the package computes for a claim, and the parameters it is compared at: (value, given or None)."""
+    """The value the package computes for a claim, and the parameters it is compared at: (value, given or None).
+
+    >>> compute("count-fcc-2")
+    (63, None)
+    """
     from .claims import REGISTRY
 
     claim(claim_id)
@@ -167,7 +108,11 @@ def compute(claim_id):
 
 
 def verify(claim_id):
-    """Recompute a claim with the package and check it (the tests' route; notebooks derive and call check)."""
+    """Recompute a claim with the package and check it (the tests' route; notebooks call check on the same functions).
+
+    >>> verify("eq7-bcc-xi").status
+    'reproduced'
+    """
     value, given = compute(claim_id)
     return check(claim_id, value, given)
 
@@ -178,7 +123,11 @@ def _value_of(claim_id, values):
 
 
 def status_counts():
-    """How many claims have each status."""
+    """How many claims have each status.
+
+    >>> sum(status_counts().values()) == len(claims())
+    True
+    """
     counts = Counter(c.status for c in claims().values())
     return {s: counts.get(s, 0) for s in STATUSES}
 
@@ -188,6 +137,10 @@ def entries_with_values(*, values=None):
 
     ``values``: what :func:`computed_values` returned, to reuse computations already made
     (every claim the package computes must be in it); by default each is computed here.
+
+    >>> rows = entries_with_values(values={i: (0, None) for i in claims()} | {"count-bcc-cell": (9, None)})
+    >>> rows[1]["id"], rows[1]["computed"]
+    ('count-bcc-cell', '9')
     """
     from .claims import REGISTRY
 
@@ -248,7 +201,8 @@ def computed_values(*, ids=None):
 def json_text(*, values=None):
     """The ledger as JSON text, exactly what ``python -m derivations.ledger --json`` prints.
 
-    >>> json.loads(json_text(values=computed_values()))[0]["id"]  # doctest: +SKIP
+    >>> from derivations.claims import REGISTRY
+    >>> json.loads(json_text(values={i: (0, None) for i in REGISTRY}))[0]["id"]  # stand-in values; by default computed
     'count-fcc-cell'
     """
     return json.dumps(entries_with_values(values=values), indent=1) + "\n"
@@ -281,7 +235,14 @@ def csv_table(*, values=None, statuses=STATUSES):
 
 
 def main(argv=None):
-    """Print the ledger table and its status counts, or (--json) every entry with its values, or (--csv) as CSV."""
+    """Print the ledger table and its status counts, or (--json) every entry with its values, or (--csv) as CSV.
+
+    >>> try:
+    ...     main(["--jso"])  # abbreviations are refused
+    ... except SystemExit as stop:
+    ...     stop.code
+    2
+    """
     parser = argparse.ArgumentParser(prog="python -m derivations.ledger", description=__doc__.splitlines()[0],
                                      allow_abbrev=False)
     output = parser.add_mutually_exclusive_group()

@@ -198,7 +198,13 @@ class Checks(PlainText):
 
 
 def checks(items):
-    """Gather checks (``check(...)`` results) into one block: a table on the page, one line each in text."""
+    """Gather checks (``check(...)`` results) into one block: a table on the page, one line each in text.
+
+    >>> from derivations import ledger
+    >>> print(checks([ledger.check("count-bcc-cell", 9), ledger.check("count-sc-cell", 8)]))  # doctest: +ELLIPSIS
+    count-bcc-cell: stated 9, computed 9: reproduced...
+    count-sc-cell: stated 8, computed 8: reproduced...
+    """
     items = tuple(items)
     if not items or not all(isinstance(c, Check) for c in items):
         raise TypeError("checks() takes a non-empty sequence of ledger.check(...) results")

@@ -133,8 +133,10 @@ def write_downloads(folder, *, values=None, stem="ledger"):
     The ledger page does this at build time and links both files with MyST's {download} role.
 
     >>> import tempfile
-    >>> with tempfile.TemporaryDirectory() as folder:  # doctest: +SKIP
-    ...     [p.name for p in write_downloads(folder)]   # about a minute: computes every claim
+    >>> from derivations.claims import REGISTRY
+    >>> zeros = {i: (0, None) for i in REGISTRY}  # stand-in values (by default every claim is computed: a minute)
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     [p.name for p in write_downloads(folder, values=zeros)]
     ['ledger.csv', 'ledger.json']
     """
     folder = Path(folder)

@@ -27,6 +27,10 @@ class Solution:
     """What both kinds of solution answer, as methods (``solve.ExactSolution``, ``solve.ArraySolution``).
 
     A subclass has ``boundary``, ``network``, ``q`` and ``reactions``.
+
+    >>> from derivations import cells
+    >>> cells.uniaxial("sc").poisson_ratio()
+    0
     """
 
     def wall_forces(self):
@@ -157,8 +161,8 @@ def boundary_work(solution):
     """Work of the boundary on an exact solution, 1/2 sum_p q_p r_p (equals the stored energy at equilibrium).
 
     >>> from derivations import cells
-    >>> boundary_work(cells.uniaxial("sc"))
-    K_n*delta11**2
+    >>> boundary_work(cells.uniaxial("sc"))  # 1/2 (4 K_n delta11) delta11
+    2*K_n*delta11**2
     """
     return sympy.factor(sympy.Rational(1, 2) * sum(solution.q[d] * r for d, r in solution.reactions.items()))
 
@@ -174,5 +178,11 @@ def rotating_spheres(solution):
 
 
 def tangential_displacements(solution):
-    """The tangential relative displacement of every active contact (exact solution; list of 3-vectors)."""
+    """The tangential relative displacement of every active contact (exact solution; list of 3-vectors).
+
+    >>> from derivations import cells
+    >>> import sympy
+    >>> all(v == sympy.zeros(3, 1) for v in tangential_displacements(cells.uniaxial("sc")))
+    True
+    """
     return [solution.tangential_displacement(c) for c in range(len(solution.network.contacts))]

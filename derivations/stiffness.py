@@ -191,7 +191,13 @@ def assemble_exact(network):
 # ---------------------------------------------------------------- the sparse backend
 @dataclass
 class Assembly:
-    """A network and its stiffness K = K_n A + K_t B (6N x 6N, CSR, one sparsity pattern for both)."""
+    """A network and its stiffness K = K_n A + K_t B (6N x 6N, CSR, one sparsity pattern for both) (``assemble``).
+
+    >>> from derivations import contacts, lattice
+    >>> asm = assemble(contacts.network(lattice.cell("sc")))
+    >>> asm.n_spheres, asm.stiffness(0.5).shape
+    (8, (48, 48))
+    """
 
     network: object
     A: sp.csr_matrix

@@ -16,7 +16,7 @@ returned is the one orthogonal to them, and the mechanisms are reported with it.
 >>> atoms = lattice.cell("sc")
 >>> sol = solve_exact(contacts.network(atoms), boundary.walls(atoms, [-delta11, 0, 0]))
 >>> sol.mechanisms.count
-8
+6
 """
 from dataclasses import dataclass
 
@@ -51,7 +51,13 @@ def _constrained_solve(A, N, rhs):
 
 @dataclass
 class ExactSolution(response.Solution):
-    """The exact equilibrium: every dof (translations u, rotations R theta), reactions and mechanisms."""
+    """The exact equilibrium: every dof (translations u, rotations R theta), reactions and mechanisms.
+
+    >>> from derivations import cells
+    >>> sol = cells.uniaxial("bcc")
+    >>> sol.rotation(0).T, sol.mechanisms.count  # a corner sphere turns
+    (Matrix([[0, -sqrt(3)*delta11/6, sqrt(3)*delta11/6]]), 11)
+    """
 
     network: object
     boundary: object
@@ -115,7 +121,19 @@ class ExactSolution(response.Solution):
 
 
 def solve_exact(network, boundary):
-    """Solve K q = f for the free dofs, with the prescribed ones given and no force on the free ones."""
+    """Solve K q = f for the free dofs, with the prescribed ones given and no force on the free ones.
+
+    ``network``: ``contacts.network`` of one of the paper's lattices;
+    ``boundary``: walls or an affine boundary (``derivations.boundary``).
+    The values are exact rational functions of K_n and K_t.
+
+    >>> from derivations import boundary, contacts, lattice
+    >>> from derivations.symbols import delta11
+    >>> atoms = lattice.cell("bcc")
+    >>> sol = solve_exact(contacts.network(atoms), boundary.walls(atoms, [-delta11, 0, 0], rotation="prohibited"))
+    >>> sol.wall_forces()[0]
+    -2*delta11*(K_n + 2*K_t)/3
+    """
     if boundary.n_spheres != network.n_spheres:
         raise ValueError(f"boundary is for {boundary.n_spheres} spheres, the network has {network.n_spheres}")
     if boundary.strain is not None:

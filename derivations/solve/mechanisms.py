@@ -43,6 +43,10 @@ class Mechanisms:
     solver, rotations as R theta); ``local`` spans the same space with one
     ``pivots`` dof per mode; ``free`` are the free dofs' global indices;
     ``trivial`` names modes removed before the search (every rotation at alpha = 0).
+
+    >>> from derivations import cells
+    >>> cells.uniaxial("bcc").mechanisms.summary()
+    '11 zero-energy modes (11 of them rotations only)'
     """
 
     basis: object
@@ -232,7 +236,13 @@ def null_space(K, tol=MECHANISM_TOLERANCE, keep=None):
 
 
 def find_mechanisms(K, free, trivial="", keep=None):
-    """The zero-energy modes of K (on the free dofs ``free``), with one pivot dof per mode to hold at zero."""
+    """The zero-energy modes of K (on the free dofs ``free``), with one pivot dof per mode to hold at zero.
+
+    >>> import scipy.sparse as sp
+    >>> m = find_mechanisms(sp.csr_matrix(np.array([[1.0, -1.0], [-1.0, 1.0]])), free=np.array([3, 4]))
+    >>> m.count, m.spheres(0)
+    (1, {0: ['rotation']})
+    """
     N = null_space(K, keep=keep)
     free = np.asarray(free)
     if N.shape[1] == 0:

@@ -7,7 +7,7 @@ run (``one_blas_thread``): on two cores the two pools otherwise fight.
 
 >>> import numpy as np, scipy.sparse as sp
 >>> f = Factor(upper(sp.csr_matrix(np.array([[2.0, 1.0], [1.0, 2.0]]))))
->>> f.solve(np.array([[3.0], [3.0]])).ravel().tolist()
+>>> np.round(f.solve(np.array([[3.0], [3.0]])).ravel(), 12).tolist()
 [1.0, 1.0]
 >>> f.free()
 """
@@ -26,7 +26,11 @@ __all__ = ["Factor", "FactorisationError", "one_blas_thread", "upper"]
 
 
 class FactorisationError(RuntimeError):
-    """PARDISO could not factorise the matrix, or had to perturb a pivot (the matrix is singular)."""
+    """PARDISO could not factorise the matrix, or had to perturb a pivot (the matrix is singular).
+
+    >>> issubclass(FactorisationError, RuntimeError)
+    True
+    """
 
 
 @lru_cache(maxsize=1)
@@ -46,7 +50,14 @@ def _openblas_libraries():
 
 
 def one_blas_thread(function):
-    """Run ``function`` with numpy's OpenBLAS on one thread (PARDISO's OpenMP threads keep the cores)."""
+    """Run ``function`` with numpy's OpenBLAS on one thread (PARDISO's OpenMP threads keep the cores).
+
+    >>> @one_blas_thread
+    ... def trace(m):
+    ...     return float(np.trace(m @ m))
+    >>> trace(np.eye(3))
+    3.0
+    """
     @wraps(function)
     def wrapper(*args, **kwargs):
         libs = _openblas_libraries()
@@ -72,7 +83,11 @@ def _locate_mkl():
 
 
 def upper(M):
-    """The upper triangle of a symmetric sparse matrix, CSR with sorted indices (what PARDISO reads)."""
+    """The upper triangle of a symmetric sparse matrix, CSR with sorted indices (what PARDISO reads).
+
+    >>> upper(sp.csr_matrix(np.ones((2, 2)))).toarray().tolist()
+    [[1.0, 1.0], [0.0, 1.0]]
+    """
     U = sp.triu(M, format="csr")
     U.sort_indices()
     return U
@@ -86,6 +101,12 @@ class Factor:
     the columns of b; ``free()`` releases PARDISO's memory. With
     ``allow_perturbed=False`` a perturbed pivot (a singular matrix) raises
     ``FactorisationError``.
+
+    >>> f = Factor(upper(sp.csr_matrix(np.diag([2.0, 4.0]))))
+    >>> f.refactor([1.0, 1.0])
+    >>> f.solve(np.array([[3.0], [5.0]])).ravel().tolist()
+    [3.0, 5.0]
+    >>> f.free()
     """
 
     def __init__(self, pattern, allow_perturbed=True):

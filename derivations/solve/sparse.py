@@ -34,7 +34,16 @@ __all__ = ["ArraySolution", "Problem", "Regime", "krylov_sweep", "octant_problem
 
 
 class Regime:
-    """The reduced system of one regime (alpha > 0 or alpha = 0): kept dofs, pattern, mechanisms, factor."""
+    """The reduced system of one regime (alpha > 0 or alpha = 0): kept dofs, pattern, mechanisms, factor.
+
+    At alpha = 0 the rotations carry no stiffness and are dropped; one dof per
+    zero-energy mode is held at zero; the pattern is analysed once.
+
+    >>> from derivations import lattice
+    >>> problem = uniaxial_problem(lattice.cell("bcc"))
+    >>> problem.regime(1.0).mechanisms.count, problem.regime(0.0).mechanisms.trivial
+    (11, '27 rotation dofs carry no stiffness at alpha = 0 (set to zero)')
+    """
 
     def __init__(self, A, B, free, rotations_dropped):
         self.free = np.asarray(free)
@@ -117,7 +126,13 @@ class Regime:
 # ---------------------------------------------------------------- the problem and its solution
 @dataclass
 class ArraySolution(response.Solution):
-    """The equilibrium at one alpha (K_n = 1, K_t = alpha; lengths in the imposed displacement)."""
+    """The equilibrium at one alpha (K_n = 1, K_t = alpha; lengths in the imposed displacement).
+
+    >>> from derivations import lattice
+    >>> s = uniaxial_problem(lattice.cell("fcc"), rotation="prohibited").solve(1.0)
+    >>> round(s.poisson_ratio(), 12) + 0.0, round(s.energy(), 12)  # Eq. (4) at alpha = 1: nu = 0
+    (0.0, 3.0)
+    """
 
     problem: object
     alpha: float
@@ -184,6 +199,12 @@ class Problem:
     (walls, periodic strain or octant), which also says how its forces are
     read; ``forces``: external forces on the dofs (6N), e.g. a preload.
     Solutions are ``ArraySolution``; read them with ``derivations.response``.
+
+    >>> from derivations import boundary, contacts, lattice, stiffness
+    >>> atoms = lattice.cell("fcc")
+    >>> problem = Problem(stiffness.assemble(contacts.network(atoms)), boundary.walls(atoms, [-1.0, 0.0, 0.0]))
+    >>> [round(float(nu), 6) for nu in problem.sweep([0.0, 0.5, 1.0])]  # Eq. (4)*, zeta = 11/15
+    [0.333333, 0.188119, 0.071429]
     """
 
     def __init__(self, assembly, boundary, *, forces=None):
@@ -303,7 +324,15 @@ class Problem:
 
 
 def share_regimes(problems):
-    """Let problems with the same spheres, contacts and free dofs (loads differ) share mechanisms and factorisations."""
+    """Let problems with the same spheres, contacts and free dofs (loads differ) share mechanisms and factorisations.
+
+    >>> from derivations import lattice, stiffness, contacts
+    >>> atoms = lattice.unit_cell("fcc")
+    >>> asm = stiffness.assemble(contacts.network(atoms))
+    >>> x, y = share_regimes([periodic_problem(atoms, axis=k, assembly=asm) for k in ("x", "y")])
+    >>> x.regime(1.0) is y.regime(1.0)
+    True
+    """
     first = problems[0]
     for p in problems[1:]:
         if p.assembly is not first.assembly or not np.array_equal(p.free, first.free):
@@ -326,6 +355,11 @@ def krylov_sweep(problems, alphas, tol=1e-13, max_dim=1000):
     extreme alphas; it grows until every
     load's residual |b - K x| is below tol |b| at every alpha.
     Returns one list of solutions (one per alpha) per problem.
+
+    >>> from derivations import lattice
+    >>> (s,), = krylov_sweep([uniaxial_problem(lattice.cell("bcc"), rotation="prohibited")], [0.5])
+    >>> round(s.poisson_ratio(), 12)  # Eq. (6): (1 - alpha) / (2 + alpha)
+    0.2
     """
     alphas = [check_alpha(a) for a in alphas]
     if not alphas or min(alphas) <= 0:
@@ -387,6 +421,10 @@ def uniaxial_problem(atoms, *, axis="x", rotation="free", element="lone", gaps=(
     contacts (``packing.atoms_contacts`` for a random specimen); ``assembly``:
     a ready ``stiffness.Assembly`` of these atoms (``element``, ``gaps`` and
     ``found`` are then not used).
+
+    >>> from derivations import lattice
+    >>> round(uniaxial_problem(lattice.cell("bcc"), axis="y").solve(0.3).poisson_ratio(), 12)  # xi = 0: nu = 1/2
+    0.5
     """
     axis = _boundary.check_axis(axis)
     if assembly is None:
@@ -397,7 +435,12 @@ def uniaxial_problem(atoms, *, axis="x", rotation="free", element="lone", gaps=(
 
 
 def periodic_problem(atoms, *, axis="x", rotation="free", found=None, assembly=None):
-    """A periodic cell (bulk material) under the mean uniaxial strain eps_axis = -1, others zero."""
+    """A periodic cell (bulk material) under the mean uniaxial strain eps_axis = -1, others zero.
+
+    >>> from derivations import lattice
+    >>> round(periodic_problem(lattice.unit_cell("bcc")).solve(0.5).poisson_ratio(), 12)  # no rotation effect
+    0.2
+    """
     axis = _boundary.check_axis(axis)
     if not all(atoms.pbc):
         raise ValueError("periodic_problem needs a periodic cell (atoms.pbc all True), e.g. lattice.unit_cell")
@@ -412,6 +455,12 @@ def octant_problem(atoms, *, axis="x", rotation="free"):
     """Uniaxial strain of a cube array between walls, solved on one octant (``boundary.octant``).
 
     ``problem.octant_of`` holds the octant's spheres as indices of the whole array.
+
+    >>> from derivations import lattice
+    >>> atoms = lattice.array("fcc", 2)
+    >>> whole, part = uniaxial_problem(atoms).solve(0.5), octant_problem(atoms).solve(0.5)
+    >>> abs(whole.poisson_ratio() - part.poisson_ratio()) < 1e-12, len(part.problem.octant_of)
+    (True, 14)
     """
     part = _boundary.octant(atoms, axis=axis, rotation=rotation)
     problem = Problem(stiffness.assemble(part.network), part.boundary)
