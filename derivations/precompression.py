@@ -46,7 +46,7 @@ def geometric_blocks(normals, preload_over_length):
     One 12 x 12 block per contact on (u_i, R theta_i, u_j, R theta_j); the
     rotations do not enter (the branch turns with the centres only).
 
-    >>> geometric_blocks(np.array([[1.0, 0.0, 0.0]]), 0.5)[0, 1, 1]  # u_iy against u_iy
+    >>> float(geometric_blocks(np.array([[1.0, 0.0, 0.0]]), 0.5)[0, 1, 1])  # u_iy against u_iy
     -0.5
     """
     n = np.asarray(normals, float)
@@ -78,7 +78,13 @@ def prestressed_assembly(atoms, overlap, *, lever="midpoint"):
 
 
 def prestressed_stiffness(atoms, overlap, K_n=1.0, K_t=1.0, lever="midpoint"):
-    """(K, positions): the dense tangent stiffness (6N x 6N, dofs u and R theta) at K_n, K_t, and the shortened centres."""
+    """(K, positions): the dense tangent stiffness (6N x 6N, dofs u and R theta) at K_n, K_t, and the shortened centres.
+
+    >>> from derivations import lattice
+    >>> K, x = prestressed_stiffness(lattice.cell("bcc"), 0.02)
+    >>> K.shape, bool(np.allclose(K, K.T)), round(float(x[:, 0].max()), 6)  # the cell edge a (L / 2R)
+    ((54, 54), True, 2.286307)
+    """
     asm = prestressed_assembly(atoms, overlap, lever=lever)
     R = float(atoms.info["R"])
     K = (K_n * asm.A + K_t * asm.B).toarray()
@@ -93,6 +99,10 @@ def uniaxial_response(kind, overlap, alpha, rotation="free", R=1.0, axis=0, leve
     wall forces) and the cell edge a0 = (L/2R) a of the pre-compressed cell.
     Solved by the sparse solver (``solve.Problem``), which reports the
     zero-energy modes and refuses a load that excites one.
+
+    >>> out = uniaxial_response("bcc", 0.0, 0.5, rotation="prohibited")
+    >>> [round(float(f), 6) for f in out["dF"]], out["F0"].tolist()  # no preload: Eq. (6)'s cell
+    ([-1.333333, -0.333333, -0.333333], [0.0, 0.0, 0.0])
     """
     alpha = stiffness.check_alpha(alpha)
     axis = boundary.check_axis(axis)
@@ -121,7 +131,12 @@ def uniaxial_response(kind, overlap, alpha, rotation="free", R=1.0, axis=0, leve
 
 
 def tangent_eigenvalues(kind, overlap, alpha, rotation="free", R=1.0, n=1):
-    """Eigenvalues of the tangent stiffness on the free dofs of the walled cell: a negative one would be a buckling mode."""
+    """Eigenvalues of the tangent stiffness on the free dofs of the walled cell: a negative one would be a buckling mode.
+
+    >>> eig = tangent_eigenvalues("bcc", 0.02, 0.5)
+    >>> bool(eig.min() > -1e-12), int((abs(eig) < 1e-12).sum())  # no buckling; the 11 mechanisms of Chapter 3
+    (True, 11)
+    """
     atoms = lattice.array(kind, n, R)
     K, _ = prestressed_stiffness(atoms, check_overlap(overlap, R), 1.0, stiffness.check_alpha(alpha))
     free = boundary.walls(atoms, [0, 0, 0], rotation=rotation).free
@@ -135,6 +150,9 @@ def poisson_ratio(kind, overlap, alpha, rotation="free", R=1.0, stress="force", 
     fixed); "cauchy": increments of wall force over the current face area, so
     the lateral stress increment includes the preload acting on a face that
     shrinks with the axial strain.
+
+    >>> round(float(poisson_ratio("bcc", 0.02, 0.5)), 4)  # Section 2.2: 0.508 at an overlap of 0.01 D (D = 2)
+    0.5076
     """
     if stress not in ("force", "cauchy"):
         raise ValueError(f"stress = {stress!r}: allowed are 'force' and 'cauchy'")
