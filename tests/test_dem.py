@@ -93,8 +93,8 @@ def test_cached_lone_fcc_with_rotation_is_eq4_star_with_xi_11_15():
 
 def test_dem_agreement_tolerance_is_not_trivially_met():
     """A wrong reference (rotation prohibited for the free FCC cell) must fail the DEM comparison."""
-    exact_prohibited = ch08_dem.linear_nu("fcc", "prohibited")
-    free = ch08_dem.dem_nu("fcc", 1, "free")
+    exact_prohibited = ch08_dem.linear_nu(kind="fcc", rotation="prohibited")
+    free = ch08_dem.dem_nu(kind="fcc", n=1, rotation="free")
     from derivations.symbols import alpha
     worst = max(abs(nu - float(exact_prohibited.subs(alpha, a))) for a, nu in free.items())
     assert worst > 100 * ch08_dem.DEM_AGREEMENT

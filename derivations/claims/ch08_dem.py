@@ -11,6 +11,10 @@ from .. import cells, dem, response
 from .registry import Claims
 from ..symbols import K_n, K_t, alpha, delta11
 
+__all__ = ["CLAIMS", "DEM_AGREEMENT", "SIGNIFICANT", "SLIP_FREE_MU", "LARGE_INCREMENT", "linear_nu", "dem_nu",
+           "largest_deviation", "rotation_raises_nu", "largest_force_ratio", "agrees_without_rotation",
+           "agrees_with_rotation", "slip_free", "exact_face_forces", "face_forces_agree", "gaps_form"]
+
 CLAIMS = Claims()
 
 #: |nu_DEM - nu_linear| allowed for "agrees": the DEM's preload (overlap 1e-5 D) shifts nu by about 0.75e-5.
@@ -19,76 +23,132 @@ DEM_AGREEMENT = 1e-4
 SIGNIFICANT = 1e-3
 #: No slip: the largest |F_t| / |F_n| stays below this friction coefficient (any realistic mu is larger).
 SLIP_FREE_MU = 0.01
-#: Diameter D = 2R of the spheres of the cache and of the pre-compression solves (R = 1).
-D = 2.0
+#: Settings of the gap runs: the lone FCC cell pre-compressed to 0.01 D and loaded by 0.0045 D (D = 2R = 2).
+LARGE_INCREMENT = {"overlap": 0.02, "increment": 0.009}
 
 
 @lru_cache(maxsize=None)
-def linear_nu(kind, rotation):
-    """nu(alpha) of the lone cell between frictionless walls, solved exactly (derivations.cells)."""
+def linear_nu(*, kind, rotation):
+    """nu(alpha) of the lone cell between frictionless walls, solved exactly (derivations.cells).
+
+    >>> linear_nu(kind="bcc", rotation="free")
+    1/2
+    """
     nu = response.poisson_ratio(response.wall_forces(cells.uniaxial(kind, "lone", rotation)))
     return sympy.factor(nu.subs(K_t, alpha * K_n))
 
 
-def dem_nu(kind, n, rotation):
-    """{alpha: nu} of the cached LAMMPS runs at the book's default loading."""
+def dem_nu(*, kind, n, rotation):
+    """{alpha: nu} of the cached LAMMPS runs at the book's default loading.
+
+    >>> round(dem_nu(kind="bcc", n=1, rotation="free")[0.5], 4)
+    0.5
+    """
     return {a: dem.cached(kind, n, rotation, a)["nu"] for a in dem.ALPHAS}
 
 
-def largest_deviation(kind, rotation):
-    """max over alpha of |nu_DEM - nu_exact| for the lone cell."""
-    exact = linear_nu(kind, rotation)
-    return max(abs(nu - float(exact.subs(alpha, a))) for a, nu in dem_nu(kind, 1, rotation).items())
+def largest_deviation(*, kind, rotation):
+    """max over alpha of |nu_DEM - nu_exact| for the lone cell.
+
+    >>> largest_deviation(kind="bcc", rotation="free") < 1e-4
+    True
+    """
+    exact = linear_nu(kind=kind, rotation=rotation)
+    return max(abs(nu - float(exact.subs(alpha, a))) for a, nu in dem_nu(kind=kind, n=1, rotation=rotation).items())
 
 
-def rotation_raises_nu(kind):
-    """nu_DEM with rotation free exceeds nu_DEM with rotation prohibited by > SIGNIFICANT at every alpha > 0."""
-    free, prohibited = dem_nu(kind, 1, "free"), dem_nu(kind, 1, "prohibited")
+def rotation_raises_nu(*, kind):
+    """Whether nu_DEM with rotation free exceeds nu_DEM with rotation prohibited by > SIGNIFICANT at every alpha > 0.
+
+    >>> rotation_raises_nu(kind="bcc")
+    True
+    """
+    free, prohibited = dem_nu(kind=kind, n=1, rotation="free"), dem_nu(kind=kind, n=1, rotation="prohibited")
     return all(free[a] - prohibited[a] > SIGNIFICANT for a in dem.ALPHAS if a > 0)
 
 
-def largest_force_ratio(kind):
-    """The largest tangential/normal contact-force ratio over the lone cell's cached runs (both rotations)."""
+def largest_force_ratio(*, kind):
+    """The largest tangential/normal contact-force ratio over the lone cell's cached runs (both rotations).
+
+    >>> round(largest_force_ratio(kind="fcc"), 4)
+    0.007
+    """
     return max(dem.cached(kind, 1, r, a)["max_Ft_over_Fn"] for r in ("free", "prohibited") for a in dem.ALPHAS)
 
 
-@CLAIMS.computes("s21-fcc-norot-dem", "s22-bcc-norot-dem")
-def dem_agrees_without_rotation(claim_id):
-    """DEM with rotation prohibited reproduces Eq. (4) (FCC) or Eq. (6) (BCC) to DEM_AGREEMENT."""
-    kind = "fcc" if claim_id.startswith("s21") else "bcc"
-    return largest_deviation(kind, "prohibited") < DEM_AGREEMENT
+def agrees_without_rotation(*, kind):
+    """Whether DEM with rotation prohibited reproduces Eq. (4) (FCC) or Eq. (6) (BCC) to DEM_AGREEMENT.
+
+    >>> agrees_without_rotation(kind="bcc")
+    True
+    """
+    return largest_deviation(kind=kind, rotation="prohibited") < DEM_AGREEMENT
 
 
-@CLAIMS.computes("s21-fcc-rot-dem", "s22-bcc-rot-dem")
-def dem_agrees_with_rotation(claim_id):
-    """DEM with rotation free is above Eq. (4)/(6) and matches Eq. (4)* with xi = 11/15 / Eq. (6)* with xi = 0."""
-    kind = "fcc" if claim_id.startswith("s21") else "bcc"
-    return rotation_raises_nu(kind) and largest_deviation(kind, "free") < DEM_AGREEMENT
+def agrees_with_rotation(*, kind):
+    """Whether DEM with rotation free is above Eq. (4)/(6) and matches Eq. (4)* with xi = 11/15 / Eq. (6)* with xi = 0.
+
+    >>> agrees_with_rotation(kind="bcc")
+    True
+    """
+    return rotation_raises_nu(kind=kind) and largest_deviation(kind=kind, rotation="free") < DEM_AGREEMENT
 
 
-@CLAIMS.computes("s21-fcc-noslip", "s22-bcc-noslip")
-def no_slip(claim_id):
-    """|F_t| / |F_n| < SLIP_FREE_MU at every contact of every lone-cell run: no slip for any mu above that."""
-    return largest_force_ratio("fcc" if claim_id.startswith("s21") else "bcc") < SLIP_FREE_MU
+def slip_free(*, kind):
+    """Whether |F_t| / |F_n| < SLIP_FREE_MU at every contact of every lone-cell run: no slip for any mu above that.
+
+    >>> slip_free(kind="fcc")
+    True
+    """
+    return largest_force_ratio(kind=kind) < SLIP_FREE_MU
 
 
-@CLAIMS.computes("appA-lone-dem")
-def lone_fcc_face_forces(claim_id):
-    """DEM face-force increments of the lone FCC cell without rotation equal the exact cell's (Appendix A's
-    -3(K_n + K_t) and -(3/2)(K_n - K_t), derived in ``cells``), per unit wall displacement, K_n = 1."""
-    exact = cells.face_forces("fcc", "lone", "prohibited")
+@lru_cache(maxsize=None)
+def _face_forces(kind, rotation):
+    return cells.face_forces(kind, "lone", rotation)
+
+
+def exact_face_forces(*, kind, rotation, alpha):
+    """(F11, F22, F33) of the exact lone cell per unit wall displacement, K_n = 1, K_t = alpha (derived in ``cells``).
+
+    >>> exact_face_forces(kind="fcc", rotation="prohibited", alpha=0.5)  # -3(K_n + K_t), -(3/2)(K_n - K_t)
+    (-4.5, -0.75, -0.75)
+    """
+    return tuple(float(F.subs({K_n: 1, K_t: alpha, delta11: 1})) for F in _face_forces(kind, rotation))
+
+
+def face_forces_agree(*, kind, rotation):
+    """Whether the lone cell's DEM face-force increments equal the exact cell's to DEM_AGREEMENT of the largest.
+
+    >>> face_forces_agree(kind="bcc", rotation="prohibited")
+    True
+    """
     ok = True
     for a in dem.ALPHAS:
-        dF = dem.cached("fcc", 1, "prohibited", a)["dF"]
-        expected = [float(F.subs({K_n: 1, K_t: a, delta11: 1})) for F in exact]
+        dF = dem.cached(kind, 1, rotation, a)["dF"]
+        expected = exact_face_forces(kind=kind, rotation=rotation, alpha=a)
         scale = max(abs(e) for e in expected)
         ok &= all(abs(f - e) < DEM_AGREEMENT * scale for f, e in zip(dF, expected))
     return bool(ok)
 
 
-@CLAIMS.computes("s21-fcc-gaps-form")
-def gaps_form(claim_id):
-    """Whether the corner - face-centre contacts on the loaded faces lose normal force in the DEM (Section 2.1)."""
-    runs = [dem.cached("fcc", 1, r, 0.5, {"overlap": 0.02, "increment": 0.009}) for r in ("free", "prohibited")]
+def gaps_form():
+    """Whether the corner - face-centre contacts on the loaded faces of the lone FCC cell lose normal force in the DEM.
+
+    >>> gaps_form()
+    False
+    """
+    runs = [dem.cached("fcc", 1, r, 0.5, LARGE_INCREMENT) for r in ("free", "prohibited")]
     runs += [dem.cached("fcc", 1, r, a) for r in ("free", "prohibited") for a in dem.ALPHAS]
     return any(run["max_Fn_change_loaded_faces"] > 1e-6 for run in runs)
+
+
+CLAIMS.add("s21-fcc-norot-dem", lambda: agrees_without_rotation(kind="fcc"))
+CLAIMS.add("s22-bcc-norot-dem", lambda: agrees_without_rotation(kind="bcc"))
+CLAIMS.add("s21-fcc-rot-dem", lambda: agrees_with_rotation(kind="fcc"))
+CLAIMS.add("s22-bcc-rot-dem", lambda: agrees_with_rotation(kind="bcc"))
+CLAIMS.add("s21-fcc-noslip", lambda: slip_free(kind="fcc"))
+CLAIMS.add("s22-bcc-noslip", lambda: slip_free(kind="bcc"))
+# Appendix A's -3(K_n + K_t) and -(3/2)(K_n - K_t) of the lone FCC cell without rotation.
+CLAIMS.add("appA-lone-dem", lambda: face_forces_agree(kind="fcc", rotation="prohibited"))
+CLAIMS.add("s21-fcc-gaps-form", gaps_form)
