@@ -71,10 +71,10 @@ def test_bcc_mechanisms_are_counted_and_unloaded():
 
 
 def test_sc_shear_loses_half_its_stiffness_with_one_gap():
-    from derivations.claims.ch04_sc_shear import sc_shear
+    from derivations.claims.ch04_sc_shear import sc_C3, sc_gaps
 
-    assert sympy.simplify(sc_shear("s23-sc-C3-gap") / sc_shear("s23-sc-C3-all")) == sympy.Rational(1, 2)
-    assert sc_shear("fig7-sc-C3") == 0
+    assert sympy.simplify(sc_C3(gaps=sc_gaps("one gap")) / sc_C3()) == sympy.Rational(1, 2)
+    assert sc_C3(gaps=sc_gaps("fig7")) == 0
 
 
 def test_removing_a_missing_contact_is_an_error():
@@ -135,10 +135,10 @@ def test_rigid_body_motions_strain_no_contact(kind):
 
 
 def test_sc_shear_rotations_and_force_in_absolute_terms():
-    from derivations.claims.ch04_sc_shear import _sc_shear
+    from derivations.claims.ch04_sc_shear import sc_shear
     from derivations.symbols import Delta
 
-    sol = _sc_shear("all")
+    sol = sc_shear()
     assert {sol.rotation(s)[2] for s in range(8)} == {-Delta / 4}
     top = [s for s, p in enumerate(lattice.grid_coordinates(sol.network.atoms).tolist()) if p[1] == 2]
     assert sympy.factor(sum(sol.reactions[6 * s] for s in top)) == 2 * Delta * K_t

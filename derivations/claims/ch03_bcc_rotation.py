@@ -1,6 +1,7 @@
-"""Chapter 3, the BCC cell with rotation (Section 2.2, Eq. 7).
+"""Chapter 3, the BCC cell with rotation (Section 2.2, Eq. 7): wall forces, nu = 1/2, no tangential slide, xi = 0.
 
-Each claim id maps to the computation of its value (``CLAIMS``); ``derivations.claims`` gathers them.
+Each function is one step the chapter shows; ``CLAIMS`` (registered at the bottom) maps each
+claim id to the call that computes its value; ``derivations.claims`` gathers them.
 """
 from functools import lru_cache
 
@@ -11,34 +12,134 @@ from ..symbols import K_n, K_t, alpha
 from .ch02_fcc_rotation import cell_moduli
 from .registry import Claims
 
+__all__ = ["CLAIMS", "STRAIN_MODES", "bcc_uniaxial", "bcc_wall_forces", "bcc_xi", "bcc_nu", "bcc_eq6star",
+           "bcc_tangential_by_mode", "bcc_no_tangential", "bcc_moduli", "bcc_eq7"]
+
 CLAIMS = Claims()
+
+#: The six strain modes of Section 2.2: three normal strains between frictionless walls (eps11 along x, ...)
+#: and three shears with the corner spheres moved affinely (gamma23 in the y-z plane, ...).
+STRAIN_MODES = ("eps11", "eps22", "eps33", "gamma23", "gamma13", "gamma12")
+
+_ROTATIONS = ("free", "prohibited")
+_MODULI = ("C1", "C2", "C3")
+
+
+def _check_rotation(rotation):
+    if rotation not in _ROTATIONS:
+        raise ValueError(f"rotation = {rotation!r}: allowed are 'free' and 'prohibited'")
+    return rotation
 
 
 @lru_cache(maxsize=None)
-def _bcc(rotation, axis=0):
+def _uniaxial(rotation, axis):
     return cells.uniaxial("bcc", "lone", rotation, axis=axis)
 
 
-@CLAIMS.computes("eq7-bcc-xi", "s22-bcc-rot-nu", "s22-eq6star")
-def bcc_uniaxial(claim_id):
-    """xi and nu of the lone BCC cell, rotation free against prohibited."""
-    F_free, F_prohibited = response.wall_forces(_bcc("free")), response.wall_forces(_bcc("prohibited"))
-    xi_bcc = response.xi(F_free[0], F_prohibited[0])
-    if claim_id == "eq7-bcc-xi":
-        return xi_bcc
-    nu = sympy.factor(response.poisson_ratio(F_free).subs(K_t, alpha * K_n))
-    return (nu, {"alpha_star": xi_bcc * alpha}) if claim_id == "s22-eq6star" else nu
+@lru_cache(maxsize=None)
+def _shear(plane):
+    return cells.shear("bcc", "lone", "free", plane=plane)
 
 
-@CLAIMS.computes("s22-bcc-no-tangential")
-def bcc_no_tangential(claim_id):
-    """No tangential relative displacement in any of the six strain modes, rotation free."""
-    modes = [_bcc("free", axis) for axis in range(3)]
-    modes += [cells.shear("bcc", "lone", "free", plane=p) for p in ((1, 2), (0, 2), (0, 1))]
-    return all(v == sympy.zeros(3, 1) for m in modes for v in response.tangential_displacements(m))
+def bcc_uniaxial(*, rotation="free", axis=0):
+    """The lone BCC cell compressed by delta11 along ``axis`` between frictionless walls (exact solution, cached).
+
+    >>> bcc_uniaxial(rotation="free").mechanisms.count
+    11
+    """
+    return _uniaxial(_check_rotation(rotation), axis)
 
 
-@CLAIMS.computes("eq7-bcc-C1", "eq7-bcc-C2", "eq7-bcc-C3")
-def bcc_eq7(claim_id):
-    """The BCC cell's moduli with rotation free, compared with Eq. (7) at xi = 0 (read off F11)."""
-    return cell_moduli("bcc", "material", "free")[claim_id[-2:]], {"xi": bcc_uniaxial("eq7-bcc-xi")}
+def bcc_wall_forces(*, rotation="free"):
+    """(F11, F22, F33) of the lone BCC cell compressed along x, rotation free or prohibited.
+
+    >>> bcc_wall_forces(rotation="free")
+    (-2*K_n*delta11/3, -2*K_n*delta11/3, -2*K_n*delta11/3)
+    """
+    return response.wall_forces(bcc_uniaxial(rotation=rotation))
+
+
+def bcc_xi():
+    """xi of the lone BCC cell, read off F11 with rotation free against rotation prohibited (Eq. 7: xi = 0).
+
+    >>> bcc_xi()
+    0
+    """
+    return response.xi(bcc_wall_forces(rotation="free")[0], bcc_wall_forces(rotation="prohibited")[0])
+
+
+def bcc_nu(*, rotation="free"):
+    """Poisson's ratio nu = F22 / (F11 + F22) of the lone BCC cell, in alpha = K_t / K_n.
+
+    >>> bcc_nu(rotation="free")
+    1/2
+    >>> bcc_nu(rotation="prohibited")
+    -(alpha - 1)/(alpha + 2)
+    """
+    return sympy.factor(response.poisson_ratio(bcc_wall_forces(rotation=rotation)).subs(K_t, alpha * K_n))
+
+
+def bcc_eq6star():
+    """nu with rotation free and the alpha* = xi alpha at which it is compared with Eq. (6)*: (nu, {"alpha_star": ...}).
+
+    >>> bcc_eq6star()
+    (1/2, {'alpha_star': 0})
+    """
+    return bcc_nu(rotation="free"), {"alpha_star": bcc_xi() * alpha}
+
+
+def _mode_solution(mode):
+    if mode.startswith("eps"):
+        return bcc_uniaxial(rotation="free", axis=int(mode[-1]) - 1)
+    return _shear(tuple(int(k) - 1 for k in mode[-2:]))
+
+
+def bcc_tangential_by_mode():
+    """{strain mode: (contacts, whether every tangential relative displacement is zero)}, rotation free (Section 2.2).
+
+    >>> bcc_tangential_by_mode()["gamma12"]
+    (8, True)
+    """
+    out = {}
+    for mode in STRAIN_MODES:
+        slides = response.tangential_displacements(_mode_solution(mode))
+        out[mode] = (len(slides), all(v == sympy.zeros(3, 1) for v in slides))
+    return out
+
+
+def bcc_no_tangential():
+    """Whether no contact of the lone BCC cell slides tangentially in any of the six strain modes, rotation free.
+
+    >>> bcc_no_tangential()
+    True
+    """
+    return all(vanishes for _, vanishes in bcc_tangential_by_mode().values())
+
+
+def bcc_moduli(*, rotation="free"):
+    """The BCC cell's C1, C2, C3 (lone cell = material element: no contact lies in a face).
+
+    >>> bcc_moduli(rotation="free")["C3"]
+    sqrt(3)*K_n/(6*R)
+    """
+    return dict(cell_moduli("bcc", "material", _check_rotation(rotation)))
+
+
+def bcc_eq7(*, modulus):
+    """One modulus of the BCC cell with rotation free and the xi at which it is compared with Eq. (7): (C, {"xi": ...}).
+
+    >>> bcc_eq7(modulus="C1")
+    (sqrt(3)*K_n/(6*R), {'xi': 0})
+    """
+    if modulus not in _MODULI:
+        raise ValueError(f"modulus = {modulus!r}: allowed are 'C1', 'C2', 'C3'")
+    return bcc_moduli(rotation="free")[modulus], {"xi": bcc_xi()}
+
+
+CLAIMS.add("eq7-bcc-xi", bcc_xi)
+CLAIMS.add("s22-bcc-rot-nu", lambda: bcc_nu(rotation="free"))
+CLAIMS.add("s22-eq6star", bcc_eq6star)
+CLAIMS.add("s22-bcc-no-tangential", bcc_no_tangential)
+CLAIMS.add("eq7-bcc-C1", lambda: bcc_eq7(modulus="C1"))
+CLAIMS.add("eq7-bcc-C2", lambda: bcc_eq7(modulus="C2"))
+CLAIMS.add("eq7-bcc-C3", lambda: bcc_eq7(modulus="C3"))

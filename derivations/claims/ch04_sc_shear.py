@@ -1,101 +1,295 @@
 """Chapter 4, the SC cell in shear and its mechanisms (Section 2.3, Eq. 8, Figs. 6 and 7).
 
-Each claim id maps to the computation of its value (``CLAIMS``); ``derivations.claims`` gathers them.
+The lone SC cell's top layer (y = 2R) is moved by Delta along x, every sphere translated with
+the shear and free to rotate; contacts removed as infinitesimal gaps (``sc_gaps``) turn the
+shear into a mechanism step by step. Each function is one step the chapter shows; ``CLAIMS``
+(registered at the bottom) maps each claim id to the call that computes its value.
 """
 from functools import lru_cache
 
 import sympy
 
 from .. import cells, lattice, response
-from ..symbols import R
+from ..symbols import Delta, R, delta_t
 from .ch02_fcc_rotation import cell_moduli
+from .ch03_bcc_rotation import bcc_moduli
 from .registry import Claims
+
+__all__ = ["CLAIMS", "SC_CASES", "XI_CELLS", "sc_index", "sc_gaps", "sc_shear", "sc_strain", "sc_turns", "sc_slides",
+           "sc_delta_t", "sc_Delta_of_delta_t", "sc_top_force", "sc_shear_stress", "sc_C3", "sc_moduli", "sc_xi",
+           "sc_eq8", "sc_C1_checks", "sc_C1_unchanged", "cell_xis", "xi_range", "xi0_cells", "isotropy_defect",
+           "xi0_not_isotropic"]
 
 CLAIMS = Claims()
 
+#: The paper's three examples, {case: label}: every contact active, Fig. 6's one gap, Fig. 7's four gaps.
+SC_CASES = {"all": "all active", "one gap": "one gap", "fig7": "Fig. 7"}
 
-def _sc_index():
+#: The cells whose xi ``cell_xis`` collects (Chapters 2-4).
+XI_CELLS = ("FCC, lone", "FCC, material", "BCC", "SC shear")
+
+_AXES = "xyz"
+
+
+def sc_index():
+    """{grid position (x, y, z) / R: sphere index} of the SC cell's eight spheres (a cube of edge 2R).
+
+    >>> sc_index()[2, 2, 2]
+    7
+    """
     return {tuple(p): s for s, p in enumerate(lattice.grid_coordinates(lattice.cell("sc")).tolist())}
 
 
 def sc_gaps(case):
-    """Fig. 6's single gap (front bottom pair) or Fig. 7's four gaps (every contact with normal x)."""
-    index = _sc_index()
+    """The contacts a case removes: none ("all"), Fig. 6's front bottom pair ("one gap"), every contact with normal x ("fig7").
+
+    >>> sc_gaps("one gap")
+    ((0, 4),)
+    """
+    index = sc_index()
+    if case == "all":
+        return ()
     if case == "one gap":
         return ((index[0, 0, 0], index[2, 0, 0]),)
-    return tuple((index[0, y, z], index[2, y, z]) for y in (0, 2) for z in (0, 2))
+    if case == "fig7":
+        return tuple((index[0, y, z], index[2, y, z]) for y in (0, 2) for z in (0, 2))
+    raise ValueError(f"case = {case!r}: allowed are {', '.join(map(repr, SC_CASES))}")
+
+
+def _pairs(gaps):
+    return tuple((int(i), int(j)) for i, j in gaps)
 
 
 @lru_cache(maxsize=None)
-def _sc_shear(case):
-    from ..symbols import Delta
-
-    gaps = () if case == "all" else sc_gaps(case)
+def _shear(gaps):
     return cells.shear("sc", "lone", "free", gaps, gamma=Delta / (2 * R), simple=True)
 
 
-def _sc_top_stress(case):
-    """sigma_xy = (top layer's x force) / (4R)^2, in Delta."""
-    top = [s for s, p in enumerate(lattice.grid_coordinates(lattice.cell("sc")).tolist()) if p[1] == 2]
-    sol = _sc_shear(case)
-    return sympy.factor(sum(sol.reactions[6 * s] for s in top) / (4 * R) ** 2)
+def sc_shear(*, gaps=()):
+    """The lone SC cell with its top layer moved by Delta along x, rotations free, these contacts removed (cached).
+
+    >>> sc_shear(gaps=sc_gaps("fig7")).mechanisms.count
+    10
+    """
+    return _shear(_pairs(gaps))
 
 
-def _sc_delta_t():
-    """Tangential slide of the contacts across the shear plane, and the clockwise rotation theta."""
-    sol = _sc_shear("all")
-    vertical = [c for c in range(len(sol.network.contacts)) if sol.network.grid()[0][c][1] != 0]
-    return sol.tangential_displacement(vertical[0])[0], -sol.rotation(0)[2] / R
+def sc_strain():
+    """The shear strain 2 eps_xy = (top layer's x displacement - bottom's) / 2R.
+
+    >>> sc_strain()
+    Delta/(2*R)
+    """
+    solution, index = sc_shear(), sc_index()
+    return (solution.translation(index[0, 2, 0])[0] - solution.translation(index[0, 0, 0])[0]) / (2 * R)
 
 
-@CLAIMS.computes("s23-sc-strain", "s23-sc-delta-t", "s23-sc-moment", "s23-sc-stress-all", "s23-sc-stress-gap",
-          "s23-sc-C3-all", "s23-sc-C3-gap", "fig7-sc-C3", "eq8-sc-C3")
-def sc_shear(claim_id):
-    """The SC cell's top layer moved by Delta, rotations free (Section 2.3, Figs. 6, 7)."""
-    from ..symbols import Delta, delta_t
+def sc_turns(*, gaps=()):
+    """{sphere: R theta}, each sphere's clockwise rotation (theta = -theta_z) at its edge.
 
-    if claim_id == "s23-sc-strain":
-        sol = _sc_shear("all")
-        index = _sc_index()
-        return (sol.translation(index[0, 2, 0])[0] - sol.translation(index[0, 0, 0])[0]) / (2 * R)
-    dt, theta_value = _sc_delta_t()
-    Delta_of_dt = sympy.solve(sympy.Eq(delta_t, dt), Delta)[0]
-    if claim_id == "s23-sc-delta-t":
-        return dt, {"theta": theta_value}
-    if claim_id == "s23-sc-moment":
-        return Delta_of_dt
-    if claim_id in ("s23-sc-stress-all", "s23-sc-stress-gap"):
-        return sympy.factor(_sc_top_stress("all" if claim_id.endswith("all") else "one gap").subs(Delta, Delta_of_dt))
-    case = {"s23-sc-C3-all": "all", "s23-sc-C3-gap": "one gap", "fig7-sc-C3": "fig7", "eq8-sc-C3": "one gap"}[claim_id]
-    C3 = sympy.factor(_sc_top_stress(case) / (Delta / (2 * R)))
-    if claim_id == "eq8-sc-C3":
-        return C3, {"xi": response.xi(C3, cell_moduli("sc", "material", "prohibited")["C3"])}
-    return C3
+    >>> sc_turns()[0]
+    Delta/4
+    """
+    solution = sc_shear(gaps=gaps)
+    return {s: -solution.rotation(s)[2] for s in range(len(solution.network.atoms))}
 
 
-@CLAIMS.computes("s23-sc-C1-unchanged")
-def sc_C1_unchanged(claim_id):
-    """C1 along y, z unchanged by Fig. 7's gaps; along x those gaps close under compression."""
-    gaps = sc_gaps("fig7")
-    same = all(response.wall_forces(cells.uniaxial("sc", "material", "free", gaps, axis))[axis]
-               == response.wall_forces(cells.uniaxial("sc", "material", "free", (), axis))[axis] for axis in (1, 2))
-    compressed = cells.uniaxial("sc", "material", "free", (), 0)
-    return same and all(compressed.translation(j)[0] - compressed.translation(i)[0] < 0 for i, j in gaps)
+def sc_slides(*, gaps=(), normal="y"):
+    """{contact: tangential relative displacement (3-vector)} of the active contacts whose normal is along ``normal``.
+
+    >>> [v[0] for v in sc_slides(normal="y").values()]
+    [Delta/2, Delta/2, Delta/2, Delta/2]
+    """
+    if normal not in _AXES:
+        raise ValueError(f"normal = {normal!r}: allowed are 'x', 'y', 'z'")
+    solution = sc_shear(gaps=gaps)
+    direction = solution.network.grid()[0]
+    k = _AXES.index(normal)
+    return {c: solution.tangential_displacement(c) for c in range(len(solution.network.contacts)) if direction[c][k] != 0}
 
 
-@CLAIMS.computes("s23-xi-range")
-def xi_range(claim_id):
-    """Every xi of the FCC, BCC and SC cells lies in [0, 1]."""
-    values = [v for el in ("lone", "material") for v in cells.xi_per_modulus("fcc", el).values()]
-    values += list(cells.xi_per_modulus("bcc", "material").values())
-    C3_ref = cell_moduli("sc", "material", "prohibited")["C3"]
-    values += [sympy.cancel(sc_shear(i) / C3_ref) for i in ("s23-sc-C3-all", "s23-sc-C3-gap", "fig7-sc-C3")]
-    return all(0 <= v <= 1 for v in values)
+def sc_delta_t():
+    """The slide delta_t of the contacts across the shear plane and the one rotation theta of every sphere: (delta_t, {"theta": ...}).
+
+    >>> sc_delta_t()
+    (Delta/2, {'theta': Delta/(4*R)})
+    """
+    slides = {v[0] for v in sc_slides(normal="y").values()}
+    turns = set(sc_turns().values())
+    if len(slides) != 1 or len(turns) != 1:
+        raise ValueError(f"the SC shear is not uniform: slides {slides}, rotations {turns}")
+    return slides.pop(), {"theta": turns.pop() / R}
 
 
-@CLAIMS.computes("s3-xi0-not-isotropic")
-def xi0_not_isotropic(claim_id):
-    """The Fig. 7 SC cell and the lone BCC cell with rotation violate C3 = (C1 - C2) / 2."""
-    sc7 = cells.cubic_moduli("sc", "material", "free", sc_gaps("fig7"), axis=1)  # C1 measured along y
-    bcc = cell_moduli("bcc", "material", "free")
-    return all(sympy.simplify(C["C3"] - (C["C1"] - C["C2"]) / 2) != 0 for C in (sc7, bcc))
+def sc_Delta_of_delta_t():
+    """Delta in terms of delta_t, from each sphere's moment balance (all contacts active): Delta = 2 delta_t.
+
+    >>> sc_Delta_of_delta_t()
+    2*delta_t
+    """
+    return sympy.solve(sympy.Eq(delta_t, sc_delta_t()[0]), Delta)[0]
+
+
+def sc_top_force(*, gaps=()):
+    """The x force the top layer's spheres carry (the sum of their x reactions).
+
+    >>> sc_top_force()
+    2*Delta*K_t
+    """
+    solution = sc_shear(gaps=gaps)
+    top = [s for p, s in sc_index().items() if p[1] == 2]
+    return sympy.factor(sum(solution.reactions[6 * s] for s in top))
+
+
+def sc_shear_stress(*, gaps=(), in_delta_t=False):
+    """sigma_xy = top force / (4R)^2, in Delta (or, ``in_delta_t``, in the all-active slide delta_t = Delta / 2).
+
+    >>> sc_shear_stress(in_delta_t=True)
+    K_t*delta_t/(4*R**2)
+    """
+    sigma = sympy.factor(sc_top_force(gaps=gaps) / (4 * R) ** 2)
+    return sympy.factor(sigma.subs(Delta, sc_Delta_of_delta_t())) if in_delta_t else sigma
+
+
+def sc_C3(*, gaps=()):
+    """The shear modulus C3 = sigma_xy / (2 eps_xy) of the simple shear, rotations free.
+
+    >>> sc_C3(gaps=sc_gaps("one gap"))
+    K_t/(8*R)
+    """
+    return sympy.factor(sc_shear_stress(gaps=gaps) / (Delta / (2 * R)))
+
+
+def sc_moduli(*, rotation="free", gaps=(), axis=0):
+    """The SC material element's C1, C2 (compressed along ``axis``) and C3 (pure-shear energy), these contacts removed.
+
+    >>> sc_moduli(rotation="prohibited")
+    {'C1': K_n/(2*R), 'C2': 0, 'C3': K_t/(4*R)}
+    """
+    if not gaps and axis == 0:
+        return dict(cell_moduli("sc", "material", rotation))
+    return cells.cubic_moduli("sc", "material", rotation, _pairs(gaps), axis)
+
+
+def sc_xi(*, gaps=()):
+    """xi of Eq. (8): the simple shear's C3 over K_t / (4R), the pure shear's with rotation prohibited.
+
+    >>> sc_xi(gaps=sc_gaps("one gap"))
+    1/2
+    """
+    return response.xi(sc_C3(gaps=gaps), sc_moduli(rotation="prohibited")["C3"])
+
+
+def sc_eq8(*, gaps):
+    """C3 of the cell with these gaps and the xi at which it is compared with Eq. (8): (C3, {"xi": ...}).
+
+    >>> sc_eq8(gaps=sc_gaps("fig7"))
+    (0, {'xi': 0})
+    """
+    return sc_C3(gaps=gaps), {"xi": sc_xi(gaps=gaps)}
+
+
+@lru_cache(maxsize=None)
+def _uniaxial(gaps, axis):
+    return cells.uniaxial("sc", "material", "free", gaps, axis)
+
+
+def sc_C1_checks(*, gaps):
+    """Why the gaps leave C1 alone: {"unchanged along y and z": ..., "gaps close along x": ...} (compression).
+
+    Along y and z the wall force is the same with and without the gaps; along x each removed
+    pair's normal relative displacement is negative (the infinitesimal gap closes).
+
+    >>> sc_C1_checks(gaps=sc_gaps("fig7"))
+    {'unchanged along y and z': True, 'gaps close along x': True}
+    """
+    gaps = _pairs(gaps)
+    same = all(response.wall_forces(_uniaxial(gaps, axis))[axis] == response.wall_forces(_uniaxial((), axis))[axis]
+               for axis in (1, 2))
+    compressed = _uniaxial((), 0)
+    closing = all(compressed.translation(j)[0] - compressed.translation(i)[0] < 0 for i, j in gaps)
+    return {"unchanged along y and z": same, "gaps close along x": closing}
+
+
+def sc_C1_unchanged(*, gaps):
+    """Whether these gaps leave C1 unchanged under compression (both of ``sc_C1_checks``).
+
+    >>> sc_C1_unchanged(gaps=sc_gaps("one gap"))
+    True
+    """
+    return all(sc_C1_checks(gaps=gaps).values())
+
+
+@lru_cache(maxsize=None)
+def _cell_xis(which):
+    out = {}
+    for group in which:
+        if group == "SC shear":
+            out.update({(f"SC shear, {label}", "C3"): sc_xi(gaps=sc_gaps(case)) for case, label in SC_CASES.items()})
+        else:
+            kind, _, element = group.partition(", ")
+            out.update({(group, name): value
+                        for name, value in cells.xi_per_modulus(kind.lower(), element or "material").items()})
+    return out
+
+
+def cell_xis(*, which=XI_CELLS):
+    """{(cell, modulus): xi} of the cells of Chapters 2-4: the FCC and BCC cells' C1, C2, C3 and the SC shear's C3.
+
+    >>> cell_xis(which=["SC shear"])
+    {('SC shear, all active', 'C3'): 1, ('SC shear, one gap', 'C3'): 1/2, ('SC shear, Fig. 7', 'C3'): 0}
+    """
+    unknown = [group for group in which if group not in XI_CELLS]
+    if unknown:
+        raise ValueError(f"which = {unknown!r}: allowed are {', '.join(map(repr, XI_CELLS))}")
+    return dict(_cell_xis(tuple(which)))
+
+
+def xi_range(*, which=XI_CELLS):
+    """Whether every xi of these cells lies in [0, 1].
+
+    >>> xi_range(which=["SC shear"])
+    True
+    """
+    return all(0 <= value <= 1 for value in cell_xis(which=which).values())
+
+
+def xi0_cells():
+    """{cell: C1, C2, C3} of the two xi = 0 cells: the Fig. 7 SC cell (C1 measured along y) and the lone BCC cell, rotation free.
+
+    >>> xi0_cells()["SC, Fig. 7"]["C3"]
+    0
+    """
+    return {"SC, Fig. 7": sc_moduli(gaps=sc_gaps("fig7"), axis=1), "BCC, rotation free": bcc_moduli(rotation="free")}
+
+
+def isotropy_defect(moduli):
+    """C3 - (C1 - C2) / 2 of cubic moduli: zero for an isotropic material.
+
+    >>> isotropy_defect(sc_moduli(rotation="prohibited"))  # isotropic only if K_t = K_n
+    (-K_n + K_t)/(4*R)
+    """
+    return sympy.simplify(moduli["C3"] - (moduli["C1"] - moduli["C2"]) / 2)
+
+
+def xi0_not_isotropic():
+    """Whether both xi = 0 cells violate C3 = (C1 - C2) / 2.
+
+    >>> xi0_not_isotropic()
+    True
+    """
+    return all(isotropy_defect(moduli) != 0 for moduli in xi0_cells().values())
+
+
+CLAIMS.add("s23-sc-strain", sc_strain)
+CLAIMS.add("s23-sc-delta-t", sc_delta_t)
+CLAIMS.add("s23-sc-moment", sc_Delta_of_delta_t)
+CLAIMS.add("s23-sc-stress-all", lambda: sc_shear_stress(in_delta_t=True))
+CLAIMS.add("s23-sc-stress-gap", lambda: sc_shear_stress(gaps=sc_gaps("one gap"), in_delta_t=True))
+CLAIMS.add("s23-sc-C3-all", lambda: sc_C3())
+CLAIMS.add("s23-sc-C3-gap", lambda: sc_C3(gaps=sc_gaps("one gap")))
+CLAIMS.add("fig7-sc-C3", lambda: sc_C3(gaps=sc_gaps("fig7")))
+CLAIMS.add("eq8-sc-C3", lambda: sc_eq8(gaps=sc_gaps("one gap")))
+CLAIMS.add("s23-sc-C1-unchanged", lambda: sc_C1_unchanged(gaps=sc_gaps("fig7")))
+CLAIMS.add("s23-xi-range", xi_range)
+CLAIMS.add("s3-xi0-not-isotropic", xi0_not_isotropic)
