@@ -34,6 +34,9 @@ import numpy as np
 
 from . import boundary, lattice
 
+__all__ = ["CACHE", "default_settings", "lammps_input", "write_input", "wall_forces", "contact_forces", "run",
+           "ALPHAS", "CASES", "case_key", "run_case", "rebuild_cache", "cached"]
+
 CACHE = Path(__file__).parent / "data" / "cache" / "dem.json"
 
 
@@ -48,6 +51,10 @@ def default_settings(atoms):
 
     T = 2 pi sqrt(m / K_n); with dt = T/50 the rotations of the FCC 2x2x2 array (moment of inertia 2/5 m R^2)
     go numerically unstable for alpha >= 1, with T/100 they do not.
+
+    >>> s = default_settings(lattice.cell("fcc"))  # R = 1, D = 2
+    >>> s["overlap"], s["increment"], s["steps_per_period"]
+    (2e-05, 2e-07, 100)
     """
     R = float(atoms.info["R"])
     return {
@@ -57,7 +64,16 @@ def default_settings(atoms):
 
 
 def lammps_input(atoms, rotation="free", **settings):
-    """The LAMMPS input (a string) of the uniaxial-strain test of a sphere set between frictionless walls."""
+    """The LAMMPS input (a string) of the uniaxial-strain test of a sphere set between frictionless walls.
+
+    >>> lines = lammps_input(lattice.cell("fcc"), alpha=0.25).splitlines()
+    >>> sum(line.startswith("create_atoms") for line in lines), lines[lines.index("run 0") - 4]
+    (14, 'group zhi id 2 5 8 11 14')
+    >>> next(line for line in lines if line.startswith("pair_coeff"))
+    'pair_coeff * * hooke 1 0.424264068711929 tangential linear_history 0.25 1.0 10000 damping velocity'
+    >>> next(line for line in lammps_input(lattice.cell("fcc"), "prohibited").splitlines() if "integrate" in line)
+    'fix integrate all nve'
+    """
     boundary.check_rotation(rotation)
     s = default_settings(atoms)
     unknown = set(settings) - set(s)
@@ -136,7 +152,14 @@ def lammps_input(atoms, rotation="free", **settings):
 
 
 def write_input(atoms, path, rotation="free", **settings):
-    """Write the LAMMPS input of ``lammps_input`` to ``path``: run it with ``mpirun -np N lmp -in path``."""
+    """Write the LAMMPS input of ``lammps_input`` to ``path``: run it with ``mpirun -np N lmp -in path``.
+
+    >>> import tempfile
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     path = write_input(lattice.cell("fcc"), Path(folder) / "in.fcc")
+    ...     path.name, path.read_text().count("create_atoms")
+    ('in.fcc', 14)
+    """
     text = lammps_input(atoms, rotation, **settings)
     Path(path).write_text(text)
     return Path(path)
@@ -153,7 +176,15 @@ def _load_lammps():
 
 
 def wall_forces(lmp):
-    """(F11, F22, F33): the force the high walls exert on their spheres, minus the contact force they cancel."""
+    """(F11, F22, F33): the force the high walls exert on their spheres, minus the contact force they cancel.
+
+    Skipped as a doctest (it needs a LAMMPS session): the lone FCC cell at rest under its preload.
+
+    >>> lmp = _load_lammps().lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])  # doctest: +SKIP
+    >>> lmp.commands_string(lammps_input(lattice.cell("fcc")).split("run 0")[0] + "run 0")  # doctest: +SKIP
+    >>> wall_forces(lmp).round(9).tolist()  # doctest: +SKIP
+    [-0.000169706, -0.000169706, -0.000169706]
+    """
     return np.array([-lmp.extract_fix(f"wall_{name}hi", 0, 1, k) for k, name in enumerate("xyz")])
 
 
@@ -163,6 +194,14 @@ def contact_forces(lmp):
     compute pair/local gives the total force (fx, fy, fz), the tangential force
     (p1-p3) and the branch vector (p10-p12) of each contact of pair granular;
     compute property/local, on the same neighbour list, the two sphere ids.
+
+    Skipped as a doctest (it needs a LAMMPS session): the 36 contacts of the lone FCC cell under its preload.
+
+    >>> lmp = _load_lammps().lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])  # doctest: +SKIP
+    >>> lmp.commands_string(lammps_input(lattice.cell("fcc")).split("run 0")[0] + "run 0")  # doctest: +SKIP
+    >>> pairs, forces = contact_forces(lmp)  # doctest: +SKIP
+    >>> len(pairs), round(float(forces[:, 0].max()), 9), round(float(forces[:, 1].max()), 9)  # doctest: +SKIP
+    (36, 2e-05, 0.0)
     """
     lmp.command("compute contact_forces all pair/local fx fy fz p1 p2 p3 p10 p11 p12")
     lmp.command("compute contact_pairs all property/local patom1 patom2")
@@ -177,7 +216,13 @@ def contact_forces(lmp):
 
 
 def run(atoms, rotation="free", **settings):
-    """Run the uniaxial-strain test in LAMMPS; return wall forces before/after, nu, the largest |F_t|/|F_n| and KE."""
+    """Run the uniaxial-strain test in LAMMPS; return wall forces before/after, nu, the largest |F_t|/|F_n| and KE.
+
+    Skipped as a doctest (it runs LAMMPS, about half a second); ``cached`` reads the stored result:
+
+    >>> round(run(lattice.cell("fcc"), alpha=0.5)["nu"], 6)  # doctest: +SKIP
+    0.188122
+    """
     text = lammps_input(atoms, rotation, **settings)
     s = default_settings(atoms)
     s.update(settings)
@@ -224,17 +269,33 @@ CASES += [("fcc", 1, rotation, 0.5, {"overlap": 0.02, "increment": 0.009}) for r
 
 
 def case_key(kind, n, rotation, alpha, settings):
-    """The cache key of a run: its inputs, as a canonical JSON string."""
+    """The cache key of a run: its inputs, as a canonical JSON string.
+
+    >>> case_key("fcc", 1, "free", 0.5, {})
+    '{"alpha": 0.5, "kind": "fcc", "n": 1, "rotation": "free"}'
+    """
     return json.dumps({"kind": kind, "n": n, "rotation": rotation, "alpha": alpha, **settings}, sort_keys=True)
 
 
 def run_case(kind, n, rotation, alpha, settings):
-    """Run one case of ``CASES`` in LAMMPS (radius R = 1)."""
+    """Run one case of ``CASES`` in LAMMPS (radius R = 1).
+
+    Skipped as a doctest (it runs LAMMPS); the result is the cached one:
+
+    >>> round(run_case("fcc", 1, "free", 0.5, {})["nu"], 6)  # doctest: +SKIP
+    0.188122
+    """
     return run(lattice.array(kind, n), rotation, alpha=alpha, **settings)
 
 
 def rebuild_cache(path=CACHE):
-    """Run every case of ``CASES`` and write the results to the cache (JSON)."""
+    """Run every case of ``CASES`` and write the results to the cache (JSON).
+
+    Skipped as a doctest: it runs all 40 cases in LAMMPS and rewrites the cache file.
+
+    >>> len(rebuild_cache())  # doctest: +SKIP
+    40
+    """
     cases = CASES
     if sys.stderr.isatty():
         from tqdm import tqdm
@@ -247,7 +308,12 @@ def rebuild_cache(path=CACHE):
 
 
 def cached(kind, n, rotation, alpha, settings=None):
-    """The cached result of one run; rebuild with ``python -m derivations.dem --rebuild-cache``."""
+    """The cached result of one run; rebuild with ``python -m derivations.dem --rebuild-cache``.
+
+    >>> result = cached("fcc", 1, "free", 0.5)
+    >>> round(result["nu"], 6), result["contacts"]
+    (0.188122, 36)
+    """
     key = case_key(kind, n, rotation, alpha, settings or {})
     results = json.loads(CACHE.read_text())
     if key not in results:

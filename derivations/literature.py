@@ -15,6 +15,15 @@ from . import tensors
 from .stiffness import contact_matrix
 from .symbols import D, K_n, K_t, alpha, beta, mu, nu_s
 
+__all__ = ["E_s", "a_c", "delta_n", "R_eff", "hertz_normal_stiffness", "mindlin_tangential_stiffness",
+           "hertz_mindlin_alpha", "hertz_mindlin_alpha_range", "isotropic_kinematic_moduli",
+           "isotropic_kinematic_poisson_ratio", "symmetric_stress", "cambou_force", "representation_force",
+           "equilibrium_family", "rational_rotation", "cambou_force_is_isotropic_and_linear",
+           "orientation_average_of_force_moment", "cambou_normalization", "contact_displacement",
+           "cambou_complementary_energy", "cambou_poisson_ratio", "normal_deviatoric_fraction", "fabric_symbols",
+           "kinematic_stiffness_isotropic_contacts", "static_compliance_isotropic_contacts",
+           "chang_poisson_ratios_at_alpha_one"]
+
 # ----------------------------------------------------------------------------- Hertz-Mindlin (Part I Eq. 8)
 
 #: Young's modulus of the grain material, the contact radius a and the overlap delta of the Hertz contact.
@@ -22,7 +31,11 @@ E_s, a_c, delta_n, R_eff = sympy.symbols("E_s a delta R_eff", positive=True)
 
 
 def hertz_normal_stiffness():
-    """K_n = dF/d delta of Hertz's F = (4/3) E* sqrt(R_eff) delta^(3/2), 1/E* = 2(1 - nu_s^2)/E_s, as 2 E* a."""
+    """K_n = dF/d delta of Hertz's F = (4/3) E* sqrt(R_eff) delta^(3/2), 1/E* = 2(1 - nu_s^2)/E_s, as 2 E* a.
+
+    >>> hertz_normal_stiffness()  # 2 E* a
+    -E_s*a/(nu_s**2 - 1)
+    """
     E_star = E_s / (2 * (1 - nu_s**2))
     F = sympy.Rational(4, 3) * E_star * sympy.sqrt(R_eff) * delta_n ** sympy.Rational(3, 2)
     stiffness = sympy.diff(F, delta_n)
@@ -30,18 +43,30 @@ def hertz_normal_stiffness():
 
 
 def mindlin_tangential_stiffness():
-    """K_t = 8 G* a of Mindlin's no-slip contact of two equal spheres, 1/G* = 2 (2 - nu_s)/G_s."""
+    """K_t = 8 G* a of Mindlin's no-slip contact of two equal spheres, 1/G* = 2 (2 - nu_s)/G_s.
+
+    >>> mindlin_tangential_stiffness()
+    8*E_s*a/((4 - 2*nu_s)*(2*nu_s + 2))
+    """
     G_s = E_s / (2 * (1 + nu_s))
     return 8 * G_s / (2 * (2 - nu_s)) * a_c
 
 
 def hertz_mindlin_alpha():
-    """alpha = K_t/K_n of two equal spheres in Hertz-Mindlin contact: 2 (1 - nu_s)/(2 - nu_s) (Section 5)."""
+    """alpha = K_t/K_n of two equal spheres in Hertz-Mindlin contact: 2 (1 - nu_s)/(2 - nu_s) (Section 5).
+
+    >>> hertz_mindlin_alpha()
+    2*(nu_s - 1)/(nu_s - 2)
+    """
     return sympy.factor(sympy.simplify(mindlin_tangential_stiffness() / hertz_normal_stiffness()))
 
 
 def hertz_mindlin_alpha_range(nu_low, nu_high):
-    """(min alpha, max alpha) for grains with nu_low <= nu_s <= nu_high (alpha falls as nu_s rises, checked)."""
+    """(min alpha, max alpha) for grains with nu_low <= nu_s <= nu_high (alpha falls as nu_s rises, checked).
+
+    >>> hertz_mindlin_alpha_range(sympy.Rational(1, 5), sympy.Rational(3, 10))
+    (14/17, 8/9)
+    """
     ratio = hertz_mindlin_alpha()
     slope = sympy.factor(sympy.diff(ratio, nu_s))
     if not all(slope.subs(nu_s, x) < 0 for x in (nu_low, nu_high, (nu_low + nu_high) / 2)) or \
@@ -54,7 +79,11 @@ def hertz_mindlin_alpha_range(nu_low, nu_high):
 
 
 def isotropic_kinematic_moduli(K_n=K_n, K_t=K_t):
-    """(kappa, G) of C_ijkl = beta D^2 <sym(D_ik n_j n_l)> over isotropic normals (Walton 1987; Cambou et al. 1995)."""
+    """(kappa, G) of C_ijkl = beta D^2 <sym(D_ik n_j n_l)> over isotropic normals (Walton 1987; Cambou et al. 1995).
+
+    >>> isotropic_kinematic_moduli()
+    (D**2*K_n*beta/9, D**2*beta*(2*K_n + 3*K_t)/30)
+    """
     n = tensors.unit_vector_symbols()
     Dc = contact_matrix(sympy.Matrix(n), K_n, K_t)
     average = {}
@@ -69,7 +98,11 @@ def isotropic_kinematic_moduli(K_n=K_n, K_t=K_t):
 
 
 def isotropic_kinematic_poisson_ratio():
-    """nu(alpha) of the uniform-strain average over isotropic contacts."""
+    """nu(alpha) of the uniform-strain average over isotropic contacts.
+
+    >>> isotropic_kinematic_poisson_ratio()
+    -(alpha - 1)/(alpha + 4)
+    """
     k, G = isotropic_kinematic_moduli()
     return sympy.factor(sympy.simplify(((3 * k - 2 * G) / (2 * (3 * k + G))).subs(K_t, alpha * K_n)))
 
@@ -78,7 +111,12 @@ def isotropic_kinematic_poisson_ratio():
 
 
 def symmetric_stress(name="sigma"):
-    """A generic symmetric stress of six independent symbols."""
+    """A generic symmetric stress of six independent symbols.
+
+    >>> s = symmetric_stress("tau")
+    >>> s[1, 2], s.is_symmetric()
+    (tau_23, True)
+    """
     s = {}
     for i in range(3):
         for j in range(i, 3):
@@ -87,19 +125,31 @@ def symmetric_stress(name="sigma"):
 
 
 def cambou_force(sigma, n, mu=mu):
-    """Eq. (17) as printed: f = mu sigma n + (1 - mu)/2 [5 n.sigma.n - tr sigma] n."""
+    """Eq. (17) as printed: f = mu sigma n + (1 - mu)/2 [5 n.sigma.n - tr sigma] n.
+
+    >>> cambou_force(sympy.diag(1, 2, 3), [0, 0, 1]).T
+    Matrix([[0, 0, 9/2 - 3*mu/2]])
+    """
     n = sympy.Matrix(n)
     return mu * sigma * n + (1 - mu) / 2 * (5 * (n.T * sigma * n)[0] - sigma.trace()) * n
 
 
 def representation_force(sigma, n, a, b, c):
-    """The general vector linear in sigma and isotropic in n (|n| = 1): a sigma n + (b n.sigma.n + c tr sigma) n (Spencer 1987)."""
+    """The general vector linear in sigma and isotropic in n (|n| = 1): a sigma n + (b n.sigma.n + c tr sigma) n (Spencer 1987).
+
+    >>> representation_force(sympy.diag(1, 2, 3), [0, 0, 1], 1, 2, 3).T  # 3 + (2*3 + 3*6)
+    Matrix([[0, 0, 27]])
+    """
     n = sympy.Matrix(n)
     return a * sigma * n + (b * (n.T * sigma * n)[0] + c * sigma.trace()) * n
 
 
 def equilibrium_family():
-    """(a, b, c) of the representation form with <f n> = sigma/3 for every sigma, as functions of a = mu (Eq. 17)."""
+    """(a, b, c) of the representation form with <f n> = sigma/3 for every sigma, as functions of a = mu (Eq. 17).
+
+    >>> equilibrium_family()
+    (mu, -5*(mu - 1)/2, (mu - 1)/2)
+    """
     b, c = sympy.symbols("b c", real=True)
     sigma = symmetric_stress()
     n = tensors.unit_vector_symbols()
@@ -115,13 +165,22 @@ def equilibrium_family():
 
 
 def rational_rotation(p=1, q=2, r=3):
-    """An exact rotation matrix, the Cayley transform (I - W)^-1 (I + W) of a rational skew matrix W."""
+    """An exact rotation matrix, the Cayley transform (I - W)^-1 (I + W) of a rational skew matrix W.
+
+    >>> Q = rational_rotation()
+    >>> Q.T * Q == sympy.eye(3), Q.det()
+    (True, 1)
+    """
     W = sympy.Matrix([[0, -r, q], [r, 0, -p], [-q, p, 0]]) / 7
     return (sympy.eye(3) - W).inv() * (sympy.eye(3) + W)
 
 
 def cambou_force_is_isotropic_and_linear():
-    """True if Eq. (17) satisfies f(Q sigma Q^T, Q n) = Q f(sigma, n) and is linear in sigma (checked exactly)."""
+    """True if Eq. (17) satisfies f(Q sigma Q^T, Q n) = Q f(sigma, n) and is linear in sigma (checked exactly).
+
+    >>> cambou_force_is_isotropic_and_linear()
+    True
+    """
     Q = rational_rotation()
     sigma, tau = symmetric_stress("sigma"), symmetric_stress("tau")
     n = tensors.unit_vector_symbols()
@@ -134,14 +193,25 @@ def cambou_force_is_isotropic_and_linear():
 
 
 def orientation_average_of_force_moment(sigma, mu=mu):
-    """<f_i n_j> over isotropic contact normals for the Eq. (17) forces (the integral of Eq. 18 per unit measure)."""
+    """<f_i n_j> over isotropic contact normals for the Eq. (17) forces (the integral of Eq. 18 per unit measure).
+
+    >>> orientation_average_of_force_moment(sympy.diag(1, 0, 0))  # sigma/3, whatever mu
+    Matrix([
+    [1/3, 0, 0],
+    [  0, 0, 0],
+    [  0, 0, 0]])
+    """
     n = tensors.unit_vector_symbols()
     f = cambou_force(sigma, n, mu)
     return sympy.Matrix(3, 3, lambda i, j: sympy.factor(tensors.sphere_average(f[i] * n[j], n)))
 
 
 def cambou_normalization(mu=mu):
-    """The factor c with beta D <f n> = c sigma for the printed Eq. (17) forces, checked for a generic sigma."""
+    """The factor c with beta D <f n> = c sigma for the printed Eq. (17) forces, checked for a generic sigma.
+
+    >>> cambou_normalization()
+    D*beta/3
+    """
     sigma = symmetric_stress()
     moment = beta * D * orientation_average_of_force_moment(sigma, mu)
     c = sympy.simplify(moment[0, 0] / sigma[0, 0]) if moment[0, 1] == 0 else sympy.simplify(moment[0, 1] / sigma[0, 1])
@@ -151,14 +221,22 @@ def cambou_normalization(mu=mu):
 
 
 def contact_displacement(f, n, K_n=K_n, K_t=K_t):
-    """The relative displacement of a linear contact carrying f: normal part / K_n plus tangential part / K_t."""
+    """The relative displacement of a linear contact carrying f: normal part / K_n plus tangential part / K_t.
+
+    >>> contact_displacement(sympy.Matrix([1, 2, 3]), [0, 0, 1]).T
+    Matrix([[1/K_t, 2/K_t, 3/K_n]])
+    """
     n = sympy.Matrix(n)
     f_normal = (f.T * n)[0] * n
     return f_normal / K_n + (f - f_normal) / K_t
 
 
 def cambou_complementary_energy(sigma, mu=mu):
-    """W* = (beta/2) <f . delta> per unit volume with f = Eq. (17) scaled to satisfy Eq. (18)."""
+    """W* = (beta/2) <f . delta> per unit volume with f = Eq. (17) scaled to satisfy Eq. (18).
+
+    >>> sympy.factor(cambou_complementary_energy(sympy.diag(1, 0, 0)))
+    3*(2*K_n*mu**2 + 3*K_t*mu**2 - 10*K_t*mu + 10*K_t)/(10*D**2*K_n*K_t*beta)
+    """
     n = tensors.unit_vector_symbols()
     f = cambou_force(sigma, n, mu) / cambou_normalization(mu)
     delta = contact_displacement(f, n)
@@ -166,7 +244,13 @@ def cambou_complementary_energy(sigma, mu=mu):
 
 
 def cambou_poisson_ratio():
-    """nu(alpha, mu) of the static localization: eps = dW*/d sigma under a uniaxial stress (Eq. 19)."""
+    """nu(alpha, mu) of the static localization: eps = dW*/d sigma under a uniaxial stress (Eq. 19).
+
+    Skipped as a doctest (about three seconds of symbolic averaging; tests/test_literature.py checks it):
+
+    >>> cambou_poisson_ratio()  # doctest: +SKIP
+    (3*alpha*mu**2 - 10*alpha*mu + 5*alpha + 2*mu**2)/(2*(3*alpha*mu**2 - 10*alpha*mu + 10*alpha + 2*mu**2))
+    """
     s1, s2, s3 = sympy.symbols("s1 s2 s3", real=True)
     W = cambou_complementary_energy(sympy.diag(s1, s2, s3))
     strain = [sympy.diff(W, s) for s in (s1, s2, s3)]
@@ -176,7 +260,11 @@ def cambou_poisson_ratio():
 
 
 def normal_deviatoric_fraction(mu=mu):
-    """phi with beta D <(f.n) n n> = phi sigma for every deviatoric sigma (Eq. 17 scaled by Eq. 18)."""
+    """phi with beta D <(f.n) n n> = phi sigma for every deviatoric sigma (Eq. 17 scaled by Eq. 18).
+
+    >>> normal_deviatoric_fraction()
+    -(3*mu - 5)/5
+    """
     sigma = symmetric_stress()
     sigma = sigma.subs(sigma[2, 2], -sigma[0, 0] - sigma[1, 1])
     n = tensors.unit_vector_symbols()
@@ -193,19 +281,32 @@ def normal_deviatoric_fraction(mu=mu):
 
 
 def fabric_symbols():
-    """A generic fabric F = <n n> of an anisotropic packing in its principal axes: diag(F1, F2, F3), F1 + F2 + F3 = 1."""
+    """A generic fabric F = <n n> of an anisotropic packing in its principal axes: diag(F1, F2, F3), F1 + F2 + F3 = 1.
+
+    >>> fabric_symbols().trace()
+    1
+    """
     F1, F2 = sympy.symbols("F1 F2", positive=True)
     return sympy.diag(F1, F2, 1 - F1 - F2)
 
 
 def kinematic_stiffness_isotropic_contacts(F, K=K_n):
-    """C_ijkl = beta D^2 K sym(d_ik F_jl): the uniform-strain stiffness when K_t = K_n = K (D_c = K I)."""
+    """C_ijkl = beta D^2 K sym(d_ik F_jl): the uniform-strain stiffness when K_t = K_n = K (D_c = K I).
+
+    >>> C = kinematic_stiffness_isotropic_contacts(sympy.eye(3) / 3)  # an isotropic fabric
+    >>> C == C[0, 0] * sympy.eye(6), C[0, 0]
+    (True, D**2*K_n*beta/3)
+    """
     T = tensors.symmetrized(lambda i, j, k, l: beta * D**2 * K * sympy.eye(3)[i, k] * F[j, l])
     return tensors.to_mandel(T)
 
 
 def static_compliance_isotropic_contacts(F, K=K_n):
-    """The static (best-fit force f = sigma F^-1 n/(beta D)) compliance when K_t = K_n = K, from W* = (beta/2)<f.f>/K."""
+    """The static (best-fit force f = sigma F^-1 n/(beta D)) compliance when K_t = K_n = K, from W* = (beta/2)<f.f>/K.
+
+    >>> static_compliance_isotropic_contacts(sympy.eye(3) / 3)
+    [3/(D**2*K_n*beta), 0, 0]
+    """
     sigma = symmetric_stress()
     Finv = F.inv()
     # <n_a n_b> = F_ab for the contact normals of the packing.
@@ -217,7 +318,11 @@ def static_compliance_isotropic_contacts(F, K=K_n):
 
 
 def chang_poisson_ratios_at_alpha_one():
-    """Lateral over axial response at K_t = K_n for a generic fabric: (kinematic nu_12, kinematic C_1122, static nu_12)."""
+    """Lateral over axial response at K_t = K_n for a generic fabric: (kinematic nu_12, kinematic C_1122, static nu_12).
+
+    >>> chang_poisson_ratios_at_alpha_one()
+    (0, 0, 0)
+    """
     F = fabric_symbols()
     C = kinematic_stiffness_isotropic_contacts(F)
     S = C.inv()

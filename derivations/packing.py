@@ -47,6 +47,14 @@ from scipy.spatial import cKDTree
 
 from .contacts import Contacts
 
+__all__ = ["CONTAINERS", "SPECIMEN_DIR", "INDEX_FILE", "CONTACT_TOLERANCE", "OVERLAP_TOLERANCE", "Z_MIN",
+           "GROWTH_RATE", "CONFIGURATIONS", "GROWTHS", "check_count", "check_container", "check_growth",
+           "check_tolerance", "Configuration", "generate", "save_configuration", "load_configuration", "Specimen",
+           "specimen", "pairs_within", "overlaps", "check_no_overlap", "wall_planes", "wall_masks", "wall_reach",
+           "specimen_wall_masks", "specimen_contacts", "rattlers", "clusters", "mechanical_network", "fabric",
+           "fabric_anisotropy", "contact_density_D3", "characterise", "to_atoms", "atoms_wall_masks",
+           "atoms_contacts", "boundary_spheres", "stored_specimens", "write_index", "rebuild", "main"]
+
 CONTAINERS = ("box", "periodic")
 SPECIMEN_DIR = Path(__file__).with_name("data") / "specimens"
 INDEX_FILE = SPECIMEN_DIR / "specimens.json"
@@ -78,28 +86,44 @@ GROWTHS = (0.0, 0.005, 0.01, 0.02, 0.03, 0.05, 0.08, 0.12)
 
 
 def check_count(n):
-    """Return n if it is a whole number of spheres, n >= 1."""
+    """Return n if it is a whole number of spheres, n >= 1.
+
+    >>> check_count(8)
+    8
+    """
     if isinstance(n, bool) or not isinstance(n, numbers.Integral) or n < 1:
         raise ValueError(f"sphere count n = {n!r} must be an integer with n >= 1")
     return int(n)
 
 
 def check_container(container):
-    """Return ``container`` if it is 'box' (hard walls) or 'periodic'."""
+    """Return ``container`` if it is 'box' (hard walls) or 'periodic'.
+
+    >>> check_container("periodic")
+    'periodic'
+    """
     if container not in CONTAINERS:
         raise ValueError(f"unknown container {container!r}: allowed are {', '.join(map(repr, CONTAINERS))}")
     return container
 
 
 def check_growth(g):
-    """Return the radius growth g if it is a finite number with 0 <= g < 0.5."""
+    """Return the radius growth g if it is a finite number with 0 <= g < 0.5.
+
+    >>> check_growth(0.01)
+    0.01
+    """
     if isinstance(g, bool) or not isinstance(g, numbers.Real) or not math.isfinite(g) or not 0 <= g < 0.5:
         raise ValueError(f"radius growth g = {g!r} must be a finite number with 0 <= g < 0.5")
     return float(g)
 
 
 def check_tolerance(tol, name="tol"):
-    """Return a relative tolerance if 0 < tol < 0.1."""
+    """Return a relative tolerance if 0 < tol < 0.1.
+
+    >>> check_tolerance(1e-6)
+    1e-06
+    """
     if isinstance(tol, bool) or not isinstance(tol, numbers.Real) or not 0 < tol < 0.1:
         raise ValueError(f"{name} = {tol!r} must satisfy 0 < {name} < 0.1")
     return float(tol)
@@ -110,7 +134,14 @@ def check_tolerance(tol, name="tol"):
 
 @dataclass(frozen=True)
 class Configuration:
-    """A jammed random packing of n equal spheres of radius R0 = 1 in a cube of edge L."""
+    """A jammed random packing of n equal spheres of radius R0 = 1 in a cube of edge L.
+
+    Eight spheres stacked 2 x 2 x 2 in a cube of edge 4 (simple cubic, phi = pi/6):
+
+    >>> cubic = Configuration("sc-8", 8, "box", 0, 4.0, 1.0 + 2.0 * np.indices((2, 2, 2)).reshape(3, 8).T)
+    >>> cubic.periodic, round(cubic.packing_fraction, 6)
+    (False, 0.523599)
+    """
 
     name: str
     n: int
@@ -134,7 +165,12 @@ class Configuration:
 
 
 def generate(n, container="box", seed=1, growth_rate=GROWTH_RATE, name=None):
-    """Jam n equal spheres by Lubachevsky-Stillinger (spheropack, density='max'), rescaled to R0 = 1."""
+    """Jam n equal spheres by Lubachevsky-Stillinger (spheropack, density='max'), rescaled to R0 = 1.
+
+    >>> config = generate(8)
+    >>> config.n, config.status, round(config.packing_fraction, 6)
+    (8, 'jammed', 0.523599)
+    """
     import spheropack
 
     n = check_count(n)
@@ -155,7 +191,15 @@ def generate(n, container="box", seed=1, growth_rate=GROWTH_RATE, name=None):
 
 
 def save_configuration(config, directory=SPECIMEN_DIR):
-    """Write a configuration as a compressed npz (positions float64, seed, n, container, L, R0, protocol)."""
+    """Write a configuration as a compressed npz (positions float64, seed, n, container, L, R0, protocol).
+
+    >>> import tempfile
+    >>> cubic = Configuration("sc-8", 8, "box", 0, 4.0, 1.0 + 2.0 * np.indices((2, 2, 2)).reshape(3, 8).T)
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     path = save_configuration(cubic, Path(folder))
+    ...     path.name, load_configuration("sc-8", Path(folder)).n
+    ('sc-8.npz', 8)
+    """
     from importlib.metadata import version
 
     directory.mkdir(parents=True, exist_ok=True)
@@ -172,7 +216,12 @@ def save_configuration(config, directory=SPECIMEN_DIR):
 
 @lru_cache(maxsize=None)
 def load_configuration(name, directory=SPECIMEN_DIR):
-    """A stored configuration by name (e.g. 'box-3430-s1')."""
+    """A stored configuration by name (e.g. 'box-3430-s1').
+
+    >>> config = load_configuration("box-3430-s1")
+    >>> config.n, config.container, round(config.L, 6)
+    (3430, 'box', 28.639082)
+    """
     path = Path(directory) / f"{name}.npz"
     if not path.exists():
         raise ValueError(f"no stored configuration {name!r} in {directory}: known are {sorted(CONFIGURATIONS)}")
@@ -186,7 +235,12 @@ def load_configuration(name, directory=SPECIMEN_DIR):
 
 @dataclass(frozen=True)
 class Specimen:
-    """A configuration with radii grown by 1 + g; contacts at centre distance <= 2R (1 + tol)."""
+    """A configuration with radii grown by 1 + g; contacts at centre distance <= 2R (1 + tol).
+
+    >>> cubic = Configuration("sc-8", 8, "box", 0, 4.0, 1.0 + 2.0 * np.indices((2, 2, 2)).reshape(3, 8).T)
+    >>> Specimen(cubic, 0.01).name, round(Specimen(cubic, 0.01).R, 6)
+    ('sc-8-g0.01', 1.01)
+    """
 
     config: Configuration
     g: float
@@ -203,12 +257,22 @@ class Specimen:
 
 
 def specimen(name, g, tol=CONTACT_TOLERANCE):
-    """The stored configuration ``name`` brought to radius growth g."""
+    """The stored configuration ``name`` brought to radius growth g.
+
+    >>> specimen("box-3430-s1", 0.01).name
+    'box-3430-s1-g0.01'
+    """
     return Specimen(load_configuration(name), check_growth(g), check_tolerance(tol))
 
 
 def pairs_within(positions, L, periodic, cutoff):
-    """Pairs (i < j) with centre distance <= cutoff and the branch vectors i -> j (minimum image if periodic)."""
+    """Pairs (i < j) with centre distance <= cutoff and the branch vectors i -> j (minimum image if periodic).
+
+    >>> cubic = Configuration("sc-8", 8, "box", 0, 4.0, 1.0 + 2.0 * np.indices((2, 2, 2)).reshape(3, 8).T)
+    >>> i, j, branch = pairs_within(cubic.positions, 4.0, False, 2.0 * (1 + 1e-6))
+    >>> len(i), (int(i[0]), int(j[0])), branch[0].tolist()
+    (12, (0, 1), [0.0, 0.0, 2.0])
+    """
     positions = np.asarray(positions, dtype=float)
     tree = cKDTree(positions, boxsize=L if periodic else None)
     ij = tree.query_pairs(cutoff, output_type="ndarray")
@@ -223,7 +287,12 @@ def pairs_within(positions, L, periodic, cutoff):
 
 
 def overlaps(positions, L, periodic, R, tol=OVERLAP_TOLERANCE):
-    """Pairs whose centre distance is below 2R (1 - tol): overlaps beyond tolerance, (i, j, distance)."""
+    """Pairs whose centre distance is below 2R (1 - tol): overlaps beyond tolerance, (i, j, distance).
+
+    >>> cubic = Configuration("sc-8", 8, "box", 0, 4.0, 1.0 + 2.0 * np.indices((2, 2, 2)).reshape(3, 8).T)
+    >>> len(overlaps(cubic.positions, 4.0, False, 1.0)[0]), len(overlaps(cubic.positions, 4.0, False, 1.01)[0])
+    (0, 12)
+    """
     i, j, b = pairs_within(positions, L, periodic, 2 * R * (1 - tol))
     d = np.linalg.norm(b, axis=1)
     keep = d < 2 * R * (1 - tol)
@@ -231,7 +300,12 @@ def overlaps(positions, L, periodic, R, tol=OVERLAP_TOLERANCE):
 
 
 def check_no_overlap(config, tol=OVERLAP_TOLERANCE):
-    """Raise ValueError naming the worst pair if the jammed configuration overlaps beyond tol."""
+    """Raise ValueError naming the worst pair if the jammed configuration overlaps beyond tol.
+
+    >>> cubic = Configuration("sc-8", 8, "box", 0, 4.0, 1.0 + 2.0 * np.indices((2, 2, 2)).reshape(3, 8).T)
+    >>> check_no_overlap(cubic).name
+    'sc-8'
+    """
     i, j, d = overlaps(config.positions, config.L, config.periodic, config.R0, tol)
     if len(d):
         k = int(np.argmin(d))
@@ -241,14 +315,25 @@ def check_no_overlap(config, tol=OVERLAP_TOLERANCE):
 
 
 def wall_planes(config):
-    """The wall planes through the centres of the outermost spheres, (3, 2): R0 and L - R0 on each axis (box only)."""
+    """The wall planes through the centres of the outermost spheres, (3, 2): R0 and L - R0 on each axis (box only).
+
+    >>> cubic = Configuration("sc-8", 8, "box", 0, 4.0, 1.0 + 2.0 * np.indices((2, 2, 2)).reshape(3, 8).T)
+    >>> wall_planes(cubic).tolist()
+    [[1.0, 3.0], [1.0, 3.0], [1.0, 3.0]]
+    """
     if config.periodic:
         raise ValueError(f"{config.name} is periodic: it has no walls")
     return np.array([[config.R0, config.L - config.R0]] * 3)
 
 
 def wall_masks(positions, planes, reach):
-    """Boolean (N, 3, 2): sphere s is on the low (0) or high (1) wall of axis k, within ``reach`` of its plane."""
+    """Boolean (N, 3, 2): sphere s is on the low (0) or high (1) wall of axis k, within ``reach`` of its plane.
+
+    >>> cubic = Configuration("sc-8", 8, "box", 0, 4.0, 1.0 + 2.0 * np.indices((2, 2, 2)).reshape(3, 8).T)
+    >>> masks = wall_masks(cubic.positions, wall_planes(cubic), 0.0)
+    >>> masks.shape, int(masks.sum())  # every sphere of the stack is on three walls
+    ((8, 3, 2), 24)
+    """
     positions = np.asarray(positions, dtype=float)
     planes = np.asarray(planes, dtype=float)
     if planes.shape != (3, 2) or np.any(planes[:, 0] >= planes[:, 1]):
@@ -259,26 +344,50 @@ def wall_masks(positions, planes, reach):
 
 
 def wall_reach(spec):
-    """How far from its wall plane a centre may lie and still touch the wall: R (1 + tol) - R0."""
+    """How far from its wall plane a centre may lie and still touch the wall: R (1 + tol) - R0.
+
+    >>> cubic = Configuration("sc-8", 8, "box", 0, 4.0, 1.0 + 2.0 * np.indices((2, 2, 2)).reshape(3, 8).T)
+    >>> round(wall_reach(Specimen(cubic, 0.01)), 6)
+    0.010001
+    """
     return spec.R * (1 + spec.tol) - spec.config.R0
 
 
 def specimen_wall_masks(spec):
-    """The per-sphere wall masks (N, 3, 2) of a box specimen; all False for a periodic one."""
+    """The per-sphere wall masks (N, 3, 2) of a box specimen; all False for a periodic one.
+
+    >>> cubic = Configuration("sc-8", 8, "box", 0, 4.0, 1.0 + 2.0 * np.indices((2, 2, 2)).reshape(3, 8).T)
+    >>> specimen_wall_masks(Specimen(cubic, 0.0)).sum(axis=(1, 2)).tolist()
+    [3, 3, 3, 3, 3, 3, 3, 3]
+    """
     if spec.config.periodic:
         return np.zeros((spec.config.n, 3, 2), dtype=bool)
     return wall_masks(spec.config.positions, wall_planes(spec.config), wall_reach(spec))
 
 
 def specimen_contacts(spec):
-    """Sphere-sphere contacts of a specimen: pairs with centre distance <= 2R (1 + tol), overlaps allowed."""
+    """Sphere-sphere contacts of a specimen: pairs with centre distance <= 2R (1 + tol), overlaps allowed.
+
+    >>> cubic = Configuration("sc-8", 8, "box", 0, 4.0, 1.0 + 2.0 * np.indices((2, 2, 2)).reshape(3, 8).T)
+    >>> len(specimen_contacts(Specimen(cubic, 0.0)))  # the 12 edges of the stack
+    12
+    """
     c = spec.config
     i, j, b = pairs_within(c.positions, c.L, c.periodic, 2 * spec.R * (1 + spec.tol))
     return Contacts(i=i, j=j, branch=b)
 
 
 def rattlers(n, i, j, wall_contacts=None, z_min=Z_MIN):
-    """Boolean mask of rattlers: spheres left with fewer than z_min contacts after repeated removal."""
+    """Boolean mask of rattlers: spheres left with fewer than z_min contacts after repeated removal.
+
+    A triangle 0-1-2 with a fourth sphere hanging from sphere 0: with z_min = 2 only sphere 3 rattles; with
+    z_min = 3 removing it leaves the triangle short too.
+
+    >>> rattlers(4, [0, 1, 2, 0], [1, 2, 0, 3], z_min=2).tolist()
+    [False, False, False, True]
+    >>> rattlers(4, [0, 1, 2, 0], [1, 2, 0, 3], z_min=3).tolist()
+    [True, True, True, True]
+    """
     if isinstance(z_min, bool) or not isinstance(z_min, numbers.Integral) or z_min < 1:
         raise ValueError(f"z_min = {z_min!r} must be an integer >= 1")
     i, j = np.asarray(i, int), np.asarray(j, int)
@@ -294,7 +403,12 @@ def rattlers(n, i, j, wall_contacts=None, z_min=Z_MIN):
 
 
 def clusters(n, i, j, members):
-    """Connected-cluster label of each sphere in ``members`` (others -1), and the cluster sizes, largest first."""
+    """Connected-cluster label of each sphere in ``members`` (others -1), and the cluster sizes, largest first.
+
+    >>> labels, sizes = clusters(5, np.array([0, 1, 3]), np.array([1, 2, 4]), np.ones(5, bool))
+    >>> labels.tolist(), sizes.tolist()
+    ([0, 0, 0, 1, 1], [3, 2])
+    """
     keep = members[i] & members[j]
     graph = coo_matrix((np.ones(keep.sum()), (i[keep], j[keep])), shape=(n, n))
     _, labels = connected_components(graph, directed=False)
@@ -306,7 +420,13 @@ def clusters(n, i, j, members):
 
 
 def mechanical_network(spec):
-    """The spheres of the mechanical network (non-rattlers of the largest cluster) and its contacts (mask)."""
+    """The spheres of the mechanical network (non-rattlers of the largest cluster) and its contacts (mask).
+
+    >>> cubic = Configuration("sc-8", 8, "box", 0, 4.0, 1.0 + 2.0 * np.indices((2, 2, 2)).reshape(3, 8).T)
+    >>> network, kept, contacts, rattler = mechanical_network(Specimen(cubic, 0.0))
+    >>> int(network.sum()), int(kept.sum()), int(rattler.sum())
+    (8, 12, 0)
+    """
     c = specimen_contacts(spec)
     walls = specimen_wall_masks(spec).sum(axis=(1, 2))
     rattler = rattlers(spec.config.n, c.i, c.j, walls)
@@ -316,7 +436,11 @@ def mechanical_network(spec):
 
 
 def fabric(normals):
-    """The fabric tensor <n n> of the contact normals (3 x 3); I/3 for an isotropic fabric."""
+    """The fabric tensor <n n> of the contact normals (3 x 3); I/3 for an isotropic fabric.
+
+    >>> fabric(np.eye(3)).round(6).tolist()
+    [[0.333333, 0.0, 0.0], [0.0, 0.333333, 0.0], [0.0, 0.0, 0.333333]]
+    """
     n = np.asarray(normals, dtype=float)
     if len(n) == 0:
         raise ValueError("the fabric of no contacts is undefined")
@@ -324,18 +448,31 @@ def fabric(normals):
 
 
 def fabric_anisotropy(normals):
-    """Deviatoric norm |<n n> - I/3| and its expected value sqrt(2 / (3 N_c)) for N_c independent isotropic normals."""
+    """Deviatoric norm |<n n> - I/3| and its expected value sqrt(2 / (3 N_c)) for N_c independent isotropic normals.
+
+    >>> [round(x, 6) for x in fabric_anisotropy(np.eye(3))]  # isotropic, and sqrt(2/9)
+    [0.0, 0.471405]
+    """
     F = fabric(normals)
     return float(np.linalg.norm(F - np.eye(3) / 3)), math.sqrt(2 / (3 * len(normals)))
 
 
 def contact_density_D3(n_contacts, volume, R):
-    """beta D^3: contacts per unit volume times D^3, D = 2R (Eq. 20)."""
+    """beta D^3: contacts per unit volume times D^3, D = 2R (Eq. 20).
+
+    >>> contact_density_D3(12, 8.0, 1.0)  # 12 contacts in a volume of 8 with D = 2
+    12.0
+    """
     return n_contacts / volume * (2 * R) ** 3
 
 
 def characterise(spec):
-    """The statistics of a specimen: phi, coordination, rattlers, clusters, beta D^3, fabric anisotropy."""
+    """The statistics of a specimen: phi, coordination, rattlers, clusters, beta D^3, fabric anisotropy.
+
+    >>> row = characterise(specimen("box-3430-s1", 0.0))
+    >>> row["n"], row["rattlers"], row["network_spheres"], round(row["z_network"], 6)
+    (3430, 292, 3138, 5.24283)
+    """
     cfg = spec.config
     check_no_overlap(cfg)
     network, net_contacts, c, rattler = mechanical_network(spec)
@@ -378,6 +515,10 @@ def to_atoms(spec):
     the per-sphere wall masks (N, 3, 2) under 'wall_masks', and the indices of
     the kept spheres in the configuration ('kept') and of the removed ones
     ('removed').
+
+    >>> atoms = to_atoms(specimen("box-3430-s1", 0.0))
+    >>> len(atoms), len(atoms.info["removed"])  # the rattlers are left out
+    (3138, 292)
     """
     from ase import Atoms
 
@@ -394,7 +535,12 @@ def to_atoms(spec):
 
 
 def atoms_wall_masks(atoms):
-    """The wall masks (N, 3, 2) of random-specimen atoms, as ``lattice.face_masks`` gives them for a lattice."""
+    """The wall masks (N, 3, 2) of random-specimen atoms, as ``lattice.face_masks`` gives them for a lattice.
+
+    >>> cubic = Configuration("sc-8", 8, "box", 0, 4.0, 1.0 + 2.0 * np.indices((2, 2, 2)).reshape(3, 8).T)
+    >>> atoms_wall_masks(to_atoms(Specimen(cubic, 0.0))).shape
+    (8, 3, 2)
+    """
     if "wall_masks" not in atoms.info:
         raise ValueError(f"atoms {atoms.info.get('name', '')!r} carry no wall masks (a periodic specimen has no walls)")
     masks = np.asarray(atoms.info["wall_masks"], dtype=bool)
@@ -404,14 +550,24 @@ def atoms_wall_masks(atoms):
 
 
 def atoms_contacts(atoms):
-    """Contacts of random-specimen atoms: centre distance <= 2R (1 + tol), overlaps allowed (as specimen_contacts)."""
+    """Contacts of random-specimen atoms: centre distance <= 2R (1 + tol), overlaps allowed (as specimen_contacts).
+
+    >>> cubic = Configuration("sc-8", 8, "box", 0, 4.0, 1.0 + 2.0 * np.indices((2, 2, 2)).reshape(3, 8).T)
+    >>> len(atoms_contacts(to_atoms(Specimen(cubic, 0.0))))
+    12
+    """
     R, tol = float(atoms.info["R"]), float(atoms.info["tol"])
     i, j, b = pairs_within(atoms.positions, atoms.cell[0, 0], bool(atoms.pbc.all()), 2 * R * (1 + tol))
     return Contacts(i=i, j=j, branch=b)
 
 
 def boundary_spheres(atoms):
-    """Indices of the spheres on each wall: {('x', 'low'): array, ..., ('z', 'high'): array}."""
+    """Indices of the spheres on each wall: {('x', 'low'): array, ..., ('z', 'high'): array}.
+
+    >>> cubic = Configuration("sc-8", 8, "box", 0, 4.0, 1.0 + 2.0 * np.indices((2, 2, 2)).reshape(3, 8).T)
+    >>> boundary_spheres(to_atoms(Specimen(cubic, 0.0)))["x", "low"].tolist()
+    [0, 1, 2, 3]
+    """
     masks = atoms_wall_masks(atoms)
     return {(axis, side): np.where(masks[:, k, s])[0] for k, axis in enumerate("xyz") for s, side in enumerate(("low", "high"))}
 
@@ -420,12 +576,25 @@ def boundary_spheres(atoms):
 
 
 def stored_specimens(index_file=INDEX_FILE):
-    """The recorded statistics of every stored specimen (list of dicts, from specimens.json)."""
+    """The recorded statistics of every stored specimen (list of dicts, from specimens.json).
+
+    >>> rows = stored_specimens()
+    >>> len(rows), rows[0]["name"]
+    (56, 'box-3430-s1-g0')
+    """
     return json.loads(Path(index_file).read_text())["specimens"]
 
 
 def write_index(index_file=INDEX_FILE):
-    """Recompute the statistics of every stored configuration at every growth and write specimens.json."""
+    """Recompute the statistics of every stored configuration at every growth and write specimens.json.
+
+    Skipped as a doctest: it characterises all seven stored configurations at eight growths (seconds).
+
+    >>> import tempfile
+    >>> with tempfile.TemporaryDirectory() as folder:  # doctest: +SKIP
+    ...     len(write_index(Path(folder) / "specimens.json"))
+    56
+    """
     rows = []
     for name in _progress(list(CONFIGURATIONS), "statistics"):
         load_configuration.cache_clear()
@@ -448,7 +617,13 @@ def _progress(items, desc):
 
 
 def rebuild(names=None):
-    """Regenerate the stored configurations (all, or the named ones) and the statistics index."""
+    """Regenerate the stored configurations (all, or the named ones) and the statistics index.
+
+    Skipped as a doctest: it regenerates the stored configurations (minutes) and rewrites their files.
+
+    >>> len(rebuild())  # doctest: +SKIP
+    56
+    """
     for name in _progress(list(names or CONFIGURATIONS), "packing"):
         n, container, seed = CONFIGURATIONS[name]
         start = time.process_time()
@@ -462,6 +637,12 @@ def rebuild(names=None):
 
 
 def main(argv=None):
+    """``python -m derivations.packing``: with no option it prints its help and writes nothing.
+
+    >>> main([])  # doctest: +ELLIPSIS
+    usage: python -m derivations.packing [-h] ...
+    0
+    """
     parser = argparse.ArgumentParser(prog="python -m derivations.packing", description=__doc__.splitlines()[0])
     parser.add_argument("--rebuild", action="store_true", help="regenerate every stored configuration and the index")
     parser.add_argument("--only", nargs="*", help="with --rebuild: only these configurations")

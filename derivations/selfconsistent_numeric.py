@@ -11,6 +11,9 @@ stops changing (Hershey 1954, Kroner 1958).  Plain numpy, floats.
 """
 import numpy as np
 
+__all__ = ["PAIRS", "WEIGHTS", "cubic_tensor", "isotropic_tensor", "mandel", "bulk_and_shear", "rotation_quadrature",
+           "rotated", "sphere_quadrature", "polarization", "self_consistent_iteration"]
+
 DELTA = np.eye(3)
 #: Index pairs of the Mandel components, in order 11, 22, 33, 23, 13, 12.
 PAIRS = ((0, 0), (1, 1), (2, 2), (1, 2), (0, 2), (0, 1))
@@ -18,7 +21,12 @@ WEIGHTS = np.array([1.0, 1.0, 1.0, np.sqrt(2), np.sqrt(2), np.sqrt(2)])
 
 
 def cubic_tensor(C1, C2, C3):
-    """C_ijkl = C2 d_ij d_kl + C3 (d_ik d_jl + d_il d_jk) + (C1 - C2 - 2 C3) sum_m d_im d_jm d_km d_lm."""
+    """C_ijkl = C2 d_ij d_kl + C3 (d_ik d_jl + d_il d_jk) + (C1 - C2 - 2 C3) sum_m d_im d_jm d_km d_lm.
+
+    >>> T = cubic_tensor(3, 1, 2)
+    >>> T.shape, float(T[0, 0, 0, 0]), float(T[0, 0, 1, 1]), float(T[0, 1, 0, 1])
+    ((3, 3, 3, 3), 3.0, 1.0, 2.0)
+    """
     d = DELTA
     T = C2 * np.einsum("ij,kl->ijkl", d, d) + C3 * (np.einsum("ik,jl->ijkl", d, d) + np.einsum("il,jk->ijkl", d, d))
     for m in range(3):
@@ -27,27 +35,44 @@ def cubic_tensor(C1, C2, C3):
 
 
 def isotropic_tensor(kappa, G):
-    """C_ijkl = (kappa - 2G/3) d_ij d_kl + G (d_ik d_jl + d_il d_jk)."""
+    """C_ijkl = (kappa - 2G/3) d_ij d_kl + G (d_ik d_jl + d_il d_jk).
+
+    >>> [round(float(x), 6) for x in bulk_and_shear(isotropic_tensor(2.0, 1.0))]
+    [2.0, 1.0]
+    """
     d = DELTA
     return (kappa - 2 * G / 3) * np.einsum("ij,kl->ijkl", d, d) + G * (
         np.einsum("ik,jl->ijkl", d, d) + np.einsum("il,jk->ijkl", d, d))
 
 
 def mandel(T):
-    """The 6 x 6 Mandel matrix of an array T[..., i, j, k, l] with the minor symmetries."""
+    """The 6 x 6 Mandel matrix of an array T[..., i, j, k, l] with the minor symmetries.
+
+    >>> [round(float(x), 6) for x in mandel(cubic_tensor(3, 1, 2)).diagonal()]  # C1 three times, then 2 C3
+    [3.0, 3.0, 3.0, 4.0, 4.0, 4.0]
+    """
     rows = [[T[..., i, j, k, l] for (k, l) in PAIRS] for (i, j) in PAIRS]
     return np.moveaxis(np.array(rows), (0, 1), (-2, -1)) * np.outer(WEIGHTS, WEIGHTS)
 
 
 def bulk_and_shear(T):
-    """(kappa, G) of the isotropic part of a stiffness array: kappa = C_iijj/9, G = (C_ijij - C_iijj/3)/10."""
+    """(kappa, G) of the isotropic part of a stiffness array: kappa = C_iijj/9, G = (C_ijij - C_iijj/3)/10.
+
+    >>> [round(float(x), 6) for x in bulk_and_shear(cubic_tensor(3, 1, 2))]  # the Voigt average
+    [1.666667, 1.6]
+    """
     iijj = np.einsum("iijj->", T)
     ijij = np.einsum("ijij->", T)
     return iijj / 9, (ijij - iijj / 3) / 10
 
 
 def rotation_quadrature(n_angle=8, n_beta=6):
-    """Rotation matrices and weights (sum 1) of a Euler-angle product rule, exact for tensors up to order 2 n_beta - 1."""
+    """Rotation matrices and weights (sum 1) of a Euler-angle product rule, exact for tensors up to order 2 n_beta - 1.
+
+    >>> rotations, weights = rotation_quadrature()
+    >>> rotations.shape, round(float(weights.sum()), 12)
+    ((384, 3, 3), 1.0)
+    """
     angles = 2 * np.pi * np.arange(n_angle) / n_angle
     x, w = np.polynomial.legendre.leggauss(n_beta)
     rotations, weights = [], []
@@ -69,12 +94,21 @@ def _ry(t):
 
 
 def rotated(T, rotations):
-    """The tensors Q_ai Q_bj Q_ck Q_dl T_ijkl for a stack of rotations Q."""
+    """The tensors Q_ai Q_bj Q_ck Q_dl T_ijkl for a stack of rotations Q.
+
+    >>> rotated(cubic_tensor(3, 1, 2), rotation_quadrature(n_angle=2, n_beta=1)[0]).shape
+    (4, 3, 3, 3, 3)
+    """
     return np.einsum("rai,rbj,rck,rdl,ijkl->rabcd", rotations, rotations, rotations, rotations, T, optimize=True)
 
 
 def sphere_quadrature(n_theta=8, n_phi=16):
-    """Unit vectors and weights (sum 1) of a Gauss-Legendre x trapezoid rule on the unit sphere."""
+    """Unit vectors and weights (sum 1) of a Gauss-Legendre x trapezoid rule on the unit sphere.
+
+    >>> points, weights = sphere_quadrature()
+    >>> points.shape, round(float(weights.sum()), 12)
+    ((128, 3), 1.0)
+    """
     x, w = np.polynomial.legendre.leggauss(n_theta)
     phi = 2 * np.pi * np.arange(n_phi) / n_phi
     s = np.sqrt(1 - x**2)
@@ -84,7 +118,12 @@ def sphere_quadrature(n_theta=8, n_phi=16):
 
 
 def polarization(C0, points, weights):
-    """P_ijkl = <sym(xi_j xi_l N_ik)>, N the inverse of the acoustic tensor xi_j C0_ijkl xi_l, by quadrature."""
+    """P_ijkl = <sym(xi_j xi_l N_ik)>, N the inverse of the acoustic tensor xi_j C0_ijkl xi_l, by quadrature.
+
+    >>> P = mandel(polarization(isotropic_tensor(1.0, 1.0), *sphere_quadrature()))
+    >>> round(float(P[3, 3]), 6)  # 3 (kappa + 2G) / (5 G (3 kappa + 4G)) = 9/35
+    0.257143
+    """
     acoustic = np.einsum("pj,ijkl,pl->pik", points, C0, points)
     N = np.linalg.inv(acoustic)
     P = np.einsum("p,pj,pl,pik->ijkl", weights, points, points, N)
@@ -92,7 +131,12 @@ def polarization(C0, points, weights):
 
 
 def self_consistent_iteration(C1, C2, C3, tol=1e-14, max_iterations=2000):
-    """(kappa, G, iterations) of the self-consistent isotropic matrix, by the fixed point on C0."""
+    """(kappa, G, iterations) of the self-consistent isotropic matrix, by the fixed point on C0.
+
+    >>> kappa, G, _ = self_consistent_iteration(3.0, 1.0, 2.0)
+    >>> round(float(kappa), 6), round(float(G), 6)  # between Reuss 10/7 and Voigt 8/5
+    (1.666667, 1.516049)
+    """
     rotations, w = rotation_quadrature()
     points, pw = sphere_quadrature()
     grains = rotated(cubic_tensor(C1, C2, C3), rotations)

@@ -22,7 +22,14 @@ __all__ = ["PlainText", "Text", "Code", "Equations", "Table", "Panels", "Interac
 
 
 class PlainText:
-    """Mixin: the object's ``str`` is its plain-text face in the REPL, in doctests and in nbval's comparison."""
+    """Mixin: the object's ``str`` is its plain-text face in the REPL, in doctests and in nbval's comparison.
+
+    >>> class Answer(PlainText):
+    ...     def __str__(self):
+    ...         return "nu = 1/4"
+    >>> Answer()
+    nu = 1/4
+    """
 
     def __repr__(self):
         return str(self)
@@ -127,7 +134,11 @@ class Text(PlainText):
 
 
 def text(markdown):
-    """A result stated in words (MyST Markdown: ``$...$`` maths allowed), for what is no equation or table."""
+    """A result stated in words (MyST Markdown: ``$...$`` maths allowed), for what is no equation or table.
+
+    >>> text("The FCC cell has $14$ spheres.")._repr_markdown_()
+    'The FCC cell has $14$ spheres.'
+    """
     return Text(str(markdown))
 
 
@@ -151,7 +162,13 @@ class Code(PlainText):
 
 
 def code(source, *, language="text"):
-    """A listing shown as a code block (IPython's ``Code`` renders as maths in the PDF)."""
+    """A listing shown as a code block (IPython's ``Code`` renders as maths in the PDF).
+
+    >>> print(code("run 0", language="lammps")._repr_markdown_())
+    ```lammps
+    run 0
+    ```
+    """
     return Code(str(source), language)
 
 
@@ -251,6 +268,9 @@ class Panels(PlainText):
 
     The book shows HTML (one image per panel, each with its own alt text, in a wrapping
     row); the PDF gets one PNG with the panels side by side.
+
+    >>> Panels((b"", b""), ("left panel", "right panel"))
+    <figure of 2 panels>
     """
 
     pngs: tuple
@@ -284,6 +304,10 @@ def panels(figures, *, alt):
     """A multi-panel figure from one matplotlib figure per panel, each with its alt text.
 
     The figures are closed (so the notebook does not also show them one by one).
+
+    >>> import matplotlib.pyplot as plt
+    >>> panels([plt.figure(figsize=(1, 1)), plt.figure(figsize=(1, 1))], alt=["an empty panel", "another"])
+    <figure of 2 panels>
     """
     import matplotlib.pyplot as plt
 
@@ -302,6 +326,9 @@ class Interactive(PlainText):
 
     The HTML carries no copy of plotly.js: the book's Sphinx extension loads one copy
     from ``_static`` on the pages that need it, so the page works offline.
+
+    >>> Interactive("<div></div>", b"", "fig-nu")
+    <interactive figure fig-nu>
     """
 
     html: str
@@ -322,6 +349,11 @@ def interactive(figure, *, static, name):
     """Wrap a plotly ``figure`` (shown in the HTML book) and a matplotlib ``static`` one (shown in the PDF).
 
     ``name`` becomes the figure's HTML id (stable, so the stored output is the same on every run).
+
+    >>> import matplotlib.pyplot as plt, plotly.graph_objects as go
+    >>> figure = interactive(go.Figure(), static=plt.figure(figsize=(1, 1)), name="fig-empty")
+    >>> figure, 'id="fig-empty"' in figure._repr_html_()
+    (<interactive figure fig-empty>, True)
     """
     import matplotlib.pyplot as plt
 
