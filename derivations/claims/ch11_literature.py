@@ -12,7 +12,7 @@ are read with :func:`stated_input`.
 """
 import sympy
 
-from .. import homogenize, literature, symbols, tensors
+from .. import homogenize, literature, paper, symbols, tensors
 from .ch05_homogenization import FIGURE_RELATIONS, nu_at_alpha_star, voigt_nu
 from .registry import Claims
 
@@ -32,14 +32,12 @@ NONNEGATIVE_NU_S = (sympy.Integer(0), sympy.Rational(1, 2))
 
 
 def stated_input(claim_id):
-    """The value the paper states for a claim that the book takes as an input, not checks (read from the ledger's YAML).
+    """The value the paper states for a claim that the book takes as an input, not checks (``paper.claim``).
 
     >>> stated_input("s4-xi-spec3")
     0.55
     """
-    from .. import ledger  # (temporary: the reading of the stated values moves into a module the ledger also uses)
-
-    return ledger.claim(claim_id).value
+    return paper.claim(claim_id).value
 
 
 def hertz_mindlin_alpha_at(*, nu_s):
