@@ -9,6 +9,9 @@ import sympy
 from . import boundary, contacts, lattice, response, solve
 from .symbols import R, delta11
 
+__all__ = ["ELEMENTS", "contact_between", "cubic_moduli", "face_force_contribution", "face_forces", "shear",
+           "tetrahedron", "uniaxial", "xi_per_modulus"]
+
 ELEMENTS = ("lone", "material")
 
 
@@ -19,7 +22,11 @@ def _check_element(element):
 
 
 def uniaxial(kind, element="lone", rotation="free", gaps=(), axis=0):
-    """The cell compressed by delta11 along ``axis`` between frictionless walls, lateral walls fixed (Section 2.1)."""
+    """The cell compressed by delta11 along ``axis`` between frictionless walls, lateral walls fixed (Section 2.1).
+
+    >>> uniaxial("bcc", rotation="prohibited").poisson_ratio()  # Eq. (6)
+    (K_n - K_t)/(2*K_n + K_t)
+    """
     _check_element(element)
     if axis not in (0, 1, 2):
         raise ValueError(f"strain axis = {axis!r}: allowed are 0 (x), 1 (y), 2 (z)")
@@ -31,7 +38,12 @@ def uniaxial(kind, element="lone", rotation="free", gaps=(), axis=0):
 
 
 def shear(kind, element="lone", rotation="free", gaps=(), gamma=sympy.Symbol("gamma"), simple=False, plane=(0, 1)):
-    """The cell in shear gamma = 2 eps_ab (pure) or u_a = gamma x_b (simple), boundary spheres moved affinely."""
+    """The cell in shear gamma = 2 eps_ab (pure) or u_a = gamma x_b (simple), boundary spheres moved affinely.
+
+    >>> from derivations import response
+    >>> response.boundary_work(shear("sc"))
+    4*K_t*R**2*gamma**2
+    """
     _check_element(element)
     a, b = plane
     step = lattice.grid_step(kind, R)
@@ -46,12 +58,20 @@ def shear(kind, element="lone", rotation="free", gaps=(), gamma=sympy.Symbol("ga
 
 
 def face_forces(kind, element="lone", rotation="free", gaps=(), axis=0):
-    """(F11, F22, F33) of the cell under uniaxial compression delta11 along ``axis`` (x by default)."""
+    """(F11, F22, F33) of the cell under uniaxial compression delta11 along ``axis`` (x by default).
+
+    >>> face_forces("bcc")
+    (-2*K_n*delta11/3, -2*K_n*delta11/3, -2*K_n*delta11/3)
+    """
     return response.wall_forces(uniaxial(kind, element, rotation, gaps, axis))
 
 
 def cubic_moduli(kind, element="lone", rotation="free", gaps=(), axis=0):
-    """C1, C2 from the walls' forces (sigma = F / a^2, eps = -delta11 / a along ``axis``) and C3 from the pure-shear energy."""
+    """C1, C2 from the walls' forces (sigma = F / a^2, eps = -delta11 / a along ``axis``) and C3 from the pure-shear energy.
+
+    >>> cubic_moduli("sc")
+    {'C1': 2*K_n/R, 'C2': 0, 'C3': K_t/R}
+    """
     a = lattice.lattice_constant(kind, R)
     F = face_forces(kind, element, rotation, gaps, axis)
     F11, F22 = F[axis], F[(axis + 1) % 3]
@@ -66,7 +86,14 @@ def cubic_moduli(kind, element="lone", rotation="free", gaps=(), axis=0):
 
 
 def xi_per_modulus(kind, element="lone", gaps=()):
-    """xi read off each of C1, C2, C3 separately: rotation free (with gaps) against rotation prohibited (no gaps)."""
+    """xi read off each of C1, C2, C3 separately: rotation free (with gaps) against rotation prohibited (no gaps).
+
+    A modulus without a K_t term gives the reason xi is undefined instead of a value:
+
+    >>> xi = xi_per_modulus("sc")
+    >>> xi["C3"], xi["C1"]
+    (1, 'the reference 2*K_n/R has no K_t term: xi is undefined')
+    """
     free = cubic_moduli(kind, element, "free", gaps)
     prohibited = cubic_moduli(kind, element, "prohibited")
     out = {}
@@ -84,6 +111,13 @@ def face_force_contribution(solution, c, axis, rotations=None):
     Minus the axis-component of the contact's force on each of its ends that
     touches that wall: a contact between two spheres on the same wall
     contributes nothing (equal and opposite forces), as (A.6), (A.10), (A.11) say.
+
+    In the SC cell, sphere 4 is on the wall x = a; sphere 5 too, sphere 0 is not:
+
+    >>> solution = uniaxial("sc")
+    >>> [face_force_contribution(solution, contact_between(solution, 0, 4), 0),
+    ...  face_force_contribution(solution, contact_between(solution, 4, 5), 0)]
+    [-K_n*delta11, 0]
     """
     masks = lattice.face_masks(solution.network.atoms)
     ends = (int(solution.network.contacts.i[c]), int(solution.network.contacts.j[c]))
@@ -92,7 +126,11 @@ def face_force_contribution(solution, c, axis, rotations=None):
 
 
 def tetrahedron(solution, corner=(2, 2, 2)):
-    """Appendix A's four spheres at a corner of the lone FCC cell, loaded along e1: {1: face x, 2: face y, 3: face z, 4: corner}."""
+    """Appendix A's four spheres at a corner of the lone FCC cell, loaded along e1: {1: face x, 2: face y, 3: face z, 4: corner}.
+
+    >>> tetrahedron(uniaxial("fcc", rotation="prohibited"))
+    {1: 11, 2: 8, 3: 7, 4: 13}
+    """
     grid = {tuple(g): s for s, g in enumerate(lattice.grid_coordinates(solution.network.atoms).tolist())}
     x, y, z = corner
     if corner not in grid or x != 2:
@@ -101,5 +139,9 @@ def tetrahedron(solution, corner=(2, 2, 2)):
 
 
 def contact_between(solution, a, b):
-    """Index of the active contact between spheres a and b."""
+    """Index of the active contact between spheres a and b.
+
+    >>> contact_between(uniaxial("sc"), 4, 0)
+    2
+    """
     return solution.network.index(a, b)

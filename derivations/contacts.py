@@ -11,13 +11,22 @@ from ase.neighborlist import neighbor_list
 
 from . import lattice
 
+__all__ = ["CONTACT_TOLERANCE", "Contacts", "Network", "beta_D3", "check_equal_spheres", "contact_density",
+           "coordination", "exact_normals", "face_weights", "find_contacts", "network"]
+
 #: Relative tolerance on the contact distance 2R.
 CONTACT_TOLERANCE = 1e-6
 
 
 @dataclass(frozen=True)
 class Contacts:
-    """Contacts (i, j) with the branch vector from centre i to centre j (length 2R)."""
+    """Contacts (i, j) with the branch vector from centre i to centre j (length 2R).
+
+    >>> from derivations import lattice
+    >>> found = find_contacts(lattice.cell("sc"))
+    >>> len(found), (int(found.i[0]), int(found.j[0])), found.branch[0].tolist()
+    (12, (0, 1), [0.0, 0.0, 2.0])
+    """
 
     i: np.ndarray
     j: np.ndarray
@@ -28,12 +37,22 @@ class Contacts:
 
     @property
     def normals(self):
-        """Unit normals from i to j, (m, 3)."""
+        """Unit normals from i to j, (m, 3).
+
+        >>> from derivations import lattice
+        >>> find_contacts(lattice.cell("sc")).normals[0].tolist()
+        [0.0, 0.0, 1.0]
+        """
         return self.branch / np.linalg.norm(self.branch, axis=1, keepdims=True)
 
 
 def find_contacts(atoms, tol=CONTACT_TOLERANCE):
-    """All contacts of a cell, array or periodic unit cell, each once (ase neighbour list)."""
+    """All contacts of a cell, array or periodic unit cell, each once (ase neighbour list).
+
+    >>> from derivations import lattice
+    >>> [len(find_contacts(lattice.cell(kind))) for kind in lattice.KINDS]
+    [36, 8, 12]
+    """
     if not 0 < tol < 0.5:
         raise ValueError(f"contact tolerance tol = {tol!r} must satisfy 0 < tol < 0.5")
     R = float(atoms.info["R"])
@@ -54,12 +73,24 @@ def find_contacts(atoms, tol=CONTACT_TOLERANCE):
 
 
 def coordination(atoms, contacts):
-    """Number of contacts of each sphere."""
+    """Number of contacts of each sphere.
+
+    >>> from derivations import lattice
+    >>> atoms = lattice.cell("bcc")
+    >>> coordination(atoms, find_contacts(atoms)).tolist()  # the centre touches the 8 corners
+    [1, 1, 1, 1, 8, 1, 1, 1, 1]
+    """
     return np.bincount(np.concatenate([contacts.i, contacts.j]), minlength=len(atoms))
 
 
 def exact_normals(atoms, contacts):
-    """Unit normals as exact sympy column vectors, from the integer grid of the lattice."""
+    """Unit normals as exact sympy column vectors, from the integer grid of the lattice.
+
+    >>> from derivations import lattice
+    >>> atoms = lattice.cell("bcc")
+    >>> exact_normals(atoms, find_contacts(atoms))[0].T
+    Matrix([[sqrt(3)/3, sqrt(3)/3, sqrt(3)/3]])
+    """
     step = lattice.grid_step(atoms.info["kind"], float(atoms.info["R"]))
     grid = np.rint(contacts.branch / step).astype(int)
     if not np.allclose(contacts.branch / step, grid, atol=1e-6):
@@ -78,6 +109,12 @@ def face_weights(atoms, contacts, element="material"):
     the outer spheres, the normal and tangential stiffnesses of the contacts on
     the faces contribute half of their full values"; a contact along an edge
     (two boundary planes) is shared by four cells and weighs 1/4.
+
+    >>> from derivations import lattice
+    >>> fcc, sc = lattice.cell("fcc"), lattice.cell("sc")
+    >>> w = face_weights(fcc, find_contacts(fcc))
+    >>> sorted(set(w)), w.count(sympy.Rational(1, 2)), set(face_weights(sc, find_contacts(sc)))
+    ([1/2, 1], 24, {1/4})
     """
     if element not in ("material", "lone"):
         raise ValueError(f"element = {element!r}: allowed are 'material' (face contacts at half weight) and 'lone'")
@@ -89,7 +126,11 @@ def face_weights(atoms, contacts, element="material"):
 
 
 def contact_density(kind, R=None):
-    """Contacts per unit volume beta of the infinite lattice: contacts of the periodic cell over a^3."""
+    """Contacts per unit volume beta of the infinite lattice: contacts of the periodic cell over a^3.
+
+    >>> contact_density("fcc"), contact_density("sc", 1)
+    (3*sqrt(2)/(4*R**3), 0.375000000000000)
+    """
     from .symbols import R as R_symbol
 
     R = R_symbol if R is None else R
@@ -98,7 +139,11 @@ def contact_density(kind, R=None):
 
 
 def beta_D3(kind):
-    """The dimensionless contact density beta D^3 of the infinite lattice (D = 2R), exact."""
+    """The dimensionless contact density beta D^3 of the infinite lattice (D = 2R), exact.
+
+    >>> [beta_D3(kind) for kind in lattice.KINDS]
+    [6*sqrt(2), 3*sqrt(3), 3]
+    """
     from .symbols import R
 
     return sympy.simplify(contact_density(kind, R) * (2 * R) ** 3)
@@ -111,6 +156,11 @@ class Network:
     ``weights`` are floats; for the paper's elements they are 1, 1/2 or 1/4
     (and 1/2^m on an octant's mirror planes), exact in binary, so
     ``exact_weights`` recovers them as sympy Rationals.
+
+    >>> from derivations import lattice
+    >>> net = network(lattice.cell("sc"))
+    >>> len(net), net.n_spheres, net.normals.shape
+    (12, 8, (12, 3))
     """
 
     atoms: object
@@ -130,12 +180,23 @@ class Network:
         return len(self.contacts)
 
     def contact_dofs(self):
-        """(m, 12) dof indices (u_i, R theta_i, u_j, R theta_j) of each contact: dof 6 s + k is component k of sphere s."""
+        """(m, 12) dof indices (u_i, R theta_i, u_j, R theta_j) of each contact: dof 6 s + k is component k of sphere s.
+
+        >>> from derivations import lattice
+        >>> dofs = network(lattice.cell("sc")).contact_dofs()
+        >>> dofs.shape, dofs[0].tolist()  # contact 0 joins spheres 0 and 1
+        ((12, 12), [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11])
+        """
         k = np.arange(6)
         return np.concatenate([6 * self.contacts.i[:, None] + k, 6 * self.contacts.j[:, None] + k], axis=1)
 
     def exact_weights(self):
-        """The weights as sympy Rationals (exact: they are dyadic)."""
+        """The weights as sympy Rationals (exact: they are dyadic).
+
+        >>> from derivations import lattice
+        >>> sorted(set(network(lattice.cell("sc"), element="material").exact_weights()))
+        [1/4]
+        """
         return [sympy.Rational(float(w)) for w in self.weights]
 
     def grid(self):
@@ -143,6 +204,11 @@ class Network:
 
         Only for the paper's lattices (``atoms.info['kind']`` in fcc, bcc, sc):
         the exact backend works on these integers.
+
+        >>> from derivations import lattice
+        >>> g, s = network(lattice.cell("fcc")).grid()
+        >>> g.shape, g[0].tolist(), s
+        ((36, 3), [0, 1, 1], sqrt(2))
         """
         kind = self.atoms.info.get("kind")
         if kind not in lattice.KINDS:
@@ -158,7 +224,13 @@ class Network:
         return g, s
 
     def index(self, a, b):
-        """Index of the active contact between spheres a and b (ValueError if they do not touch)."""
+        """Index of the active contact between spheres a and b (ValueError if they do not touch).
+
+        >>> from derivations import lattice
+        >>> net = network(lattice.cell("sc"))
+        >>> net.index(0, 1), net.index(4, 0)
+        (0, 2)
+        """
         hit = np.where(((self.contacts.i == a) & (self.contacts.j == b)) | ((self.contacts.i == b) & (self.contacts.j == a)))[0]
         if not len(hit):
             raise ValueError(f"spheres {a} and {b} are not in contact")
@@ -171,6 +243,16 @@ def check_equal_spheres(atoms, found):
     The dofs are (u, R theta) with R the sphere radius, so the contact point
     sits R from each centre along n whatever the centre distance: the lever
     arm of LAMMPS's granular pair styles (``derivations.dem``), not d/2.
+
+    >>> from derivations import lattice
+    >>> atoms = lattice.cell("sc")
+    >>> found = find_contacts(atoms)
+    >>> check_equal_spheres(atoms, found)  # silent: equal spheres touching at 2R
+    >>> atoms.info["R"] = 1.5
+    >>> check_equal_spheres(atoms, found)
+    Traceback (most recent call last):
+    ...
+    ValueError: contact lengths 2 to 2 differ from 2R = 3: equal spheres in contact are assumed
     """
     R = float(atoms.info["R"])
     radii = atoms.arrays.get("radii")
@@ -203,7 +285,7 @@ def network(atoms, *, element="lone", gaps=(), found=None, weights=None):
     >>> from derivations import contacts, lattice
     >>> net = contacts.network(lattice.cell("fcc"), element="material")
     >>> len(net), sorted(set(net.weights.tolist()))
-    (36, [0.25, 0.5, 1.0])
+    (36, [0.5, 1.0])
     """
     if "R" not in atoms.info:
         raise ValueError("atoms.info has no sphere radius 'R': build the spheres with derivations.lattice")

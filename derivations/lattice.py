@@ -6,6 +6,10 @@ and corner of the array, as in the paper, whose walls pass through the
 centres of the outermost spheres.  Every centre is an integer multiple of
 the grid step a/2, which lets ``exact_positions`` turn ase's floats into
 exact sympy coordinates.
+
+>>> from derivations import lattice
+>>> [len(lattice.cell(kind)) for kind in lattice.KINDS]
+[14, 9, 8]
 """
 import math
 import numbers
@@ -13,6 +17,10 @@ import numbers
 import numpy as np
 import sympy
 from ase.build import bulk
+
+__all__ = ["KINDS", "array", "cell", "check_cells", "check_kind", "check_radius", "exact_positions", "face_masks",
+           "grid_coordinates", "grid_step", "lattice_constant", "lattice_points", "sphere_count",
+           "spheres_per_unit_cell", "unit_cell"]
 
 KINDS = ("fcc", "bcc", "sc")
 
@@ -22,14 +30,31 @@ _NEIGHBOUR_DISTANCE_OVER_A = {"fcc": sympy.sqrt(2) / 2, "bcc": sympy.sqrt(3) / 2
 
 
 def check_kind(kind):
-    """Return ``kind`` if it is one of the paper's three packings, else raise ValueError."""
+    """Return ``kind`` if it is one of the paper's three packings, else raise ValueError.
+
+    >>> check_kind("bcc")
+    'bcc'
+    >>> check_kind("hcp")
+    Traceback (most recent call last):
+    ...
+    ValueError: unknown lattice kind 'hcp': allowed kinds are 'fcc', 'bcc', 'sc'
+    """
     if kind not in KINDS:
         raise ValueError(f"unknown lattice kind {kind!r}: allowed kinds are {', '.join(map(repr, KINDS))}")
     return kind
 
 
 def check_radius(R):
-    """Return the radius R if it is a positive finite number (or a positive sympy symbol)."""
+    """Return the radius R if it is a positive finite number (or a positive sympy symbol).
+
+    >>> from derivations.symbols import R
+    >>> check_radius(1), check_radius(R)
+    (1.0, R)
+    >>> check_radius(-0.5)
+    Traceback (most recent call last):
+    ...
+    ValueError: sphere radius R = -0.5 must be a finite number with R > 0
+    """
     if isinstance(R, sympy.Basic):
         if R.is_positive:
             return R
@@ -40,14 +65,29 @@ def check_radius(R):
 
 
 def check_cells(n):
-    """Return n if it is a whole number of cells per edge, n >= 1."""
+    """Return n if it is a whole number of cells per edge, n >= 1.
+
+    >>> check_cells(3)
+    3
+    >>> check_cells(0)
+    Traceback (most recent call last):
+    ...
+    ValueError: cells per edge n = 0 must be an integer with n >= 1
+    """
     if isinstance(n, bool) or not isinstance(n, numbers.Integral) or n < 1:
         raise ValueError(f"cells per edge n = {n!r} must be an integer with n >= 1")
     return int(n)
 
 
 def lattice_constant(kind, R=1.0):
-    """Cubic cell edge a of touching spheres of radius R: 2 sqrt2 R (FCC), 4R/sqrt3 (BCC), 2R (SC)."""
+    """Cubic cell edge a of touching spheres of radius R: 2 sqrt2 R (FCC), 4R/sqrt3 (BCC), 2R (SC).
+
+    Exact for a sympy radius, a float otherwise:
+
+    >>> from derivations.symbols import R
+    >>> lattice_constant("fcc", R), round(lattice_constant("bcc"), 6), lattice_constant("sc", 0.5)
+    (2*sqrt(2)*R, 2.309401, 1.0)
+    """
     check_kind(kind)
     R = check_radius(R)
     a = 2 * R / _NEIGHBOUR_DISTANCE_OVER_A[kind]
@@ -55,17 +95,31 @@ def lattice_constant(kind, R=1.0):
 
 
 def grid_step(kind, R=1.0):
-    """The step a/2 of which every sphere centre of the cell or array is an integer multiple."""
+    """The step a/2 of which every sphere centre of the cell or array is an integer multiple.
+
+    >>> from derivations.symbols import R
+    >>> grid_step("fcc", R)
+    sqrt(2)*R
+    """
     return lattice_constant(kind, R) / 2
 
 
 def spheres_per_unit_cell(kind):
-    """Spheres in one periodic cubic cell: 4 (FCC), 2 (BCC), 1 (SC)."""
+    """Spheres in one periodic cubic cell: 4 (FCC), 2 (BCC), 1 (SC).
+
+    >>> [spheres_per_unit_cell(kind) for kind in KINDS]
+    [4, 2, 1]
+    """
     return _SPHERES_PER_CELL[check_kind(kind)]
 
 
 def unit_cell(kind, R=1.0):
-    """The periodic cubic cell of the infinite lattice (ase Atoms, pbc on), built by ase.build.bulk."""
+    """The periodic cubic cell of the infinite lattice (ase Atoms, pbc on), built by ase.build.bulk.
+
+    >>> atoms = unit_cell("fcc")
+    >>> len(atoms), atoms.pbc.tolist()
+    (4, [True, True, True])
+    """
     a = lattice_constant(kind, R)
     atoms = bulk("X", kind, a=a, cubic=True)
     atoms.info.update(kind=kind, R=check_radius(R), n=None)
@@ -73,7 +127,12 @@ def unit_cell(kind, R=1.0):
 
 
 def array(kind, n, R=1.0):
-    """An n x n x n array of elementary cells with spheres on every face, edge and corner (Section 2)."""
+    """An n x n x n array of elementary cells with spheres on every face, edge and corner (Section 2).
+
+    >>> atoms = array("fcc", 2)
+    >>> len(atoms), atoms.info["n"], atoms.pbc.tolist()
+    (63, 2, [False, False, False])
+    """
     n = check_cells(n)
     a = lattice_constant(kind, R)
     big = unit_cell(kind, R).repeat((n + 1, n + 1, n + 1))
@@ -89,7 +148,11 @@ def array(kind, n, R=1.0):
 
 
 def cell(kind, R=1.0):
-    """The lone elementary cell of Fig. 1: 14 (FCC), 9 (BCC) or 8 (SC) spheres."""
+    """The lone elementary cell of Fig. 1: 14 (FCC), 9 (BCC) or 8 (SC) spheres.
+
+    >>> len(cell("bcc"))
+    9
+    """
     return array(kind, 1, R)
 
 
@@ -98,6 +161,9 @@ def sphere_count(kind, n):
 
     FCC: (n+1)^3 grid points and, for each of the 3 face orientations, n^2 face
     centres on each of n+1 planes; BCC: (n+1)^3 plus n^3 body centres; SC: (n+1)^3.
+
+    >>> [sphere_count(kind, 2) for kind in KINDS]
+    [63, 35, 27]
     """
     check_kind(kind)
     n = check_cells(n)
@@ -110,6 +176,10 @@ def lattice_points(kind, n):
 
     A second, independent construction: FCC points have an even coordinate sum,
     BCC points have all-even or all-odd coordinates, SC points all-even ones.
+
+    >>> points = lattice_points("bcc", 1)
+    >>> points.shape, points[-1].tolist()
+    ((9, 3), [2, 2, 2])
     """
     check_kind(kind)
     n = check_cells(n)
@@ -126,7 +196,11 @@ def lattice_points(kind, n):
 
 
 def grid_coordinates(atoms):
-    """Sphere centres of a cell or array as integers in grid steps a/2 (checked to be exact)."""
+    """Sphere centres of a cell or array as integers in grid steps a/2 (checked to be exact).
+
+    >>> grid_coordinates(cell("sc"))[:3].tolist()
+    [[0, 0, 0], [0, 0, 2], [0, 2, 0]]
+    """
     step = grid_step(atoms.info["kind"], float(atoms.info["R"]))
     scaled = atoms.positions / step
     grid = np.rint(scaled).astype(int)
@@ -136,7 +210,11 @@ def grid_coordinates(atoms):
 
 
 def exact_positions(atoms, R=None):
-    """Sphere centres as an exact sympy Matrix (N x 3), in the radius R (a sympy symbol by default)."""
+    """Sphere centres as an exact sympy Matrix (N x 3), in the radius R (a sympy symbol by default).
+
+    >>> exact_positions(cell("fcc"))[1, :]
+    Matrix([[0, 0, 2*sqrt(2)*R]])
+    """
     from .symbols import R as R_symbol
 
     R = R_symbol if R is None else sympy.sympify(R)
@@ -145,7 +223,12 @@ def exact_positions(atoms, R=None):
 
 
 def face_masks(atoms):
-    """Boolean (N, 3, 2) array: sphere s lies on the low (0) or high (1) boundary plane of axis k."""
+    """Boolean (N, 3, 2) array: sphere s lies on the low (0) or high (1) boundary plane of axis k.
+
+    >>> masks = face_masks(cell("bcc"))
+    >>> masks.shape, int(masks[:, 0, 1].sum())  # four corners on the face x = a
+    ((9, 3, 2), 4)
+    """
     grid = grid_coordinates(atoms)
     low, high = grid.min(axis=0), grid.max(axis=0)
     return np.stack([grid == low, grid == high], axis=2)

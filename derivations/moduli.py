@@ -9,6 +9,10 @@ spheres displaced affinely and rotation prohibited; the forces on the cell
 faces are the wall reactions of the spheres on them, and sigma = F / a^2.
 Contacts lying in a face count at half weight for the cell as a material
 element of a larger array, and at full weight for the lone cell (Appendix A).
+
+>>> from derivations import moduli
+>>> moduli.cubic_moduli_affine("sc") == moduli.cubic_moduli_from_cell("sc")
+True
 """
 import sympy
 
@@ -17,12 +21,22 @@ from . import lattice
 from .stiffness import contact_force
 from .symbols import K_n, K_t, R, alpha, delta11
 
+__all__ = ["VOIGT", "cell_face_forces", "cubic_constants", "cubic_moduli_affine", "cubic_moduli_from_cell", "in_alpha",
+           "poisson_ratio_uniaxial", "stiffness_tensor_affine", "uniaxial_compression_forces", "voigt_strain"]
+
 #: Voigt order of the strain and stress components.
 VOIGT = ((0, 0), (1, 1), (2, 2), (1, 2), (0, 2), (0, 1))
 
 
 def voigt_strain(k, magnitude=1):
-    """The symmetric strain tensor of Voigt mode k (0-2 normal, 3-5 shear with engineering strain gamma = magnitude)."""
+    """The symmetric strain tensor of Voigt mode k (0-2 normal, 3-5 shear with engineering strain gamma = magnitude).
+
+    >>> voigt_strain(5, 2)  # gamma_12 = 2: eps_12 = eps_21 = 1
+    Matrix([
+    [0, 1, 0],
+    [1, 0, 0],
+    [0, 0, 0]])
+    """
     if k not in range(6):
         raise ValueError(f"Voigt strain mode k = {k!r}: allowed are 0, 1, 2 (normal) and 3, 4, 5 (shear 23, 13, 12)")
     eps = sympy.zeros(3, 3)
@@ -35,7 +49,12 @@ def voigt_strain(k, magnitude=1):
 
 
 def stiffness_tensor_affine(kind, K_n=K_n, K_t=K_t, R=R):
-    """Route (a): the 6 x 6 Voigt stiffness of the infinite lattice under affine strain, no rotation."""
+    """Route (a): the 6 x 6 Voigt stiffness of the infinite lattice under affine strain, no rotation.
+
+    >>> C = stiffness_tensor_affine("sc")
+    >>> C.shape, C[0, 0], C[0, 1], C[5, 5]
+    ((6, 6), K_n/(2*R), 0, K_t/(4*R))
+    """
     cell = lattice.unit_cell(kind)
     found = _contacts.find_contacts(cell)
     normals = _contacts.exact_normals(cell, found)
@@ -54,7 +73,11 @@ def stiffness_tensor_affine(kind, K_n=K_n, K_t=K_t, R=R):
 
 
 def cubic_constants(C):
-    """C1 = C_1111, C2 = C_1122, C3 = C_1212 of a 6 x 6 stiffness, checked to have cubic symmetry."""
+    """C1 = C_1111, C2 = C_1122, C3 = C_1212 of a 6 x 6 stiffness, checked to have cubic symmetry.
+
+    >>> cubic_constants(sympy.diag(sympy.ones(3, 3) + sympy.eye(3), 3 * sympy.eye(3)))
+    {'C1': 2, 'C2': 1, 'C3': 3}
+    """
     C = sympy.Matrix(C)
     C1, C2, C3 = C[0, 0], C[0, 1], C[5, 5]
     cubic = sympy.zeros(6, 6)
@@ -70,7 +93,11 @@ def cubic_constants(C):
 
 
 def cubic_moduli_affine(kind, K_n=K_n, K_t=K_t, R=R):
-    """Route (a): C1, C2, C3 of the packing without rotation (Eqs. 1-3)."""
+    """Route (a): C1, C2, C3 of the packing without rotation (Eqs. 1-3).
+
+    >>> cubic_moduli_affine("sc")
+    {'C1': K_n/(2*R), 'C2': 0, 'C3': K_t/(4*R)}
+    """
     return cubic_constants(stiffness_tensor_affine(kind, K_n, K_t, R))
 
 
@@ -80,6 +107,12 @@ def cell_face_forces(kind, eps, element="material", K_n=K_n, K_t=K_t, R=R):
     Every sphere of the elementary cell is displaced affinely, u = eps x, with
     no rotation; the wall reaction of a boundary sphere is minus the sum of
     its (weighted) contact forces, and F sums it over the spheres of the face.
+
+    >>> cell_face_forces("sc", voigt_strain(0))
+    Matrix([
+    [2*K_n*R, 0, 0],
+    [      0, 0, 0],
+    [      0, 0, 0]])
     """
     atoms = lattice.cell(kind)
     found = _contacts.find_contacts(atoms)
@@ -103,7 +136,11 @@ def cell_face_forces(kind, eps, element="material", K_n=K_n, K_t=K_t, R=R):
 
 
 def cubic_moduli_from_cell(kind, element="material", K_n=K_n, K_t=K_t, R=R):
-    """Route (b): C1 and C2 from a uniaxial strain eps11, C3 from a pure shear eps12, sigma = F / a^2."""
+    """Route (b): C1 and C2 from a uniaxial strain eps11, C3 from a pure shear eps12, sigma = F / a^2.
+
+    >>> cubic_moduli_from_cell("sc")  # the same as route (a)
+    {'C1': K_n/(2*R), 'C2': 0, 'C3': K_t/(4*R)}
+    """
     a = lattice.lattice_constant(kind, R)
     area = a**2
     uniaxial = cell_face_forces(kind, voigt_strain(0), element, K_n, K_t, R) / area
@@ -116,17 +153,33 @@ def cubic_moduli_from_cell(kind, element="material", K_n=K_n, K_t=K_t, R=R):
 
 
 def uniaxial_compression_forces(kind, element="material", K_n=K_n, K_t=K_t, R=R):
-    """F11, F22, F33 of the cell compressed by delta11 along axis 1: eps11 = -delta11 / a (Section 2.1)."""
+    """F11, F22, F33 of the cell compressed by delta11 along axis 1: eps11 = -delta11 / a (Section 2.1).
+
+    The SC material element: four edge contacts along x, each at weight 1/4:
+
+    >>> uniaxial_compression_forces("sc")
+    (-K_n*delta11, 0, 0)
+    """
     eps = voigt_strain(0, -delta11 / lattice.lattice_constant(kind, R))
     F = cell_face_forces(kind, eps, element, K_n, K_t, R)
     return F[0, 0], F[1, 1], F[2, 2]
 
 
 def poisson_ratio_uniaxial(C1, C2):
-    """Poisson's ratio under lateral confinement, nu = C2 / (C1 + C2) (Part I Eq. 44; Eqs. 4 and 6)."""
+    """Poisson's ratio under lateral confinement, nu = C2 / (C1 + C2) (Part I Eq. 44; Eqs. 4 and 6).
+
+    With the FCC moduli of Eq. (1), C1 = 2 C2 (K_n + K_t) / (K_n - K_t), this is Eq. (4):
+
+    >>> poisson_ratio_uniaxial(2 * (K_n + K_t), K_n - K_t)
+    (K_n - K_t)/(3*K_n + K_t)
+    """
     return sympy.simplify(C2 / (C1 + C2))
 
 
 def in_alpha(expr):
-    """An expression in K_n and K_t rewritten in alpha = K_t / K_n."""
+    """An expression in K_n and K_t rewritten in alpha = K_t / K_n.
+
+    >>> in_alpha((K_n - K_t) / (3 * K_n + K_t))
+    -(alpha - 1)/(alpha + 3)
+    """
     return sympy.factor(sympy.simplify(sympy.sympify(expr).subs(K_t, alpha * K_n)))

@@ -1,5 +1,21 @@
-"""The paper's symbols, as sympy Symbols (one definition for every module and notebook)."""
+r"""The paper's symbols, as sympy Symbols (one definition for every module and notebook).
+
+>>> import sympy
+>>> from derivations.symbols import K_n, K_t, alpha, alpha_star, NAMESPACE
+>>> (K_t / K_n).subs(K_t, alpha * K_n)
+alpha
+>>> print(sympy.latex(alpha_star))
+\alpha^{*}
+
+Ledger strings parse to these symbols only with ``locals=NAMESPACE`` (a bare ``alpha`` has no assumptions):
+
+>>> sympy.sympify("alpha", locals=NAMESPACE) is alpha, sympy.sympify("alpha") == alpha
+(True, False)
+"""
 import sympy
+
+__all__ = ["D", "Delta", "K_n", "K_t", "NAMESPACE", "R", "alpha", "alpha_star", "beta", "delta11", "delta_t", "mu", "nu",
+           "nu_s", "theta", "theta2", "theta3", "xi"]
 
 K_n, K_t = sympy.symbols("K_n K_t", positive=True)  # normal and tangential contact stiffness
 R, D = sympy.symbols("R D", positive=True)  # sphere radius and diameter, D = 2R

@@ -9,11 +9,21 @@ The averages over the unit sphere of products of the components of a unit
 vector n use the exact moments <n1^a n2^b n3^c> = (a-1)!! (b-1)!! (c-1)!! / (a+b+c+1)!!
 (zero unless a, b, c are all even), which the tests check against direct
 integration over the sphere.
+
+>>> from derivations import tensors
+>>> C1, C2, C3 = sympy.symbols("C1 C2 C3")
+>>> tensors.cubic_eigenvalues(tensors.cubic_stiffness(C1, C2, C3))
+(C1 + 2*C2, C1 - C2, 2*C3)
 """
 from functools import lru_cache
 from itertools import product
 
 import sympy
+
+__all__ = ["MANDEL_PAIRS", "cubic_eigenvalues", "cubic_normal_projector", "cubic_projectors", "cubic_shear_projector",
+           "cubic_stiffness", "deviatoric_projector", "double_contraction", "from_cubic_eigenvalues",
+           "hydrostatic_projector", "identity_mandel", "isotropic_part", "isotropic_stiffness", "polarization_tensor",
+           "sphere_average", "sphere_moment", "symmetrized", "to_mandel", "unit_vector_symbols"]
 
 #: Index pairs of the Mandel components, in order 11, 22, 33, 23, 13, 12.
 MANDEL_PAIRS = ((0, 0), (1, 1), (2, 2), (1, 2), (0, 2), (0, 1))
@@ -24,7 +34,11 @@ def _mandel_weight(pair):
 
 
 def to_mandel(T):
-    """The 6 x 6 Mandel matrix of a fourth-order tensor T[i][j][k][l] with the minor symmetries."""
+    """The 6 x 6 Mandel matrix of a fourth-order tensor T[i][j][k][l] with the minor symmetries.
+
+    >>> to_mandel(symmetrized(lambda i, j, k, l: int(i == k and j == l))) == identity_mandel()
+    True
+    """
     M = sympy.zeros(6, 6)
     for I, (i, j) in enumerate(MANDEL_PAIRS):
         for J, (k, l) in enumerate(MANDEL_PAIRS):
@@ -33,37 +47,66 @@ def to_mandel(T):
 
 
 def symmetrized(T):
-    """T_ijkl symmetrized over i <-> j and k <-> l (a tensor given as a function of i, j, k, l)."""
+    """T_ijkl symmetrized over i <-> j and k <-> l (a tensor given as a function of i, j, k, l).
+
+    >>> T = symmetrized(lambda i, j, k, l: int(i == k and j == l))  # d_ik d_jl
+    >>> T[0][1][0][1], T[0][1][1][0]
+    (1/2, 1/2)
+    """
     return [[[[sympy.Rational(1, 4) * (T(i, j, k, l) + T(j, i, k, l) + T(i, j, l, k) + T(j, i, l, k))
                for l in range(3)] for k in range(3)] for j in range(3)] for i in range(3)]
 
 
 def identity_mandel():
-    """The symmetric fourth-order identity I = (d_ik d_jl + d_il d_jk)/2: the 6 x 6 unit matrix."""
+    """The symmetric fourth-order identity I = (d_ik d_jl + d_il d_jk)/2: the 6 x 6 unit matrix.
+
+    >>> identity_mandel().shape, identity_mandel().trace()
+    ((6, 6), 6)
+    """
     return sympy.eye(6)
 
 
 def hydrostatic_projector():
-    """J = (1/3) d_ij d_kl, the projector on hydrostatic strains."""
+    """J = (1/3) d_ij d_kl, the projector on hydrostatic strains.
+
+    >>> J = hydrostatic_projector()
+    >>> J * J == J, J.trace()
+    (True, 1)
+    """
     J = sympy.zeros(6, 6)
     J[:3, :3] = sympy.ones(3, 3) / 3
     return J
 
 
 def deviatoric_projector():
-    """K = I - J, the projector on deviatoric strains (trace 5)."""
+    """K = I - J, the projector on deviatoric strains (trace 5).
+
+    >>> K = deviatoric_projector()
+    >>> K * K == K, K.trace(), K * hydrostatic_projector() == sympy.zeros(6, 6)
+    (True, 5, True)
+    """
     return identity_mandel() - hydrostatic_projector()
 
 
 def cubic_normal_projector():
-    """K_a: deviatoric strains along the cube axes (diag(1, -1, 0) and the like), trace 2."""
+    """K_a: deviatoric strains along the cube axes (diag(1, -1, 0) and the like), trace 2.
+
+    >>> K_a = cubic_normal_projector()
+    >>> K_a * K_a == K_a, K_a.trace(), K_a[0, :3]
+    (True, 2, Matrix([[2/3, -1/3, -1/3]]))
+    """
     E = sympy.zeros(6, 6)
     E[:3, :3] = sympy.eye(3) - sympy.ones(3, 3) / 3
     return E
 
 
 def cubic_shear_projector():
-    """K_b: shears of the cube axes (e23, e13, e12), trace 3; K_a + K_b = K."""
+    """K_b: shears of the cube axes (e23, e13, e12), trace 3; K_a + K_b = K.
+
+    >>> K_b = cubic_shear_projector()
+    >>> K_b.trace(), cubic_normal_projector() + K_b == deviatoric_projector()
+    (3, True)
+    """
     E = sympy.zeros(6, 6)
     E[3:, 3:] = sympy.eye(3)
     return E
@@ -71,12 +114,22 @@ def cubic_shear_projector():
 
 #: The three orthogonal projectors on which every cubic (and isotropic) stiffness is diagonal.
 def cubic_projectors():
-    """(J, K_a, K_b): orthogonal idempotents summing to I, the eigenprojectors of a cubic stiffness."""
+    """(J, K_a, K_b): orthogonal idempotents summing to I, the eigenprojectors of a cubic stiffness.
+
+    >>> J, K_a, K_b = cubic_projectors()
+    >>> (J.trace(), K_a.trace(), K_b.trace()), J + K_a + K_b == identity_mandel()
+    ((1, 2, 3), True)
+    """
     return hydrostatic_projector(), cubic_normal_projector(), cubic_shear_projector()
 
 
 def cubic_eigenvalues(M):
-    """(m_J, m_a, m_b) with M = m_J J + m_a K_a + m_b K_b, checked exactly (ValueError if M is not of that form)."""
+    """(m_J, m_a, m_b) with M = m_J J + m_a K_a + m_b K_b, checked exactly (ValueError if M is not of that form).
+
+    >>> kappa, G = sympy.symbols("kappa G", positive=True)
+    >>> cubic_eigenvalues(isotropic_stiffness(kappa, G))
+    (3*kappa, 2*G, 2*G)
+    """
     projectors = cubic_projectors()
     values = tuple(sympy.simplify(double_contraction(E, M) / E.trace()) for E in projectors)
     rebuilt = sum((v * E for v, E in zip(values, projectors)), sympy.zeros(6, 6))
@@ -86,29 +139,57 @@ def cubic_eigenvalues(M):
 
 
 def from_cubic_eigenvalues(values):
-    """m_J J + m_a K_a + m_b K_b from the three eigenvalues."""
+    """m_J J + m_a K_a + m_b K_b from the three eigenvalues.
+
+    >>> from_cubic_eigenvalues((3, 2, 2)) == isotropic_stiffness(1, 1)
+    True
+    """
     return sum((v * E for v, E in zip(values, cubic_projectors())), sympy.zeros(6, 6))
 
 
 def double_contraction(A, B):
-    """A_ijkl B_ijkl of two tensors given by their Mandel matrices."""
+    """A_ijkl B_ijkl of two tensors given by their Mandel matrices.
+
+    >>> I, J, K = identity_mandel(), hydrostatic_projector(), deviatoric_projector()
+    >>> double_contraction(I, I), double_contraction(J, K)
+    (6, 0)
+    """
     return sum((A[I, J] * B[I, J] for I in range(6) for J in range(6)), sympy.Integer(0))
 
 
 def isotropic_part(X):
-    """Coefficients (a, b) of the orientation average <X> = a J + b K: a = J::X, b = K::X / 5 (Part I Section 3)."""
+    """Coefficients (a, b) of the orientation average <X> = a J + b K: a = J::X, b = K::X / 5 (Part I Section 3).
+
+    >>> C1, C2, C3 = sympy.symbols("C1 C2 C3")
+    >>> isotropic_part(cubic_stiffness(C1, C2, C3))
+    (C1 + 2*C2, 2*C1/5 - 2*C2/5 + 6*C3/5)
+    """
     a = double_contraction(hydrostatic_projector(), X)
     b = double_contraction(deviatoric_projector(), X) / 5
     return sympy.simplify(a), sympy.simplify(b)
 
 
 def isotropic_stiffness(kappa, G):
-    """The isotropic stiffness 3 kappa J + 2 G K of bulk modulus kappa and shear modulus G."""
+    """The isotropic stiffness 3 kappa J + 2 G K of bulk modulus kappa and shear modulus G.
+
+    >>> kappa, G = sympy.symbols("kappa G", positive=True)
+    >>> M = isotropic_stiffness(kappa, G)
+    >>> M[0, 0], M[0, 1], M[5, 5]  # C_1111 = kappa + 4G/3, C_1122 = kappa - 2G/3, Mandel shear 2G
+    (4*G/3 + kappa, -2*G/3 + kappa, 2*G)
+    """
     return 3 * kappa * hydrostatic_projector() + 2 * G * deviatoric_projector()
 
 
 def cubic_stiffness(C1, C2, C3):
-    """The cubic stiffness of C1 = C_1111, C2 = C_1122, C3 = C_1212 in its crystal axes (Eqs. 1-3, 5, 7, 8)."""
+    """The cubic stiffness of C1 = C_1111, C2 = C_1122, C3 = C_1212 in its crystal axes (Eqs. 1-3, 5, 7, 8).
+
+    Mandel shear entries are 2 C3 (the Voigt ones are C3):
+
+    >>> C1, C2, C3 = sympy.symbols("C1 C2 C3")
+    >>> M = cubic_stiffness(C1, C2, C3)
+    >>> M[0, 0], M[0, 1], M[5, 5]
+    (C1, C2, 2*C3)
+    """
     M = sympy.zeros(6, 6)
     for a in range(3):
         for b in range(3):
@@ -123,20 +204,33 @@ def _double_factorial(m):
 
 @lru_cache(maxsize=None)
 def sphere_moment(a, b, c):
-    """<n1^a n2^b n3^c> over the unit sphere (uniform measure, total 1), exactly."""
+    """<n1^a n2^b n3^c> over the unit sphere (uniform measure, total 1), exactly.
+
+    >>> sphere_moment(2, 0, 0), sphere_moment(2, 2, 0), sphere_moment(4, 0, 0), sphere_moment(1, 1, 0)
+    (1/3, 1/15, 1/5, 0)
+    """
     if a % 2 or b % 2 or c % 2:
         return sympy.Integer(0)
     return _double_factorial(a - 1) * _double_factorial(b - 1) * _double_factorial(c - 1) / _double_factorial(a + b + c + 1)
 
 
 def sphere_average(expr, n):
-    """The average over the unit sphere of a polynomial expr in the components n = (n1, n2, n3)."""
+    """The average over the unit sphere of a polynomial expr in the components n = (n1, n2, n3).
+
+    >>> n1, n2, n3 = n = unit_vector_symbols()
+    >>> sphere_average(n1**2, n), sphere_average(n1**2 * n2**2 + n3**4, n)
+    (1/3, 4/15)
+    """
     poly = sympy.Poly(sympy.expand(expr), *n)
     return sympy.expand(sum((coeff * sphere_moment(*powers) for powers, coeff in poly.terms()), sympy.Integer(0)))
 
 
 def unit_vector_symbols():
-    """Three real symbols n1, n2, n3 for the components of a unit normal."""
+    """Three real symbols n1, n2, n3 for the components of a unit normal.
+
+    >>> unit_vector_symbols()
+    (n1, n2, n3)
+    """
     return sympy.symbols("n1 n2 n3", real=True)
 
 
@@ -146,6 +240,11 @@ def polarization_tensor(kappa0, G0):
     N(xi) is the inverse of the acoustic tensor xi . C0 . xi of the matrix,
     N = (I - xi xi)/G0 + xi xi/(kappa0 + 4 G0/3), averaged over the unit sphere
     of directions xi (the Eshelby solution for a spherical inclusion).
+
+    P = J / (3 kappa0 + 4 G0) + 3 (kappa0 + 2 G0) / (5 G0 (3 kappa0 + 4 G0)) K; for kappa0 = G0 = 1:
+
+    >>> isotropic_part(polarization_tensor(1, 1))
+    (1/7, 9/35)
     """
     n = unit_vector_symbols()
     M = kappa0 + sympy.Rational(4, 3) * G0
