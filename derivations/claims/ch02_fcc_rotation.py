@@ -1,43 +1,107 @@
 """Chapter 2, the FCC cell with rotation (Section 2.1, Eq. 5, Appendix A).
 
-Each claim id maps to the computation of its value (``CLAIMS``); ``derivations.claims`` gathers them.
+The functions below compute the chapter's claims, Appendix A's steps included
+(the tetrahedron's contributions by pair, the corner sphere's moment balance, the
+totals); Chapter 2 shows them and the claims are registered at the bottom
+(``CLAIMS``, gathered by ``derivations.claims``). ``fcc_gaps`` and ``cell_moduli``
+serve Chapters 3 and 4 too.
 """
 from functools import lru_cache
 
 import sympy
 
 from .. import cells, contacts, lattice, response
-from ..symbols import D, K_n, K_t, R, alpha, theta2, theta3
+from ..symbols import D, K_n, K_t, R, alpha, delta11, theta2, theta3
 from .registry import Claims
+
+__all__ = ["CLAIMS", "fcc_strain", "fcc_face_area", "fcc_corner_partners", "fcc_corner_contacts", "fcc_gaps",
+           "fcc_solution", "fcc_wall_forces", "fcc_xi", "fcc_rotating_spheres", "fcc_nu",
+           "tetrahedron_spheres", "tetrahedron_displacements", "tetrahedron_contributions", "tetrahedron_contact_force",
+           "corner_moments", "corner_rotation", "tetrahedron_totals", "tetrahedron_total_is_exact",
+           "cell_moduli", "eq5_modulus", "eq4star_nu"]
 
 CLAIMS = Claims()
 
+#: The wall forces by name, and their index in (F11, F22, F33).
+_FORCES = {"F11": 0, "F22": 1, "F33": 2}
+#: Appendix A's six contacts of the tetrahedron, (a, b) for the contact between spheres a and b.
+_PAIRS = ((1, 2), (1, 3), (2, 3), (2, 4), (3, 4), (1, 4))
+#: How many contacts of each type load each wall, Eqs. (A.14)-(A.16): {force: {pair: count}}.
+_TOTALS = {"F11": {(1, 2): 2, (1, 3): 2, (2, 4): 4, (3, 4): 4},
+           "F22": {(1, 2): 2, (2, 3): 2, (2, 4): 4, (3, 4): 4},
+           "F33": {(1, 3): 2, (2, 3): 2, (2, 4): 4, (3, 4): 4}}
 
-@CLAIMS.computes("s21-fcc-strain", "s21-fcc-face-area")
-def fcc_cell_geometry(claim_id):
-    """eps11 = -delta11 / a and the face area a^2, with the cell edge a in D."""
-    from ..symbols import delta11
 
-    a = lattice.lattice_constant("fcc", R).subs(R, D / 2)
-    return -delta11 / a if claim_id == "s21-fcc-strain" else sympy.expand(a**2)
+def _force_index(force):
+    if force not in _FORCES:
+        raise ValueError(f"force = {force!r}: allowed are 'F11', 'F22', 'F33'")
+    return _FORCES[force]
 
 
-@CLAIMS.computes("s21-fcc-corner-contacts")
-def fcc_corner_contacts(claim_id):
-    """Contacts of a corner sphere of the lone FCC cell."""
-    atoms = lattice.cell("fcc")
-    z = contacts.coordination(atoms, contacts.find_contacts(atoms))
-    corner = [s for s, g in enumerate(lattice.grid_coordinates(atoms).tolist()) if set(g) <= {0, 2}][0]
-    return int(z[corner])
+# --- The cell and its walls (Section 2.1) ---------------------------------------------------------
+
+def _fcc_edge_in_D():
+    return lattice.lattice_constant("fcc", R).subs(R, D / 2)
+
+
+def fcc_strain():
+    """The strain eps11 = -delta11 / a of the FCC cell, with its edge a = sqrt(2) D (Section 2.1).
+
+    >>> fcc_strain()
+    -sqrt(2)*delta11/(2*D)
+    """
+    return -delta11 / _fcc_edge_in_D()
+
+
+def fcc_face_area():
+    """The area a^2 of a face of the FCC cell, in D (Section 2.1).
+
+    >>> fcc_face_area()
+    2*D**2
+    """
+    return sympy.expand(_fcc_edge_in_D() ** 2)
 
 
 @lru_cache(maxsize=None)
-def _fcc(element, rotation, with_gaps=False):
-    return cells.uniaxial("fcc", element, rotation, fcc_gaps() if with_gaps else ())
+def _lone_cell_contacts():
+    atoms = lattice.cell("fcc")
+    return [tuple(g) for g in lattice.grid_coordinates(atoms).tolist()], contacts.find_contacts(atoms)
+
+
+def _corners(grid):
+    return [g for g in grid if set(g) <= {0, 2}]
+
+
+def fcc_corner_partners(*, corner=(0, 0, 0)):
+    """The grid points (in half cell edges) of the spheres the corner sphere at ``corner`` of the lone FCC cell touches.
+
+    >>> fcc_corner_partners()
+    ((0, 1, 1), (1, 0, 1), (1, 1, 0))
+    """
+    grid, found = _lone_cell_contacts()
+    if tuple(corner) not in _corners(grid):
+        raise ValueError(f"corner = {corner!r}: a corner of the cell in half cell edges is needed, e.g. (0, 0, 0)")
+    s = grid.index(tuple(corner))
+    return tuple(sorted(grid[int(j if i == s else i)] for i, j in zip(found.i, found.j) if s in (i, j)))
+
+
+def fcc_corner_contacts():
+    """How many spheres each corner sphere of the lone FCC cell touches (the same for all eight).
+
+    >>> fcc_corner_contacts()
+    3
+    """
+    grid, _ = _lone_cell_contacts()
+    (count,) = {len(fcc_corner_partners(corner=c)) for c in _corners(grid)}
+    return count
 
 
 def fcc_gaps():
-    """Gaps between the corner spheres and the face centres of the faces normal to x (Section 2.1)."""
+    """Gaps between the corner spheres and the face centres of the faces normal to x (Section 2.1).
+
+    >>> len(fcc_gaps())
+    8
+    """
     atoms = lattice.cell("fcc")
     grid = lattice.grid_coordinates(atoms).tolist()
     corners = {s for s, g in enumerate(grid) if set(g) <= {0, 2}}
@@ -46,101 +110,251 @@ def fcc_gaps():
     return tuple((int(i), int(j)) for i, j in zip(found.i, found.j) if {int(i), int(j)} & corners and {int(i), int(j)} & face_x)
 
 
-@CLAIMS.computes("s21-fcc-xi", "s21-fcc-xi-decimal", "appA-material-xi", "s21-fcc-gap-xi", "s21-fcc-gap-norot-xi")
-def fcc_xi(claim_id):
-    """xi from F11, rotation free (or prohibited, with gaps) against rotation prohibited."""
-    element = "material" if claim_id == "appA-material-xi" else "lone"
-    rotation = "prohibited" if claim_id == "s21-fcc-gap-norot-xi" else "free"
-    with_gaps = claim_id in ("s21-fcc-gap-xi", "s21-fcc-gap-norot-xi")
-    value = response.xi(response.wall_forces(_fcc(element, rotation, with_gaps))[0],
-                        response.wall_forces(_fcc(element, "prohibited"))[0])
-    return float(value) if claim_id == "s21-fcc-xi-decimal" else value
+# --- The exact solves: wall forces, xi, rotations ---------------------------------------------------
+
+@lru_cache(maxsize=None)
+def _solve(element, rotation, gaps):
+    return cells.uniaxial("fcc", element, rotation, fcc_gaps() if gaps else ())
 
 
-_FCC_FORCES = {
-    "appA-lone-F11-rot": ("lone", 0), "appA-lone-F22-rot": ("lone", 1),
-    "appA-material-F11-rot": ("material", 0), "appA-material-F22-rot": ("material", 1),
-    "s21-fcc-rot-F11": ("material", 0), "s21-fcc-rot-F22": ("material", 1),
-}
+def fcc_solution(*, element, rotation, gaps=False):
+    """The exact solution of the FCC cell compressed by delta11 between frictionless walls (cached).
+
+    ``element``: 'lone' or 'material'; ``rotation``: 'free' or 'prohibited';
+    ``gaps``: True to open the eight gaps of ``fcc_gaps``.
+
+    >>> len(fcc_solution(element="lone", rotation="prohibited").network.atoms)
+    14
+    """
+    if gaps not in (True, False):
+        raise ValueError(f"gaps = {gaps!r}: allowed are True (the eight gaps of fcc_gaps open) and False")
+    return _solve(element, rotation, bool(gaps))
 
 
-@CLAIMS.computes(*_FCC_FORCES)
-def fcc_rotation_forces(claim_id):
-    """Wall forces of the FCC cell with rotation free."""
-    element, axis = _FCC_FORCES[claim_id]
-    return response.wall_forces(_fcc(element, "free"))[axis]
+def fcc_wall_forces(*, element, rotation, gaps=False):
+    """(F11, F22, F33) of the FCC cell compressed by delta11, from its exact solution.
+
+    >>> fcc_wall_forces(element="lone", rotation="prohibited")
+    (-3*delta11*(K_n + K_t), -3*delta11*(K_n - K_t)/2, -3*delta11*(K_n - K_t)/2)
+    """
+    return response.wall_forces(fcc_solution(element=element, rotation=rotation, gaps=gaps))
 
 
-@CLAIMS.computes("s21-fcc-rot-corner-count")
-def fcc_rotating_spheres(claim_id):
-    """How many spheres of the lone FCC cell rotate under uniaxial strain."""
-    return len(response.rotating_spheres(_fcc("lone", "free")))
+def fcc_xi(*, element, rotation="free", gaps=False, read_off="F11"):
+    """xi read off one wall force: the cell with this rotation (and gaps) against rotation prohibited, no gaps.
+
+    >>> fcc_xi(element="lone", rotation="prohibited")
+    1
+    """
+    k = _force_index(read_off)
+    return response.xi(fcc_wall_forces(element=element, rotation=rotation, gaps=gaps)[k],
+                       fcc_wall_forces(element=element, rotation="prohibited")[k])
 
 
-def _tetrahedron_contributions():
-    sol = _fcc("lone", "free")
-    T = cells.tetrahedron(sol)
-    unknown = {T[4]: sympy.Matrix([0, R * theta2, R * theta3])}
-    f = {}
-    for a, b in [(1, 2), (1, 3), (2, 3), (2, 4), (3, 4), (1, 4)]:
-        c = cells.contact_between(sol, T[a], T[b])
-        f[a, b] = [cells.face_force_contribution(sol, c, k, unknown) for k in range(3)]
-    M = sol.moment_on(T[4], unknown)
-    balance = sympy.solve([M[1], M[2]], [theta2, theta3], dict=True)[0]
-    return sol, T, f, balance
+def fcc_rotating_spheres(*, element, gaps=False):
+    """The spheres of the FCC cell that rotate under uniaxial strain, rotation free.
+
+    >>> len(fcc_rotating_spheres(element="lone"))
+    8
+    """
+    return response.rotating_spheres(fcc_solution(element=element, rotation="free", gaps=gaps))
 
 
-_APPENDIX_A = {
-    "appA-eq-a1": ((1, 2), 0), "appA-eq-a2": ((1, 2), 1), "appA-eq-a3": ((1, 2), 2),
-    "appA-eq-a5": ((2, 4), 0), "appA-eq-a6": ((2, 4), 1), "appA-eq-a7": ((2, 4), 2),
-    "appA-eq-a8": ((3, 4), 0), "appA-eq-a9": ((3, 4), 1), "appA-eq-a10": ((3, 4), 2),
-}
+def fcc_nu(*, element, rotation, gaps=False):
+    """Poisson's ratio nu = F22 / (F11 + F22) of the FCC cell, in alpha = K_t / K_n.
+
+    >>> fcc_nu(element="lone", rotation="prohibited")
+    (1 - alpha)/(alpha + 3)
+    """
+    forces = fcc_wall_forces(element=element, rotation=rotation, gaps=gaps)
+    return sympy.cancel(response.poisson_ratio(forces).subs(K_t, alpha * K_n))
 
 
-@CLAIMS.computes(*_APPENDIX_A, "appA-eq-a4", "appA-eq-a11", "appA-eq-a12", "appA-eq-a13",
-          "appA-moment-theta2", "appA-moment-theta3", "appA-dtheta1", "appA-disp",
-          "appA-eq-a14", "appA-eq-a15", "appA-eq-a16")
-def appendix_a(claim_id):
-    """Appendix A's tetrahedron at the corner of the lone FCC cell: contributions, moment balance, totals."""
-    sol, T, f, balance = _tetrahedron_contributions()
-    if claim_id in _APPENDIX_A:
-        pair, k = _APPENDIX_A[claim_id]
-        return f[pair][k]
-    if claim_id in ("appA-eq-a4", "appA-eq-a11"):
-        return sympy.Matrix(f[(2, 3) if claim_id == "appA-eq-a4" else (1, 4)]).norm()
-    if claim_id == "appA-disp":
-        return sympy.simplify(sol.translation(T[1])[0] - sol.translation(T[2])[0])
-    if claim_id == "appA-dtheta1":
-        return sol.rotation(T[4])[0]
-    if claim_id.startswith("appA-moment"):
-        return R * balance[theta2 if claim_id.endswith("theta2") else theta3]
-    solved = {k: [sympy.expand(x.subs(balance)) for x in v] for k, v in f.items()}
-    if claim_id == "appA-eq-a12":
-        return solved[2, 4][0]
-    if claim_id == "appA-eq-a13":
-        return solved[2, 4][2]
-    k = {"appA-eq-a14": 0, "appA-eq-a15": 1, "appA-eq-a16": 2}[claim_id]
-    other = {0: (1, 3), 1: (2, 3), 2: (2, 3)}[k]
-    first = (1, 2) if k in (0, 1) else (1, 3)
-    total = 2 * solved[first][k] + 2 * solved[other][k] + 4 * solved[2, 4][k] + 4 * solved[3, 4][k]
-    return sympy.simplify(total - response.wall_forces(sol)[k]) == 0
+# --- Appendix A: the tetrahedron at a corner of the lone cell ---------------------------------------
+
+def _lone_free():
+    return fcc_solution(element="lone", rotation="free")
+
+
+def tetrahedron_spheres():
+    """Appendix A's four spheres of the lone cell: {1: face x, 2: face y, 3: face z, 4: the corner}, sphere indices.
+
+    >>> sorted(tetrahedron_spheres())
+    [1, 2, 3, 4]
+    """
+    return cells.tetrahedron(_lone_free())
+
+
+def _unknown_rotations():
+    # Sphere 4's rotations left unknown, R dtheta2 and R dtheta3; dtheta1 = 0 by symmetry (Appendix A).
+    return {tetrahedron_spheres()[4]: sympy.Matrix([0, R * theta2, R * theta3])}
+
+
+def tetrahedron_displacements():
+    """The tetrahedron's displacements along e1 relative to sphere 2: the paper's frame, in which 2 and 3 stay fixed.
+
+    >>> tetrahedron_displacements()
+    {1: -delta11/2, 2: 0, 3: 0, 4: -delta11/2}
+    """
+    sol, T = _lone_free(), tetrahedron_spheres()
+    return {k: sympy.simplify(sol.translation(T[k])[0] - sol.translation(T[2])[0]) for k in T}
 
 
 @lru_cache(maxsize=None)
+def _contributions():
+    sol, T = _lone_free(), tetrahedron_spheres()
+    return {(a, b): sympy.ImmutableMatrix([cells.face_force_contribution(sol, cells.contact_between(sol, T[a], T[b]), k,
+                                                                         _unknown_rotations()) for k in range(3)])
+            for a, b in _PAIRS}
+
+
+@lru_cache(maxsize=None)
+def _moment_balance():
+    M = corner_moments()
+    return sympy.solve([M[1], M[2]], [theta2, theta3], dict=True)[0]
+
+
+def tetrahedron_contributions(*, balanced=False):
+    """{(a, b): the column ((f_ab)_11, (f_ab)_22, (f_ab)_33)}, each contact's share of the wall forces, (A.1)-(A.13).
+
+    Sphere 4's rotations R dtheta2, R dtheta3 stay unknown, Eqs. (A.1)-(A.11), or, with
+    ``balanced``, take the values of its moment balance, Eqs. (A.12)-(A.13).
+
+    >>> tetrahedron_contributions()[2, 3].T
+    Matrix([[0, 0, 0]])
+    """
+    f = _contributions()
+    if not balanced:
+        return dict(f)
+    balance = _moment_balance()
+    return {pair: v.applyfunc(lambda x: sympy.expand(x.subs(balance))) for pair, v in f.items()}
+
+
+def tetrahedron_contact_force(a, b):
+    """The force of the contact between tetrahedron spheres a and b, sphere 4's rotations unknown.
+
+    >>> tetrahedron_contact_force(2, 3).T
+    Matrix([[0, 0, 0]])
+    """
+    sol, T = _lone_free(), tetrahedron_spheres()
+    return sol.contact_force(cells.contact_between(sol, T[a], T[b]), _unknown_rotations())
+
+
+def corner_moments(*, balanced=False):
+    """The moment (over R) of sphere 4's contact forces, in its unknown rotations or, ``balanced``, at their balance.
+
+    >>> corner_moments(balanced=True).T
+    Matrix([[0, 0, 0]])
+    """
+    M = _lone_free().moment_on(tetrahedron_spheres()[4], _unknown_rotations())
+    return M.applyfunc(lambda x: sympy.simplify(x.subs(_moment_balance()))) if balanced else M
+
+
+def corner_rotation(*, by="moment balance"):
+    """Sphere 4's (R dtheta1, R dtheta2, R dtheta3) by its 'moment balance' (dtheta1 = 0) or the 'exact solve'.
+
+    >>> corner_rotation(by="moment balance")
+    (0, -sqrt(2)*delta11/10, sqrt(2)*delta11/10)
+    """
+    if by == "moment balance":
+        balance = _moment_balance()
+        return (sympy.Integer(0), R * balance[theta2], R * balance[theta3])
+    if by == "exact solve":
+        return tuple(_lone_free().rotation(tetrahedron_spheres()[4]))
+    raise ValueError(f"by = {by!r}: allowed are 'moment balance' (Appendix A) and 'exact solve' (the whole cell)")
+
+
+def tetrahedron_totals():
+    """(F11, F22, F33) summed from the balanced contributions, Eqs. (A.14)-(A.16).
+
+    >>> sympy.factor(tetrahedron_totals()[0])
+    -delta11*(15*K_n + 11*K_t)/5
+    """
+    f = tetrahedron_contributions(balanced=True)
+    return tuple(sum((count * f[pair][k] for pair, count in _TOTALS[force].items()), sympy.Integer(0))
+                 for force, k in _FORCES.items())
+
+
+def tetrahedron_total_is_exact(*, force):
+    """Whether Eq. (A.14), (A.15) or (A.16)'s sum equals that wall force of the whole cell's exact solve.
+
+    >>> tetrahedron_total_is_exact(force="F11")
+    True
+    """
+    k = _force_index(force)
+    return sympy.simplify(tetrahedron_totals()[k] - fcc_wall_forces(element="lone", rotation="free")[k]) == 0
+
+
+# --- Eq. (5) and Eq. (4)* ---------------------------------------------------------------------------
+
+@lru_cache(maxsize=None)
 def cell_moduli(kind, element, rotation):
-    """The cell experiments' C1, C2, C3 (``cells.cubic_moduli``), cached."""
+    """The cell experiments' C1, C2, C3 (``cells.cubic_moduli``), cached.
+
+    >>> cell_moduli("sc", "lone", "prohibited")
+    {'C1': 2*K_n/R, 'C2': 0, 'C3': K_t/R}
+    """
     return cells.cubic_moduli(kind, element, rotation)
 
 
-@CLAIMS.computes("eq5-fcc-C1", "eq5-fcc-C2", "eq5-fcc-C3")
-def fcc_eq5(claim_id):
-    """The material element's moduli with rotation free, compared at the xi read off F11."""
-    xi_material = fcc_xi("appA-material-xi")
-    return cell_moduli("fcc", "material", "free")[claim_id[-2:]], {"xi": xi_material}
+def eq5_modulus(*, modulus):
+    """(C, {"xi": xi}): the material element's C1, C2 or C3, rotation free, and the xi (off F11) Eq. (5) is compared at.
+
+    >>> eq5_modulus(modulus="C1")
+    (sqrt(2)*(5*K_n + 4*K_t)/(10*R), {'xi': 4/5})
+    """
+    if modulus not in ("C1", "C2", "C3"):
+        raise ValueError(f"modulus = {modulus!r}: allowed are 'C1', 'C2', 'C3'")
+    return cell_moduli("fcc", "material", "free")[modulus], {"xi": fcc_xi(element="material")}
 
 
-@CLAIMS.computes("s21-eq4star")
-def fcc_eq4star(claim_id):
-    """nu = F22 / (F11 + F22) of the lone cell with rotation, compared at alpha* = (11/15) alpha."""
-    nu = response.poisson_ratio(response.wall_forces(_fcc("lone", "free"))).subs(K_t, alpha * K_n)
-    return sympy.factor(nu), {"alpha_star": fcc_xi("s21-fcc-xi") * alpha}
+def eq4star_nu():
+    """(nu, {"alpha_star": xi alpha}): the lone cell's nu, rotation free, and the alpha* Eq. (4)* is compared at.
+
+    >>> eq4star_nu()
+    (-(11*alpha - 15)/(11*alpha + 45), {'alpha_star': 11*alpha/15})
+    """
+    return sympy.factor(fcc_nu(element="lone", rotation="free")), {"alpha_star": fcc_xi(element="lone") * alpha}
+
+
+# --- The claims of Chapter 2: each id and the call that computes its value ---------------------------
+
+CLAIMS.add("s21-fcc-strain", fcc_strain)
+CLAIMS.add("s21-fcc-face-area", fcc_face_area)
+CLAIMS.add("s21-fcc-corner-contacts", fcc_corner_contacts)
+CLAIMS.add("s21-fcc-xi", lambda: fcc_xi(element="lone"))
+CLAIMS.add("s21-fcc-xi-decimal", lambda: float(fcc_xi(element="lone")))
+CLAIMS.add("appA-material-xi", lambda: fcc_xi(element="material"))
+CLAIMS.add("s21-fcc-gap-xi", lambda: fcc_xi(element="lone", gaps=True))
+CLAIMS.add("s21-fcc-gap-norot-xi", lambda: fcc_xi(element="lone", rotation="prohibited", gaps=True))
+CLAIMS.add("appA-lone-F11-rot", lambda: fcc_wall_forces(element="lone", rotation="free")[0])
+CLAIMS.add("appA-lone-F22-rot", lambda: fcc_wall_forces(element="lone", rotation="free")[1])
+CLAIMS.add("appA-material-F11-rot", lambda: fcc_wall_forces(element="material", rotation="free")[0])
+CLAIMS.add("appA-material-F22-rot", lambda: fcc_wall_forces(element="material", rotation="free")[1])
+CLAIMS.add("s21-fcc-rot-F11", lambda: fcc_wall_forces(element="material", rotation="free")[0])
+CLAIMS.add("s21-fcc-rot-F22", lambda: fcc_wall_forces(element="material", rotation="free")[1])
+CLAIMS.add("s21-fcc-rot-corner-count", lambda: len(fcc_rotating_spheres(element="lone")))
+CLAIMS.add("appA-disp", lambda: tetrahedron_displacements()[1])
+CLAIMS.add("appA-eq-a1", lambda: tetrahedron_contributions()[1, 2][0])
+CLAIMS.add("appA-eq-a2", lambda: tetrahedron_contributions()[1, 2][1])
+CLAIMS.add("appA-eq-a3", lambda: tetrahedron_contributions()[1, 2][2])
+CLAIMS.add("appA-eq-a4", lambda: tetrahedron_contributions()[2, 3].norm())
+CLAIMS.add("appA-eq-a5", lambda: tetrahedron_contributions()[2, 4][0])
+CLAIMS.add("appA-eq-a6", lambda: tetrahedron_contributions()[2, 4][1])
+CLAIMS.add("appA-eq-a7", lambda: tetrahedron_contributions()[2, 4][2])
+CLAIMS.add("appA-eq-a8", lambda: tetrahedron_contributions()[3, 4][0])
+CLAIMS.add("appA-eq-a9", lambda: tetrahedron_contributions()[3, 4][1])
+CLAIMS.add("appA-eq-a10", lambda: tetrahedron_contributions()[3, 4][2])
+CLAIMS.add("appA-eq-a11", lambda: tetrahedron_contributions()[1, 4].norm())
+CLAIMS.add("appA-moment-theta2", lambda: corner_rotation(by="moment balance")[1])
+CLAIMS.add("appA-moment-theta3", lambda: corner_rotation(by="moment balance")[2])
+CLAIMS.add("appA-dtheta1", lambda: corner_rotation(by="exact solve")[0])
+CLAIMS.add("appA-eq-a12", lambda: tetrahedron_contributions(balanced=True)[2, 4][0])
+CLAIMS.add("appA-eq-a13", lambda: tetrahedron_contributions(balanced=True)[2, 4][2])
+CLAIMS.add("appA-eq-a14", lambda: tetrahedron_total_is_exact(force="F11"))
+CLAIMS.add("appA-eq-a15", lambda: tetrahedron_total_is_exact(force="F22"))
+CLAIMS.add("appA-eq-a16", lambda: tetrahedron_total_is_exact(force="F33"))
+CLAIMS.add("eq5-fcc-C1", lambda: eq5_modulus(modulus="C1"))
+CLAIMS.add("eq5-fcc-C2", lambda: eq5_modulus(modulus="C2"))
+CLAIMS.add("eq5-fcc-C3", lambda: eq5_modulus(modulus="C3"))
+CLAIMS.add("s21-eq4star", eq4star_nu)
