@@ -22,7 +22,7 @@ import time
 
 import numpy as np
 
-from derivations import measurements, packing
+from derivations import loading, packing
 
 ALPHAS = [round(0.2 * k, 10) for k in range(11)]
 
@@ -33,15 +33,15 @@ def peak_mb():
 
 def run(name, g=0.02, axes=1):
     t0 = time.perf_counter()
-    atoms = measurements.specimen_atoms(name, g)
+    atoms = loading.specimen_atoms(name, g)
     contacts = packing.atoms_contacts(atoms)
     t1 = time.perf_counter()
-    problems = measurements.uniaxial_problems(atoms, "free")
+    problems = loading.uniaxial_problems(atoms, rotation="free")
     problems = problems[2:] if axes == 1 else problems  # the z load alone, or x, y and z together
     t2 = time.perf_counter()
     mech = problems[0].mechanisms(1.0)
     t3 = time.perf_counter()
-    solutions, failed = measurements.solve_all(problems, ALPHAS)
+    solutions, failed = loading.solve_all(problems, alphas=ALPHAS)
     t4 = time.perf_counter()
     nu = [s.poisson_ratio() for s in solutions[-1] if s is not None]
     direct = problems[-1].solve(1.0).poisson_ratio()
@@ -67,7 +67,7 @@ def main(argv=None):
     small = run("box-3430-s1")
     large = run("box-29660-s1")
     print(f"scaling: {large / small:.1f} x the time for "
-          f"{len(measurements.specimen_atoms('box-29660-s1', 0.02)) / len(measurements.specimen_atoms('box-3430-s1', 0.02)):.1f} x the spheres")
+          f"{len(loading.specimen_atoms('box-29660-s1', 0.02)) / len(loading.specimen_atoms('box-3430-s1', 0.02)):.1f} x the spheres")
     run("box-3430-s1", axes=3)
     run("box-29660-s1", axes=3)
 

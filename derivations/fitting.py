@@ -1,0 +1,162 @@
+"""Fitting the measured nu(alpha) of a random specimen: xi of Eqs. (10), (13), (15), (16), Cambou's mu (Eq. 19), lines.
+
+The internal parameter enters the four curves of Part II as alpha* = xi alpha
+(``homogenize.poisson_ratio``); it is fitted by least squares to the mean of
+a measurement's six lateral ratios (``loading.measured_ratios``) over
+``FIT_ALPHAS``, 0 < alpha <= 1 (at alpha = 0 every curve is independent of
+xi; a fitted xi is only defined together with the range it was fitted over).
+"""
+import math
+from collections import namedtuple
+from functools import lru_cache
+
+import numpy as np
+import scipy.optimize
+import scipy.stats
+import sympy
+
+from . import homogenize, literature
+from .loading import ALPHAS, measured_ratios
+from .symbols import alpha as alpha_symbol
+from .symbols import mu as mu_symbol
+
+__all__ = ["CURVES", "FIT_ALPHAS", "Line", "cambou", "curve", "discrepancy", "fit_mu", "fit_range", "fit_xi", "fits",
+           "line_fit", "prior_models_rms"]
+
+#: The alphas the internal parameter xi (and Cambou's mu) is fitted over: 0 < alpha <= 1.
+FIT_ALPHAS = tuple(a for a in ALPHAS if 0 < a <= 1.0)
+#: The four curves of Fig. 8: equation -> (packing, homogenization scheme) of ``homogenize.poisson_ratio``.
+CURVES = {"10": ("fcc", "voigt"), "13": ("sc", "reuss"), "15": ("bcc", "self-consistent"),
+          "16": ("sc", "self-consistent")}
+
+#: A least-squares line y = slope x + intercept and its coefficient of determination.
+Line = namedtuple("Line", ["slope", "intercept", "r2"])
+
+
+def curve(equation, alphas, xi):
+    """nu of Eq. (10), (13), (15) or (16) at each alpha with internal parameter xi (alpha* = xi alpha).
+
+    >>> curve("10", [0.0, 0.5, 1.0], 1.0).round(4)  # Voigt FCC: nu = (1 - alpha*) / (4 + alpha*)
+    array([ 0.25  ,  0.1111, -0.    ])
+    """
+    if equation not in CURVES:
+        raise ValueError(f"equation {equation!r}: allowed are {', '.join(CURVES)} (Eqs. 10, 13, 15, 16)")
+    if not xi >= 0:
+        raise ValueError(f"xi = {xi!r} must be >= 0")
+    kind, scheme = CURVES[equation]
+    return np.array([homogenize.poisson_ratio(kind, scheme, xi * float(a)) for a in alphas])
+
+
+@lru_cache(maxsize=1)
+def _cambou():
+    return sympy.lambdify((alpha_symbol, mu_symbol), literature.cambou_poisson_ratio(), "numpy")
+
+
+def cambou(alphas, mu):
+    """nu of Cambou et al.'s static localization, Eq. (19), at each alpha (0 <= mu <= 1).
+
+    >>> cambou([1.0], 0.0)  # mu = 0: nu = 1/4 at every alpha
+    array([0.25])
+    """
+    if not 0 <= mu <= 1:
+        raise ValueError(f"mu = {mu!r}: Cambou's mu lies in 0 <= mu <= 1")
+    return np.asarray(_cambou()(np.asarray(alphas, float), float(mu)), float)
+
+
+def _fit(model, alphas, nu, bounds):
+    a = np.asarray(alphas, float)
+    target = np.asarray(nu, float).reshape(-1, len(a)).mean(axis=0)
+
+    def rms(p):
+        return math.sqrt(float(np.mean((model(a, p) - target) ** 2)))
+
+    best = scipy.optimize.minimize_scalar(rms, bounds=bounds, method="bounded", options={"xatol": 1e-7})
+    return float(best.x), rms(best.x)
+
+
+def fit_xi(equation, alphas, nu):
+    """(xi, rms residual): least squares of the curve to the mean of the measured ratios (rows of nu), 0 <= xi <= 2.
+
+    >>> a = np.array(FIT_ALPHAS)
+    >>> xi, rms = fit_xi("13", a, curve("13", a, 0.6))
+    >>> round(xi, 5), rms < 1e-6
+    (0.6, True)
+    """
+    return _fit(lambda a, x: curve(equation, a, x), alphas, nu, (0.0, 2.0))
+
+
+def fit_mu(alphas, nu):
+    """(mu, rms residual): least squares of Eq. (19) to the mean of the measured ratios, 0 <= mu <= 1.
+
+    >>> a = np.array(FIT_ALPHAS)
+    >>> mu, rms = fit_mu(a, cambou(a, 0.4))
+    >>> round(mu, 5), rms < 1e-6
+    (0.4, True)
+    """
+    return _fit(cambou, alphas, nu, (0.0, 1.0))
+
+
+def fit_range(row, *, rotation="free", alphas=FIT_ALPHAS):
+    """The measured (alphas, nu (6, n)) of a measurement restricted to the fitting alphas.
+
+    >>> from derivations import measurements
+    >>> a, nu = fit_range(measurements.cached("box-3430-s1", 0.02))
+    >>> float(a.min()), float(a.max()), nu.shape
+    (0.1, 1.0, (6, 10))
+    """
+    a, nu = measured_ratios(row, rotation=rotation)
+    use = np.isin(np.round(a, 10), np.round(alphas, 10))
+    return a[use], nu[:, use]
+
+
+def fits(row, *, rotation="free", alphas=FIT_ALPHAS):
+    """{equation: (xi, rms residual)} for Eqs. (10), (13), (15), (16), and Cambou's (mu, rms) under "19".
+
+    >>> from derivations import measurements
+    >>> {eq: round(xi, 3) for eq, (xi, rms) in fits(measurements.cached("box-3430-s1", 0.02)).items()}
+    {'10': 0.692, '13': 0.96, '15': 0.781, '16': 0.862, '19': 0.546}
+    """
+    a, nu = fit_range(row, rotation=rotation, alphas=alphas)
+    out = {eq: fit_xi(eq, a, nu) for eq in CURVES}
+    out["19"] = fit_mu(a, nu)
+    return out
+
+
+def line_fit(x, y):
+    """``Line(slope, intercept, r2)`` of the least-squares line y = slope x + intercept (Eq. 20).
+
+    >>> line_fit([0.0, 1.0, 2.0], [1.0, 3.0, 5.0])
+    Line(slope=2.0, intercept=1.0, r2=1.0)
+    """
+    res = scipy.stats.linregress(np.asarray(x, float), np.asarray(y, float))
+    return Line(float(res.slope), float(res.intercept), float(res.rvalue**2))
+
+
+def discrepancy(row, equation, *, alphas=FIT_ALPHAS):
+    """(alphas, nu measured (mean of six) minus the curve with xi = 1) at each fitting alpha (rotation free).
+
+    >>> from derivations import measurements
+    >>> a, gap = discrepancy(measurements.cached("box-3430-s1", 0.02), "13")
+    >>> round(float(gap[-1]), 4)  # at alpha = 1 the xi = 1 curve is 0: the gap is the measured nu(1)
+    0.0662
+    """
+    a, nu = fit_range(row, rotation="free", alphas=alphas)
+    return a, nu.mean(axis=0) - curve(equation, a, 1.0)
+
+
+def prior_models_rms(row, *, alphas=FIT_ALPHAS):
+    """rms misfit of the prior models with rotation.
+
+    Walton / Chang kinematic (Eq. 10, xi = 1), Chang static (Eq. 13, xi = 1),
+    and Cambou with its best mu (Eq. 19).
+
+    >>> from derivations import measurements
+    >>> {name: round(rms, 3) for name, rms in prior_models_rms(measurements.cached("box-3430-s1", 0.02)).items()}
+    {'walton / chang kinematic': 0.047, 'chang static': 0.06, 'cambou (best mu)': 0.02}
+    """
+    a, nu = fit_range(row, rotation="free", alphas=alphas)
+    target = nu.mean(axis=0)
+    out = {name: math.sqrt(float(np.mean((curve(eq, a, 1.0) - target) ** 2)))
+           for name, eq in (("walton / chang kinematic", "10"), ("chang static", "13"))}
+    out["cambou (best mu)"] = fit_mu(a, nu)[1]
+    return out

@@ -1,0 +1,76 @@
+"""Particle rotations of a random specimen: magnitudes, the ratio max / rms and clusters (Section 4, Fig. 9).
+
+The paper's <Omega>_max / <Omega>_avg is the largest over the particles of
+the rms-in-time angular speed, over its rms across particles. A quasi-static
+linear response has no time: at a constant loading rate each particle's
+angular speed is its rotation over the loading time, so the ratio becomes
+max_i |R theta_i| / rms_i |R theta_i|.
+"""
+import math
+
+import numpy as np
+import scipy.sparse as sp
+from scipy.sparse.csgraph import connected_components
+
+__all__ = ["clustering", "max_over_rms", "rotation_magnitudes"]
+
+
+def rotation_magnitudes(solution):
+    """|R theta| of every sphere (the quasi-static counterpart of the paper's angular speed Omega).
+
+    >>> from types import SimpleNamespace
+    >>> rotation_magnitudes(SimpleNamespace(rotations=np.array([[3.0, 4.0, 0.0], [0.0, 0.0, 0.0]])))
+    array([5., 0.])
+    """
+    return np.linalg.norm(solution.rotations, axis=1)
+
+
+def max_over_rms(values):
+    """<Omega>_max / <Omega>_avg of Section 4: the largest value over the root-mean-square over all particles.
+
+    >>> round(max_over_rms([1.0, 1.0, 1.0, 3.0]), 12)  # 3 / sqrt(3)
+    1.732050807569
+    """
+    values = np.asarray(values, float)
+    rms = math.sqrt(float(np.mean(values**2)))
+    if rms == 0:
+        raise ValueError("every rotation is zero: the ratio max / rms is undefined (is rotation prohibited?)")
+    return float(values.max() / rms)
+
+
+def clustering(magnitudes, i, j, *, factor=2.0, shuffles=200, seed=0):
+    """Do the spheres rotating more than ``factor`` x rms touch each other more often than chance?
+
+    ``i``, ``j``: the two spheres of each contact. Returns the number of such
+    spheres, the fraction of them with a contact to another one, the same
+    fraction averaged over ``shuffles`` random relabellings (seeded), its
+    largest value over them, and the size of the largest contact-connected
+    cluster of such spheres.
+
+    >>> i, j = np.arange(19), np.arange(1, 20)  # a chain 0-1-...-19 whose spheres 5 and 6 rotate fast
+    >>> m = np.ones(20)
+    >>> m[[5, 6]] = 10.0
+    >>> c = clustering(m, i, j)
+    >>> c["count"], c["neighbour_fraction"], c["largest_cluster"]
+    (2, 1.0, 2)
+    """
+    m = np.asarray(magnitudes, float)
+    rms = math.sqrt(float(np.mean(m**2)))
+    fast = m > factor * rms
+
+    def neighbour_fraction(mask):
+        touching = np.zeros(len(mask), bool)
+        both = mask[i] & mask[j]
+        touching[i[both]] = touching[j[both]] = True
+        return float(touching[mask].mean()) if mask.any() else 0.0
+
+    rng = np.random.default_rng(seed)
+    shuffled = [neighbour_fraction(rng.permutation(fast)) for _ in range(shuffles)]
+    keep = fast[i] & fast[j]
+    graph = sp.coo_matrix((np.ones(int(keep.sum())), (i[keep], j[keep])), shape=(len(m), len(m)))
+    _, labels = connected_components(graph, directed=False)
+    largest = int(np.bincount(labels[fast]).max()) if fast.any() else 0
+    return {"count": int(fast.sum()), "neighbour_fraction": neighbour_fraction(fast),
+            "neighbour_fraction_random": float(np.mean(shuffled)),
+            "neighbour_fraction_random_max": float(max(shuffled)),
+            "largest_cluster": largest}

@@ -1,0 +1,96 @@
+"""Slip: how far the linear response of a random specimen holds before a contact slips or opens (Section 4).
+
+The paper monitored friction work in its DEM runs and found none. A linear
+response cannot slip, but it can say up to which load it may be trusted: the
+initial contact forces K_n (2R - d) of the grown radii (the compression the
+radius growth put in; they enter only this check, not the stiffness: no
+geometric stiffness, and the grown state is not brought to equilibrium) plus
+the increments of a solution must stay inside Coulomb's cone.
+"""
+import math
+
+import numpy as np
+
+from . import packing
+from .loading import uniaxial_problems
+
+__all__ = ["FRICTION", "contact_increments", "initial_normal_forces", "slip_check", "slip_free_displacement"]
+
+#: The friction coefficient of the slip check (stated by the book; the paper does not give its value).
+FRICTION = 0.5
+
+
+def initial_normal_forces(atoms, contacts):
+    """K_n (2R - d) of every contact (K_n = 1): the compression of the grown radii, zero for a touching pair.
+
+    >>> from types import SimpleNamespace
+    >>> atoms = SimpleNamespace(info={"R": 1.01})
+    >>> initial_normal_forces(atoms, SimpleNamespace(branch=np.array([[2.0, 0, 0], [0, 2.03, 0]]))).round(12)
+    array([0.02, 0.  ])
+    """
+    d = np.linalg.norm(contacts.branch, axis=1)
+    return np.clip(2 * float(atoms.info["R"]) - d, 0.0, None)
+
+
+def contact_increments(solution):
+    """(d_n, |d_t|) of every contact: the compressive normal and the tangential force per unit load of a solution.
+
+    >>> from types import SimpleNamespace
+    >>> normals = np.array([[0.0, 0.0, 1.0]])  # a force on sphere i: tangential 2, normal -1 (compressive)
+    >>> solution = SimpleNamespace(contact_forces=lambda: np.array([[2.0, 0.0, -1.0]]),
+    ...                            problem=SimpleNamespace(assembly=SimpleNamespace(normals=normals)))
+    >>> contact_increments(solution)
+    (array([1.]), array([2.]))
+    """
+    f = solution.contact_forces()
+    n = solution.problem.assembly.normals
+    fn = np.einsum("mi,mi->m", f, n)
+    return -fn, np.linalg.norm(f - fn[:, None] * n, axis=1)
+
+
+def slip_free_displacement(dn, dt, f0, *, friction=FRICTION):
+    """The largest wall displacement delta for which no contact slips or opens, and how many contacts limit it.
+
+    With the contact's initial compression f0 and its increments per unit
+    delta, d_n (compressive) and |d_t|, a contact holds while
+    delta |d_t| <= friction (f0 + delta d_n) (Coulomb); so
+    delta* = min friction f0 / (|d_t| - friction d_n) over the contacts with
+    |d_t| > friction d_n (infinite if there are none). A contact with f0 = 0
+    (touching within the contact tolerance) among those makes delta* = 0.
+
+    >>> slip_free_displacement([1.0], [2.0], [1.0], friction=0.5)  # 2 delta <= 0.5 (1 + delta)
+    (0.3333333333333333, 1)
+    """
+    dn, dt, f0 = (np.asarray(v, float) for v in (dn, dt, f0))
+    critical = dt > friction * dn
+    if not critical.any():
+        return math.inf, 0
+    limits = friction * f0[critical] / (dt[critical] - friction * dn[critical])
+    return float(limits.min()), int(critical.sum())
+
+
+def slip_check(atoms, *, rotation="free", friction=FRICTION, alpha=1.0):
+    """The slip check of one specimen under the z load: the strain up to which no compressed contact slips or opens.
+
+    Also the number of touching contacts (f0 = 0, within the contact
+    tolerance) and of those that would slip or open at once; with any of
+    those, ``slip_free_strain`` is 0.
+
+    >>> from derivations.loading import specimen_atoms
+    >>> check = slip_check(specimen_atoms("box-3430-s1", 0.02))
+    >>> f"{check['slip_free_strain']:.2e}", check["touching"]
+    ('3.23e-05', 0)
+    """
+    f0 = initial_normal_forces(atoms, packing.atoms_contacts(atoms))
+    problem = uniaxial_problems(atoms, rotation=rotation)[2]
+    try:
+        dn, dt = contact_increments(problem.solve(alpha))
+    finally:
+        problem.free_memory()
+    loaded = f0 > 0
+    slips_at_once = ~loaded & (dt > friction * dn)
+    delta, critical = slip_free_displacement(dn[loaded], dt[loaded], f0[loaded], friction=friction)
+    height = 1.0 if atoms.pbc.all() else float(np.diff(atoms.info["wall_planes"], axis=1).ravel()[2])
+    return {"strain": delta / height, "critical": critical, "loaded": int(loaded.sum()),
+            "touching": int((~loaded).sum()), "touching_slip": int(slips_at_once.sum()),
+            "slip_free_strain": 0.0 if slips_at_once.any() else delta / height}

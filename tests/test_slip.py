@@ -1,0 +1,35 @@
+"""Slip: the strain up to which the linear response of a random specimen holds every contact inside Coulomb's cone."""
+import doctest
+import math
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+
+from derivations import loading, slip
+
+
+def test_the_docstring_examples_run():
+    failures, tried = doctest.testmod(slip)
+    assert tried and not failures, f"{failures} of {tried} doctests failed"
+
+
+def test_slip_free_displacement_of_one_contact():
+    """f0 = 1, d_n = 1, |d_t| = 2, mu_f = 0.5: 2 delta <= 0.5 (1 + delta) gives delta* = 1/3."""
+    n = np.array([[0.0, 0.0, 1.0]])
+    force = np.array([[2.0, 0.0, -1.0]])  # on sphere i: tangential 2, normal -1 (compressive increment 1)
+    sol = SimpleNamespace(contact_forces=lambda: force, problem=SimpleNamespace(assembly=SimpleNamespace(normals=n)))
+    dn, dt = slip.contact_increments(sol)
+    assert dn == pytest.approx([1.0]) and dt == pytest.approx([2.0])
+    delta, critical = slip.slip_free_displacement(dn, dt, [1.0], friction=0.5)
+    assert delta == pytest.approx(1 / 3) and critical == 1
+    delta, _ = slip.slip_free_displacement(dn, dt, [0.0], friction=0.5)
+    assert delta == 0.0  # a touching contact (no initial force) slips at once
+    assert slip.slip_free_displacement([1.0], [0.4], [0.0], friction=0.5) == (math.inf, 0)  # sticks at any delta
+
+
+def test_a_jammed_specimen_slips_at_once_and_a_compressed_one_holds_to_a_small_strain():
+    jammed = slip.slip_check(loading.specimen_atoms("box-3430-s1", 0.0))
+    assert jammed["touching_slip"] > 0 and jammed["slip_free_strain"] == 0
+    compressed = slip.slip_check(loading.specimen_atoms("box-3430-s1", 0.02))
+    assert compressed["touching"] == 0 and 1e-6 < compressed["slip_free_strain"] < 1e-3
