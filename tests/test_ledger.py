@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 import sympy
 
-from derivations import ledger
+from derivations import ledger, paper
 from derivations.claims import REGISTRY
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -118,7 +118,7 @@ def test_check_rejects_a_wrong_or_inexact_value():
 def test_check_refuses_a_claim_neither_reproduced_nor_differing(status, monkeypatch):
     entry = next(iter(CLAIMS.values()))
     other = dataclasses.replace(entry, status=status, reason="pending (#6): a test entry")
-    monkeypatch.setattr(ledger, "claims", lambda path=ledger.CLAIMS_FILE: {other.id: other})
+    monkeypatch.setattr(paper, "claims", lambda path=paper.CLAIMS_FILE: {other.id: other})
     with pytest.raises(AssertionError, match=status):
         ledger.check(other.id, entry.value)
 
