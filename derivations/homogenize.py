@@ -146,6 +146,7 @@ def reuss_moduli(C1, C2, C3):
 # ----------------------------------------------------------------------------- Hershey-Kroner self-consistency
 
 
+@lru_cache(maxsize=None)
 def t_matrix_average(C1, C2, C3, kappa0=kappa_0, G0=G_0):
     """Isotropic parts (t_J, t_K) of <(C - C0) : [I + P : (C - C0)]^-1> for the cubic grain in the matrix C0.
 
@@ -163,6 +164,7 @@ def t_matrix_average(C1, C2, C3, kappa0=kappa_0, G0=G_0):
     return tensors.isotropic_part(tensors.from_cubic_eigenvalues(t))
 
 
+@lru_cache(maxsize=None)
 def self_consistent_bulk_modulus(C1, C2, C3):
     """The kappa0 that makes the hydrostatic part t_J of the averaged T-matrix vanish (Eq. 9, self-consistent).
 
@@ -179,6 +181,7 @@ def self_consistent_bulk_modulus(C1, C2, C3):
     return sympy.simplify(roots[0])
 
 
+@lru_cache(maxsize=None)
 def self_consistent_shear_polynomial(C1, C2, C3):
     """The polynomial in G0 whose roots make the deviatoric part t_K vanish, at kappa0 = kappa (Hershey-Kroner).
 
@@ -235,6 +238,7 @@ def shear_from_poisson(kappa_value, nu_value):
     return 3 * kappa_value * (1 - 2 * nu_value) / (2 * (1 + nu_value))
 
 
+@lru_cache(maxsize=None)
 def bulk_modulus(kind, scheme="voigt"):
     """kappa of the packing under the scheme, in K_n and R, with xi kept (Eq. 9).
 
