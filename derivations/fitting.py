@@ -26,8 +26,7 @@ __all__ = ["CURVES", "FIT_ALPHAS", "Line", "cambou", "curve", "discrepancy", "fi
 #: The alphas the internal parameter xi (and Cambou's mu) is fitted over: 0 < alpha <= 1.
 FIT_ALPHAS = tuple(a for a in ALPHAS if 0 < a <= 1.0)
 #: The four curves of Fig. 8: equation -> (packing, homogenization scheme) of ``homogenize.poisson_ratio``.
-CURVES = {"10": ("fcc", "voigt"), "13": ("sc", "reuss"), "15": ("bcc", "self-consistent"),
-          "16": ("sc", "self-consistent")}
+CURVES = homogenize.FIGURE_RELATIONS
 
 #: A least-squares line y = slope x + intercept and its coefficient of determination.
 Line = namedtuple("Line", ["slope", "intercept", "r2"])

@@ -26,7 +26,7 @@ import sympy
 from . import lattice, moduli, tensors
 from .symbols import K_n, K_t, alpha_star, nu, xi
 
-__all__ = ["SCHEMES", "kappa", "G", "kappa_0", "G_0", "g", "check_scheme", "check_alpha_star", "cubic_moduli_with_xi",
+__all__ = ["SCHEMES", "FIGURE_RELATIONS", "kappa", "G", "kappa_0", "G_0", "g", "check_scheme", "check_alpha_star", "cubic_moduli_with_xi",
            "cubic_moduli_alpha_star", "effective_alpha", "voigt_moduli", "reuss_moduli", "t_matrix_average",
            "self_consistent_bulk_modulus", "self_consistent_shear_polynomial", "hershey_kroner_polynomial",
            "poisson_from_moduli", "shear_from_poisson", "bulk_modulus", "poisson_ratio_expression",
@@ -38,6 +38,9 @@ __all__ = ["SCHEMES", "kappa", "G", "kappa_0", "G_0", "g", "check_scheme", "chec
            "is_decreasing"]
 
 SCHEMES = ("voigt", "reuss", "self-consistent")
+#: The relations the paper draws in Figs. 8 and 10, by equation: (packing, scheme) of ``poisson_ratio``.
+FIGURE_RELATIONS = {"10": ("fcc", "voigt"), "13": ("sc", "reuss"), "15": ("bcc", "self-consistent"),
+                    "16": ("sc", "self-consistent")}
 
 #: Isotropic bulk and shear moduli of the aggregate, and of the matrix C0 of the self-consistent scheme.
 kappa, G = sympy.symbols("kappa G", positive=True)

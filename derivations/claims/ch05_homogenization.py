@@ -24,7 +24,7 @@ CLAIMS = Claims()
 #: The nine relations of Eqs. (10)-(16): every packing under every scheme.
 RELATIONS = tuple((kind, scheme) for kind in lattice.KINDS for scheme in homogenize.SCHEMES)
 #: The relations the paper draws in Figs. 8, 10 and 11: Voigt (10), Reuss SC (13), self-consistent BCC (15) and SC (16).
-FIGURE_RELATIONS = (("fcc", "voigt"), ("sc", "reuss"), ("bcc", "self-consistent"), ("sc", "self-consistent"))
+FIGURE_RELATIONS = tuple(homogenize.FIGURE_RELATIONS.values())
 #: The relations the paper says give nu = 1/2 at xi = 0: Reuss BCC (12), Reuss SC (13), self-consistent SC (16).
 EQS_12_13_16 = (("bcc", "reuss"), ("sc", "reuss"), ("sc", "self-consistent"))
 
