@@ -25,7 +25,8 @@ One data flow, one module (or small sub-package) a stage:
 
 The experiments of the paper sit on top: ``cells`` (Sections 2.1-2.3, exact),
 ``arrays`` (Figs. 3 and 5, cached sweeps), ``precompression`` (Section 2.2),
-``dem`` (LAMMPS), ``measurements`` (Section 4 on our specimens). ``show`` and
+``dem`` (LAMMPS), ``loading``, ``slip``, ``rotations``, ``fitting`` and ``measurements`` (Section 4 on
+our specimens). ``show`` and
 ``ledger_display`` turn results into typeset output for the book.
 
 >>> from derivations import cells, response

@@ -33,7 +33,7 @@ ROTATIONS = ("free", "prohibited")
 VERSION = 1
 
 
-def key(kind, n, rotation, alphas=ALPHAS):
+def key(kind, n, rotation, *, alphas=ALPHAS):
     """The cache key of one sweep: its inputs.
 
     >>> key("fcc", 2, "free", alphas=(0, 1))
@@ -42,7 +42,7 @@ def key(kind, n, rotation, alphas=ALPHAS):
     return f"v{VERSION}|{kind}|n={n}|x|rotation={rotation}|walls=frictionless|alphas={','.join(f'{a:g}' for a in alphas)}"
 
 
-def sweep(kind, n, rotation, alphas=ALPHAS):
+def sweep(kind, n, rotation, *, alphas=ALPHAS):
     """nu(alpha) of the n x n x n array, computed now (octant, Krylov sweep).
 
     >>> sweep("fcc", 1, "free", alphas=(0.0, 1.0)).round(6).tolist()  # the lone FCC cell: 1/3, then 1/14
@@ -51,7 +51,7 @@ def sweep(kind, n, rotation, alphas=ALPHAS):
     return solve.octant_problem(lattice.array(kind, n), axis="x", rotation=rotation).sweep(alphas, method="krylov")
 
 
-def rebuild_cache(path=CACHE_FILE, progress=None):
+def rebuild_cache(*, path=CACHE_FILE, progress=None):
     """Compute every sweep of ``ARRAYS`` x ``ROTATIONS`` and write the cache file.
 
     Skipped as a doctest: it recomputes all 32 sweeps (BCC arrays up to n = 27) and rewrites the cache file.
@@ -75,7 +75,7 @@ def rebuild_cache(path=CACHE_FILE, progress=None):
     return entries
 
 
-def cached(kind, n, rotation, path=CACHE_FILE):
+def cached(kind, n, rotation, *, path=CACHE_FILE):
     """nu(alpha) of one array from the cache (KeyError naming the rebuild command if absent).
 
     >>> alphas, nu = cached("fcc", 2, "free")
@@ -99,7 +99,7 @@ def eq_no_rotation(alpha, kind):
     return response.nu_eq4star(alpha, 1.0, kind)
 
 
-def pointwise_zeta(kind, n, rotation="free"):
+def pointwise_zeta(kind, n, *, rotation="free"):
     """zeta(alpha) = (1 - c nu) / (alpha (1 + nu)) at every cached alpha > 0.
 
     >>> alphas, zeta = pointwise_zeta("fcc", 2)
@@ -111,10 +111,10 @@ def pointwise_zeta(kind, n, rotation="free"):
     return alphas[keep], response.zeta_eq4star(nu[keep], alphas[keep], kind)
 
 
-def fitted_zeta(kind, n, rotation="free", alpha_max=2.0):
+def fitted_zeta(kind, n, *, rotation="free", alpha_max=2.0):
     """Least-squares zeta of Eq. (4)* / (6)* over the cached alphas in (0, alpha_max].
 
-    >>> round(fitted_zeta("fcc", 2), 6), round(fitted_zeta("fcc", 2, "prohibited"), 6)
+    >>> round(fitted_zeta("fcc", 2), 6), round(fitted_zeta("fcc", 2, rotation="prohibited"), 6)
     (0.920973, 1.0)
     """
     alphas, nu = cached(kind, n, rotation)
@@ -122,14 +122,14 @@ def fitted_zeta(kind, n, rotation="free", alpha_max=2.0):
     return response.fit_zeta(nu[keep], alphas[keep], kind)
 
 
-def smallest_array_with_zeta(kind, threshold, rotation="free", alpha_max=2.0):
+def smallest_array_with_zeta(kind, threshold, *, rotation="free", alpha_max=2.0):
     """The smallest cached n whose fitted zeta reaches ``threshold`` (None if none does).
 
     >>> smallest_array_with_zeta("bcc", 0.5), smallest_array_with_zeta("fcc", 2.0)
     (3, None)
     """
     for n in ARRAYS[kind]:
-        if fitted_zeta(kind, n, rotation, alpha_max) >= threshold:
+        if fitted_zeta(kind, n, rotation=rotation, alpha_max=alpha_max) >= threshold:
             return n
     return None
 
@@ -144,7 +144,7 @@ def boundary_planes(atoms):
     return ((g == g.min(axis=0)) | (g == g.max(axis=0))).sum(axis=1)
 
 
-def affine_moments(atoms, alpha=1.0):
+def affine_moments(atoms, *, alpha=1.0):
     """|moment| / R on every sphere under the affine uniaxial strain u_x = -x / L with no rotation (Section 2).
 
     The BCC cell: 1/sqrt(6) on each corner, none on the centre (sphere 4):
@@ -167,7 +167,7 @@ def main(argv=None):
     usage: ... [-h] [--rebuild-cache]
     ...
     """
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0], allow_abbrev=False)
     parser.add_argument("--rebuild-cache", action="store_true", help=f"recompute every sweep into {CACHE_FILE}")
     args = parser.parse_args(argv)
     if args.rebuild_cache:

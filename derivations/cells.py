@@ -21,7 +21,7 @@ def _check_element(element):
     return element
 
 
-def uniaxial(kind, element="lone", rotation="free", gaps=(), axis=0):
+def uniaxial(kind, *, element="lone", rotation="free", gaps=(), axis=0):
     """The cell compressed by delta11 along ``axis`` between frictionless walls, lateral walls fixed (Section 2.1).
 
     >>> uniaxial("bcc", rotation="prohibited").poisson_ratio()  # Eq. (6)
@@ -37,7 +37,7 @@ def uniaxial(kind, element="lone", rotation="free", gaps=(), axis=0):
                              boundary.walls(atoms, displacement, rotation=rotation))
 
 
-def shear(kind, element="lone", rotation="free", gaps=(), gamma=sympy.Symbol("gamma"), simple=False, plane=(0, 1)):
+def shear(kind, *, element="lone", rotation="free", gaps=(), gamma=sympy.Symbol("gamma"), simple=False, plane=(0, 1)):
     """The cell in shear gamma = 2 eps_ab (pure) or u_a = gamma x_b (simple), boundary spheres moved affinely.
 
     >>> from derivations import response
@@ -46,7 +46,7 @@ def shear(kind, element="lone", rotation="free", gaps=(), gamma=sympy.Symbol("ga
     """
     _check_element(element)
     a, b = plane
-    step = lattice.grid_step(kind, R)
+    step = lattice.grid_step(kind, R=R)
     H = [[0] * 3 for _ in range(3)]
     if simple:
         H[a][b] = gamma * step
@@ -57,27 +57,27 @@ def shear(kind, element="lone", rotation="free", gaps=(), gamma=sympy.Symbol("ga
                              boundary.affine(atoms, H, rotation=rotation))
 
 
-def face_forces(kind, element="lone", rotation="free", gaps=(), axis=0):
+def face_forces(kind, *, element="lone", rotation="free", gaps=(), axis=0):
     """(F11, F22, F33) of the cell under uniaxial compression delta11 along ``axis`` (x by default).
 
     >>> face_forces("bcc")
     (-2*K_n*delta11/3, -2*K_n*delta11/3, -2*K_n*delta11/3)
     """
-    return response.wall_forces(uniaxial(kind, element, rotation, gaps, axis))
+    return response.wall_forces(uniaxial(kind, element=element, rotation=rotation, gaps=gaps, axis=axis))
 
 
-def cubic_moduli(kind, element="lone", rotation="free", gaps=(), axis=0):
+def cubic_moduli(kind, *, element="lone", rotation="free", gaps=(), axis=0):
     """C1, C2 from the walls' forces (sigma = F / a^2, eps = -delta11 / a along ``axis``) and C3 from the pure-shear energy.
 
     >>> cubic_moduli("sc")
     {'C1': 2*K_n/R, 'C2': 0, 'C3': K_t/R}
     """
-    a = lattice.lattice_constant(kind, R)
-    F = face_forces(kind, element, rotation, gaps, axis)
+    a = lattice.lattice_constant(kind, R=R)
+    F = face_forces(kind, element=element, rotation=rotation, gaps=gaps, axis=axis)
     F11, F22 = F[axis], F[(axis + 1) % 3]
     eps11 = -delta11 / a
     gamma = sympy.Symbol("gamma")
-    W = response.boundary_work(shear(kind, element, rotation, gaps, gamma))
+    W = response.boundary_work(shear(kind, element=element, rotation=rotation, gaps=gaps, gamma=gamma))
     return {
         "C1": sympy.factor(sympy.cancel(F11 / a**2 / eps11)),
         "C2": sympy.factor(sympy.cancel(F22 / a**2 / eps11)),
@@ -85,7 +85,7 @@ def cubic_moduli(kind, element="lone", rotation="free", gaps=(), axis=0):
     }
 
 
-def xi_per_modulus(kind, element="lone", gaps=()):
+def xi_per_modulus(kind, *, element="lone", gaps=()):
     """xi read off each of C1, C2, C3 separately: rotation free (with gaps) against rotation prohibited (no gaps).
 
     A modulus without a K_t term gives the reason xi is undefined instead of a value:
@@ -94,8 +94,8 @@ def xi_per_modulus(kind, element="lone", gaps=()):
     >>> xi["C3"], xi["C1"]
     (1, 'the reference 2*K_n/R has no K_t term: xi is undefined')
     """
-    free = cubic_moduli(kind, element, "free", gaps)
-    prohibited = cubic_moduli(kind, element, "prohibited")
+    free = cubic_moduli(kind, element=element, rotation="free", gaps=gaps)
+    prohibited = cubic_moduli(kind, element=element, rotation="prohibited")
     out = {}
     for name in ("C1", "C2", "C3"):
         try:
@@ -105,7 +105,7 @@ def xi_per_modulus(kind, element="lone", gaps=()):
     return out
 
 
-def face_force_contribution(solution, c, axis, rotations=None):
+def face_force_contribution(solution, c, axis, *, rotations=None):
     """Contribution of contact c to the wall force on the high face of ``axis`` (Appendix A's (f_ab)_ii).
 
     Minus the axis-component of the contact's force on each of its ends that
@@ -125,7 +125,7 @@ def face_force_contribution(solution, c, axis, rotations=None):
     return sympy.expand(total)
 
 
-def tetrahedron(solution, corner=(2, 2, 2)):
+def tetrahedron(solution, *, corner=(2, 2, 2)):
     """Appendix A's four spheres at a corner of the lone FCC cell, loaded along e1: {1: face x, 2: face y, 3: face z, 4: corner}.
 
     >>> tetrahedron(uniaxial("fcc", rotation="prohibited"))

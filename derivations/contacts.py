@@ -46,7 +46,7 @@ class Contacts:
         return self.branch / np.linalg.norm(self.branch, axis=1, keepdims=True)
 
 
-def find_contacts(atoms, tol=CONTACT_TOLERANCE):
+def find_contacts(atoms, *, tol=CONTACT_TOLERANCE):
     """All contacts of a cell, array or periodic unit cell, each once (ase neighbour list).
 
     >>> from derivations import lattice
@@ -91,7 +91,7 @@ def exact_normals(atoms, contacts):
     >>> exact_normals(atoms, find_contacts(atoms))[0].T
     Matrix([[sqrt(3)/3, sqrt(3)/3, sqrt(3)/3]])
     """
-    step = lattice.grid_step(atoms.info["kind"], float(atoms.info["R"]))
+    step = lattice.grid_step(atoms.info["kind"], R=float(atoms.info["R"]))
     grid = np.rint(contacts.branch / step).astype(int)
     if not np.allclose(contacts.branch / step, grid, atol=1e-6):
         raise ValueError("contact branch vectors are not on the lattice grid a/2")
@@ -102,7 +102,7 @@ def exact_normals(atoms, contacts):
     return out
 
 
-def face_weights(atoms, contacts, element="material"):
+def face_weights(atoms, contacts, *, element="material"):
     """Weight of each contact: 1 for the lone cell; for a material element, 1/2 per boundary plane it lies in.
 
     Section 2.1: "since the material cube is measured only to the centers of
@@ -125,17 +125,17 @@ def face_weights(atoms, contacts, element="material"):
     return [sympy.Rational(1, 2**int(k)) for k in shared]
 
 
-def contact_density(kind, R=None):
+def contact_density(kind, *, R=None):
     """Contacts per unit volume beta of the infinite lattice: contacts of the periodic cell over a^3.
 
-    >>> contact_density("fcc"), contact_density("sc", 1)
+    >>> contact_density("fcc"), contact_density("sc", R=1)
     (3*sqrt(2)/(4*R**3), 0.375000000000000)
     """
     from .symbols import R as R_symbol
 
     R = R_symbol if R is None else R
     count = len(find_contacts(lattice.unit_cell(kind)))
-    return sympy.Integer(count) / lattice.lattice_constant(kind, R) ** 3
+    return sympy.Integer(count) / lattice.lattice_constant(kind, R=R) ** 3
 
 
 def beta_D3(kind):
@@ -146,7 +146,7 @@ def beta_D3(kind):
     """
     from .symbols import R
 
-    return sympy.simplify(contact_density(kind, R) * (2 * R) ** 3)
+    return sympy.simplify(contact_density(kind, R=R) * (2 * R) ** 3)
 
 
 @dataclass(frozen=True)
@@ -213,7 +213,7 @@ class Network:
         kind = self.atoms.info.get("kind")
         if kind not in lattice.KINDS:
             raise ValueError(f"atoms of kind {kind!r} are not on a lattice grid: the exact backend needs fcc, bcc or sc")
-        step = lattice.grid_step(kind, float(self.atoms.info["R"]))
+        step = lattice.grid_step(kind, R=float(self.atoms.info["R"]))
         g = np.rint(self.contacts.branch / step).astype(int)
         if not np.allclose(self.contacts.branch / step, g, atol=1e-6):
             raise ValueError("contact branch vectors are not on the lattice grid a/2")
@@ -302,7 +302,7 @@ def network(atoms, *, element="lone", gaps=(), found=None, weights=None):
     elif element == "lone" or all(atoms.pbc):
         w = np.ones(len(found))
     else:
-        w = np.array([float(x) for x in face_weights(atoms, found, element)])
+        w = np.array([float(x) for x in face_weights(atoms, found, element=element)])
     keep = np.ones(len(found), bool)
     if gaps:
         index = {frozenset((int(i), int(j))): c for c, (i, j) in enumerate(zip(found.i, found.j))}

@@ -63,7 +63,7 @@ def default_settings(atoms):
     }
 
 
-def lammps_input(atoms, rotation="free", **settings):
+def lammps_input(atoms, *, rotation="free", **settings):
     """The LAMMPS input (a string) of the uniaxial-strain test of a sphere set between frictionless walls.
 
     >>> lines = lammps_input(lattice.cell("fcc"), alpha=0.25).splitlines()
@@ -71,7 +71,7 @@ def lammps_input(atoms, rotation="free", **settings):
     (14, 'group zhi id 2 5 8 11 14')
     >>> next(line for line in lines if line.startswith("pair_coeff"))
     'pair_coeff * * hooke 1 0.424264068711929 tangential linear_history 0.25 1.0 10000 damping velocity'
-    >>> next(line for line in lammps_input(lattice.cell("fcc"), "prohibited").splitlines() if "integrate" in line)
+    >>> next(line for line in lammps_input(lattice.cell("fcc"), rotation="prohibited").splitlines() if "integrate" in line)
     'fix integrate all nve'
     """
     boundary.check_rotation(rotation)
@@ -151,7 +151,7 @@ def lammps_input(atoms, rotation="free", **settings):
     return "\n".join(lines) + "\n"
 
 
-def write_input(atoms, path, rotation="free", **settings):
+def write_input(atoms, path, *, rotation="free", **settings):
     """Write the LAMMPS input of ``lammps_input`` to ``path``: run it with ``mpirun -np N lmp -in path``.
 
     >>> import tempfile
@@ -160,7 +160,7 @@ def write_input(atoms, path, rotation="free", **settings):
     ...     path.name, path.read_text().count("create_atoms")
     ('in.fcc', 14)
     """
-    text = lammps_input(atoms, rotation, **settings)
+    text = lammps_input(atoms, rotation=rotation, **settings)
     Path(path).write_text(text)
     return Path(path)
 
@@ -215,7 +215,7 @@ def contact_forces(lmp):
     return pairs, np.column_stack([np.abs(np.einsum("ci,ci->c", f, n)), np.linalg.norm(ft, axis=1)])
 
 
-def run(atoms, rotation="free", **settings):
+def run(atoms, *, rotation="free", **settings):
     """Run the uniaxial-strain test in LAMMPS; return wall forces before/after, nu, the largest |F_t|/|F_n| and KE.
 
     Skipped as a doctest (it runs LAMMPS, about half a second); ``cached`` reads the stored result:
@@ -223,7 +223,7 @@ def run(atoms, rotation="free", **settings):
     >>> round(run(lattice.cell("fcc"), alpha=0.5)["nu"], 6)  # doctest: +SKIP
     0.188122
     """
-    text = lammps_input(atoms, rotation, **settings)
+    text = lammps_input(atoms, rotation=rotation, **settings)
     s = default_settings(atoms)
     s.update(settings)
     lammps = _load_lammps()
@@ -285,10 +285,10 @@ def run_case(kind, n, rotation, alpha, settings):
     >>> round(run_case("fcc", 1, "free", 0.5, {})["nu"], 6)  # doctest: +SKIP
     0.188122
     """
-    return run(lattice.array(kind, n), rotation, alpha=alpha, **settings)
+    return run(lattice.array(kind, n), rotation=rotation, alpha=alpha, **settings)
 
 
-def rebuild_cache(path=CACHE):
+def rebuild_cache(*, path=CACHE):
     """Run every case of ``CASES`` and write the results to the cache (JSON).
 
     Skipped as a doctest: it runs all 40 cases in LAMMPS and rewrites the cache file.
@@ -324,7 +324,7 @@ def cached(kind, n, rotation, alpha, settings=None):
 if __name__ == "__main__":
     import argparse
 
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0], allow_abbrev=False)
     parser.add_argument("--rebuild-cache", action="store_true", help=f"run every case in LAMMPS and write {CACHE}")
     parser.add_argument("--write-input", metavar="FILE", help="write the LAMMPS input of the lone FCC cell to FILE")
     args = parser.parse_args()

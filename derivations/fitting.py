@@ -30,6 +30,11 @@ CURVES = homogenize.FIGURE_RELATIONS
 
 #: A least-squares line y = slope x + intercept and its coefficient of determination.
 Line = namedtuple("Line", ["slope", "intercept", "r2"])
+Line.__doc__ = """A least-squares line y = slope x + intercept and its coefficient of determination r2 (``line_fit``).
+
+>>> Line(2.0, 1.0, 1.0).slope
+2.0
+"""
 
 
 def curve(equation, alphas, xi):

@@ -79,13 +79,13 @@ def check_cells(n):
     return int(n)
 
 
-def lattice_constant(kind, R=1.0):
+def lattice_constant(kind, *, R=1.0):
     """Cubic cell edge a of touching spheres of radius R: 2 sqrt2 R (FCC), 4R/sqrt3 (BCC), 2R (SC).
 
     Exact for a sympy radius, a float otherwise:
 
     >>> from derivations.symbols import R
-    >>> lattice_constant("fcc", R), round(lattice_constant("bcc"), 6), lattice_constant("sc", 0.5)
+    >>> lattice_constant("fcc", R=R), round(lattice_constant("bcc"), 6), lattice_constant("sc", R=0.5)
     (2*sqrt(2)*R, 2.309401, 1.0)
     """
     check_kind(kind)
@@ -94,14 +94,14 @@ def lattice_constant(kind, R=1.0):
     return a if isinstance(R, sympy.Basic) else float(a)
 
 
-def grid_step(kind, R=1.0):
+def grid_step(kind, *, R=1.0):
     """The step a/2 of which every sphere centre of the cell or array is an integer multiple.
 
     >>> from derivations.symbols import R
-    >>> grid_step("fcc", R)
+    >>> grid_step("fcc", R=R)
     sqrt(2)*R
     """
-    return lattice_constant(kind, R) / 2
+    return lattice_constant(kind, R=R) / 2
 
 
 def spheres_per_unit_cell(kind):
@@ -113,20 +113,20 @@ def spheres_per_unit_cell(kind):
     return _SPHERES_PER_CELL[check_kind(kind)]
 
 
-def unit_cell(kind, R=1.0):
+def unit_cell(kind, *, R=1.0):
     """The periodic cubic cell of the infinite lattice (ase Atoms, pbc on), built by ase.build.bulk.
 
     >>> atoms = unit_cell("fcc")
     >>> len(atoms), atoms.pbc.tolist()
     (4, [True, True, True])
     """
-    a = lattice_constant(kind, R)
+    a = lattice_constant(kind, R=R)
     atoms = bulk("X", kind, a=a, cubic=True)
     atoms.info.update(kind=kind, R=check_radius(R), n=None)
     return atoms
 
 
-def array(kind, n, R=1.0):
+def array(kind, n, *, R=1.0):
     """An n x n x n array of elementary cells with spheres on every face, edge and corner (Section 2).
 
     >>> atoms = array("fcc", 2)
@@ -134,8 +134,8 @@ def array(kind, n, R=1.0):
     (63, 2, [False, False, False])
     """
     n = check_cells(n)
-    a = lattice_constant(kind, R)
-    big = unit_cell(kind, R).repeat((n + 1, n + 1, n + 1))
+    a = lattice_constant(kind, R=R)
+    big = unit_cell(kind, R=R).repeat((n + 1, n + 1, n + 1))
     tol = 1e-9 * a
     keep = np.all(big.positions <= n * a + tol, axis=1)
     atoms = big[keep]
@@ -147,13 +147,13 @@ def array(kind, n, R=1.0):
     return atoms
 
 
-def cell(kind, R=1.0):
+def cell(kind, *, R=1.0):
     """The lone elementary cell of Fig. 1: 14 (FCC), 9 (BCC) or 8 (SC) spheres.
 
     >>> len(cell("bcc"))
     9
     """
-    return array(kind, 1, R)
+    return array(kind, 1, R=R)
 
 
 def sphere_count(kind, n):
@@ -201,7 +201,7 @@ def grid_coordinates(atoms):
     >>> grid_coordinates(cell("sc"))[:3].tolist()
     [[0, 0, 0], [0, 0, 2], [0, 2, 0]]
     """
-    step = grid_step(atoms.info["kind"], float(atoms.info["R"]))
+    step = grid_step(atoms.info["kind"], R=float(atoms.info["R"]))
     scaled = atoms.positions / step
     grid = np.rint(scaled).astype(int)
     if not np.allclose(scaled, grid, atol=1e-6):
@@ -209,7 +209,7 @@ def grid_coordinates(atoms):
     return grid
 
 
-def exact_positions(atoms, R=None):
+def exact_positions(atoms, *, R=None):
     """Sphere centres as an exact sympy Matrix (N x 3), in the radius R (a sympy symbol by default).
 
     >>> exact_positions(cell("fcc"))[1, :]
@@ -218,7 +218,7 @@ def exact_positions(atoms, R=None):
     from .symbols import R as R_symbol
 
     R = R_symbol if R is None else sympy.sympify(R)
-    step = grid_step(atoms.info["kind"], R)
+    step = grid_step(atoms.info["kind"], R=R)
     return sympy.Matrix(grid_coordinates(atoms).tolist()) * step
 
 

@@ -78,7 +78,7 @@ def hertz_mindlin_alpha_range(nu_low, nu_high):
 # ----------------------------------------------------------------------------- uniform strain, isotropic contacts
 
 
-def isotropic_kinematic_moduli(K_n=K_n, K_t=K_t):
+def isotropic_kinematic_moduli(*, K_n=K_n, K_t=K_t):
     """(kappa, G) of C_ijkl = beta D^2 <sym(D_ik n_j n_l)> over isotropic normals (Walton 1987; Cambou et al. 1995).
 
     >>> isotropic_kinematic_moduli()
@@ -110,10 +110,10 @@ def isotropic_kinematic_poisson_ratio():
 # ----------------------------------------------------------------------------- Cambou et al. (1995), Eqs. (17)-(19)
 
 
-def symmetric_stress(name="sigma"):
+def symmetric_stress(*, name="sigma"):
     """A generic symmetric stress of six independent symbols.
 
-    >>> s = symmetric_stress("tau")
+    >>> s = symmetric_stress(name="tau")
     >>> s[1, 2], s.is_symmetric()
     (tau_23, True)
     """
@@ -124,7 +124,7 @@ def symmetric_stress(name="sigma"):
     return sympy.Matrix(3, 3, lambda i, j: s[i, j])
 
 
-def cambou_force(sigma, n, mu=mu):
+def cambou_force(sigma, n, *, mu=mu):
     """Eq. (17) as printed: f = mu sigma n + (1 - mu)/2 [5 n.sigma.n - tr sigma] n.
 
     >>> cambou_force(sympy.diag(1, 2, 3), [0, 0, 1]).T
@@ -164,7 +164,7 @@ def equilibrium_family():
     return mu, sympy.factor(solution[0][b]), sympy.factor(solution[0][c])
 
 
-def rational_rotation(p=1, q=2, r=3):
+def rational_rotation(*, p=1, q=2, r=3):
     """An exact rotation matrix, the Cayley transform (I - W)^-1 (I + W) of a rational skew matrix W.
 
     >>> Q = rational_rotation()
@@ -182,7 +182,7 @@ def cambou_force_is_isotropic_and_linear():
     True
     """
     Q = rational_rotation()
-    sigma, tau = symmetric_stress("sigma"), symmetric_stress("tau")
+    sigma, tau = symmetric_stress(name="sigma"), symmetric_stress(name="tau")
     n = tensors.unit_vector_symbols()
     on_unit = {n[2] ** 2: 1 - n[0] ** 2 - n[1] ** 2}
     rotated = cambou_force(Q * sigma * Q.T, Q * sympy.Matrix(n)) - Q * cambou_force(sigma, n)
@@ -192,7 +192,7 @@ def cambou_force_is_isotropic_and_linear():
     return isotropic and linear == sympy.zeros(3, 1)
 
 
-def orientation_average_of_force_moment(sigma, mu=mu):
+def orientation_average_of_force_moment(sigma, *, mu=mu):
     """<f_i n_j> over isotropic contact normals for the Eq. (17) forces (the integral of Eq. 18 per unit measure).
 
     >>> orientation_average_of_force_moment(sympy.diag(1, 0, 0))  # sigma/3, whatever mu
@@ -202,25 +202,25 @@ def orientation_average_of_force_moment(sigma, mu=mu):
     [  0, 0, 0]])
     """
     n = tensors.unit_vector_symbols()
-    f = cambou_force(sigma, n, mu)
+    f = cambou_force(sigma, n, mu=mu)
     return sympy.Matrix(3, 3, lambda i, j: sympy.factor(tensors.sphere_average(f[i] * n[j], n)))
 
 
-def cambou_normalization(mu=mu):
+def cambou_normalization(*, mu=mu):
     """The factor c with beta D <f n> = c sigma for the printed Eq. (17) forces, checked for a generic sigma.
 
     >>> cambou_normalization()
     D*beta/3
     """
     sigma = symmetric_stress()
-    moment = beta * D * orientation_average_of_force_moment(sigma, mu)
+    moment = beta * D * orientation_average_of_force_moment(sigma, mu=mu)
     c = sympy.simplify(moment[0, 0] / sigma[0, 0]) if moment[0, 1] == 0 else sympy.simplify(moment[0, 1] / sigma[0, 1])
     if (moment - c * sigma).applyfunc(sympy.simplify) != sympy.zeros(3, 3):
         raise AssertionError(f"beta D <f n> is not proportional to sigma: {moment}")
     return c
 
 
-def contact_displacement(f, n, K_n=K_n, K_t=K_t):
+def contact_displacement(f, n, *, K_n=K_n, K_t=K_t):
     """The relative displacement of a linear contact carrying f: normal part / K_n plus tangential part / K_t.
 
     >>> contact_displacement(sympy.Matrix([1, 2, 3]), [0, 0, 1]).T
@@ -231,14 +231,14 @@ def contact_displacement(f, n, K_n=K_n, K_t=K_t):
     return f_normal / K_n + (f - f_normal) / K_t
 
 
-def cambou_complementary_energy(sigma, mu=mu):
+def cambou_complementary_energy(sigma, *, mu=mu):
     """W* = (beta/2) <f . delta> per unit volume with f = Eq. (17) scaled to satisfy Eq. (18).
 
     >>> sympy.factor(cambou_complementary_energy(sympy.diag(1, 0, 0)))
     3*(2*K_n*mu**2 + 3*K_t*mu**2 - 10*K_t*mu + 10*K_t)/(10*D**2*K_n*K_t*beta)
     """
     n = tensors.unit_vector_symbols()
-    f = cambou_force(sigma, n, mu) / cambou_normalization(mu)
+    f = cambou_force(sigma, n, mu=mu) / cambou_normalization(mu=mu)
     delta = contact_displacement(f, n)
     return beta / 2 * tensors.sphere_average(sympy.expand((f.T * delta)[0] * K_n * K_t), n) / (K_n * K_t)
 
@@ -259,7 +259,7 @@ def cambou_poisson_ratio():
     return sympy.factor(sympy.simplify(ratio.subs(K_t, alpha * K_n)))
 
 
-def normal_deviatoric_fraction(mu=mu):
+def normal_deviatoric_fraction(*, mu=mu):
     """phi with beta D <(f.n) n n> = phi sigma for every deviatoric sigma (Eq. 17 scaled by Eq. 18).
 
     >>> normal_deviatoric_fraction()
@@ -268,7 +268,7 @@ def normal_deviatoric_fraction(mu=mu):
     sigma = symmetric_stress()
     sigma = sigma.subs(sigma[2, 2], -sigma[0, 0] - sigma[1, 1])
     n = tensors.unit_vector_symbols()
-    f = cambou_force(sigma, n, mu) / cambou_normalization(mu)
+    f = cambou_force(sigma, n, mu=mu) / cambou_normalization(mu=mu)
     nv = sympy.Matrix(n)
     normal_part = sympy.Matrix(3, 3, lambda i, j: beta * D * tensors.sphere_average((f.T * nv)[0] * n[i] * n[j], n))
     phi = sympy.simplify(normal_part[0, 1] / sigma[0, 1])
@@ -290,7 +290,7 @@ def fabric_symbols():
     return sympy.diag(F1, F2, 1 - F1 - F2)
 
 
-def kinematic_stiffness_isotropic_contacts(F, K=K_n):
+def kinematic_stiffness_isotropic_contacts(F, *, K=K_n):
     """C_ijkl = beta D^2 K sym(d_ik F_jl): the uniform-strain stiffness when K_t = K_n = K (D_c = K I).
 
     >>> C = kinematic_stiffness_isotropic_contacts(sympy.eye(3) / 3)  # an isotropic fabric
@@ -301,7 +301,7 @@ def kinematic_stiffness_isotropic_contacts(F, K=K_n):
     return tensors.to_mandel(T)
 
 
-def static_compliance_isotropic_contacts(F, K=K_n):
+def static_compliance_isotropic_contacts(F, *, K=K_n):
     """The static (best-fit force f = sigma F^-1 n/(beta D)) compliance when K_t = K_n = K, from W* = (beta/2)<f.f>/K.
 
     >>> static_compliance_isotropic_contacts(sympy.eye(3) / 3)

@@ -51,7 +51,10 @@ def measure(name, g, *, alphas=ALPHAS):
 
     The key ``_magnitudes`` (the per-sphere |R theta| of the z load at
     alpha = 1, rotation free) is for ``store_rotations``, not the JSON cache.
-    Solves 2 x 3 loads at every alpha: seconds to a minute, so no example here.
+    Solves 2 x 3 loads at every alpha: seconds to a minute, so the example is not run as a doctest:
+
+    >>> measure("box-3430-s1", 0.02, alphas=(0.5, 1.0))["spheres"]  # doctest: +SKIP
+    3299
     """
     atoms = specimen_atoms(name, g)
     contacts = packing.atoms_contacts(atoms)
@@ -283,8 +286,16 @@ def _summary(row):
 
 
 def main(argv=None):
-    """``python -m derivations.measurements``: without ``--rebuild-cache`` it prints its help and writes nothing."""
-    parser = argparse.ArgumentParser(prog="python -m derivations.measurements", description=__doc__.splitlines()[0])
+    """``python -m derivations.measurements``: without ``--rebuild-cache`` it prints its help and writes nothing.
+
+    >>> try:
+    ...     main(["--rebuild"])  # abbreviations are refused
+    ... except SystemExit as stop:
+    ...     stop.code
+    2
+    """
+    parser = argparse.ArgumentParser(prog="python -m derivations.measurements", description=__doc__.splitlines()[0],
+                                     allow_abbrev=False)
     parser.add_argument("--rebuild-cache", action="store_true", help="measure the stored specimens into the cache")
     parser.add_argument("--only", nargs="*", help="with --rebuild-cache: only these configurations")
     parser.add_argument("--resume", action="store_true", help="with --rebuild-cache: skip specimens already cached")

@@ -28,10 +28,10 @@ __all__ = ["VOIGT", "cell_face_forces", "cubic_constants", "cubic_moduli_affine"
 VOIGT = ((0, 0), (1, 1), (2, 2), (1, 2), (0, 2), (0, 1))
 
 
-def voigt_strain(k, magnitude=1):
+def voigt_strain(k, *, magnitude=1):
     """The symmetric strain tensor of Voigt mode k (0-2 normal, 3-5 shear with engineering strain gamma = magnitude).
 
-    >>> voigt_strain(5, 2)  # gamma_12 = 2: eps_12 = eps_21 = 1
+    >>> voigt_strain(5, magnitude=2)  # gamma_12 = 2: eps_12 = eps_21 = 1
     Matrix([
     [0, 1, 0],
     [1, 0, 0],
@@ -48,7 +48,7 @@ def voigt_strain(k, magnitude=1):
     return eps
 
 
-def stiffness_tensor_affine(kind, K_n=K_n, K_t=K_t, R=R):
+def stiffness_tensor_affine(kind, *, K_n=K_n, K_t=K_t, R=R):
     """Route (a): the 6 x 6 Voigt stiffness of the infinite lattice under affine strain, no rotation.
 
     >>> C = stiffness_tensor_affine("sc")
@@ -58,7 +58,7 @@ def stiffness_tensor_affine(kind, K_n=K_n, K_t=K_t, R=R):
     cell = lattice.unit_cell(kind)
     found = _contacts.find_contacts(cell)
     normals = _contacts.exact_normals(cell, found)
-    volume = lattice.lattice_constant(kind, R) ** 3
+    volume = lattice.lattice_constant(kind, R=R) ** 3
     C = sympy.zeros(6, 6)
     for k in range(6):
         eps = voigt_strain(k)
@@ -92,16 +92,16 @@ def cubic_constants(C):
     return {"C1": C1, "C2": C2, "C3": C3}
 
 
-def cubic_moduli_affine(kind, K_n=K_n, K_t=K_t, R=R):
+def cubic_moduli_affine(kind, *, K_n=K_n, K_t=K_t, R=R):
     """Route (a): C1, C2, C3 of the packing without rotation (Eqs. 1-3).
 
     >>> cubic_moduli_affine("sc")
     {'C1': K_n/(2*R), 'C2': 0, 'C3': K_t/(4*R)}
     """
-    return cubic_constants(stiffness_tensor_affine(kind, K_n, K_t, R))
+    return cubic_constants(stiffness_tensor_affine(kind, K_n=K_n, K_t=K_t, R=R))
 
 
-def cell_face_forces(kind, eps, element="material", K_n=K_n, K_t=K_t, R=R):
+def cell_face_forces(kind, eps, *, element="material", K_n=K_n, K_t=K_t, R=R):
     """Route (b): F[k, m], the m-component of the wall force on the high face normal to axis k.
 
     Every sphere of the elementary cell is displaced affinely, u = eps x, with
@@ -117,8 +117,8 @@ def cell_face_forces(kind, eps, element="material", K_n=K_n, K_t=K_t, R=R):
     atoms = lattice.cell(kind)
     found = _contacts.find_contacts(atoms)
     normals = _contacts.exact_normals(atoms, found)
-    weights = _contacts.face_weights(atoms, found, element)
-    x = lattice.exact_positions(atoms, R)
+    weights = _contacts.face_weights(atoms, found, element=element)
+    x = lattice.exact_positions(atoms, R=R)
     eps = sympy.Matrix(eps)
     on_sphere = [sympy.zeros(3, 1) for _ in range(len(atoms))]
     for i, j, n, w in zip(found.i, found.j, normals, weights):
@@ -135,16 +135,16 @@ def cell_face_forces(kind, eps, element="material", K_n=K_n, K_t=K_t, R=R):
     return F.applyfunc(sympy.simplify)
 
 
-def cubic_moduli_from_cell(kind, element="material", K_n=K_n, K_t=K_t, R=R):
+def cubic_moduli_from_cell(kind, *, element="material", K_n=K_n, K_t=K_t, R=R):
     """Route (b): C1 and C2 from a uniaxial strain eps11, C3 from a pure shear eps12, sigma = F / a^2.
 
     >>> cubic_moduli_from_cell("sc")  # the same as route (a)
     {'C1': K_n/(2*R), 'C2': 0, 'C3': K_t/(4*R)}
     """
-    a = lattice.lattice_constant(kind, R)
+    a = lattice.lattice_constant(kind, R=R)
     area = a**2
-    uniaxial = cell_face_forces(kind, voigt_strain(0), element, K_n, K_t, R) / area
-    shear = cell_face_forces(kind, voigt_strain(5), element, K_n, K_t, R) / area
+    uniaxial = cell_face_forces(kind, voigt_strain(0), element=element, K_n=K_n, K_t=K_t, R=R) / area
+    shear = cell_face_forces(kind, voigt_strain(5), element=element, K_n=K_n, K_t=K_t, R=R) / area
     return {
         "C1": sympy.simplify(uniaxial[0, 0]),
         "C2": sympy.simplify(uniaxial[1, 1]),
@@ -152,7 +152,7 @@ def cubic_moduli_from_cell(kind, element="material", K_n=K_n, K_t=K_t, R=R):
     }
 
 
-def uniaxial_compression_forces(kind, element="material", K_n=K_n, K_t=K_t, R=R):
+def uniaxial_compression_forces(kind, *, element="material", K_n=K_n, K_t=K_t, R=R):
     """F11, F22, F33 of the cell compressed by delta11 along axis 1: eps11 = -delta11 / a (Section 2.1).
 
     The SC material element: four edge contacts along x, each at weight 1/4:
@@ -160,8 +160,8 @@ def uniaxial_compression_forces(kind, element="material", K_n=K_n, K_t=K_t, R=R)
     >>> uniaxial_compression_forces("sc")
     (-K_n*delta11, 0, 0)
     """
-    eps = voigt_strain(0, -delta11 / lattice.lattice_constant(kind, R))
-    F = cell_face_forces(kind, eps, element, K_n, K_t, R)
+    eps = voigt_strain(0, magnitude=-delta11 / lattice.lattice_constant(kind, R=R))
+    F = cell_face_forces(kind, eps, element=element, K_n=K_n, K_t=K_t, R=R)
     return F[0, 0], F[1, 1], F[2, 2]
 
 

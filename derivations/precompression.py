@@ -28,7 +28,7 @@ __all__ = ["LEVERS", "check_overlap", "geometric_blocks", "poisson_ratio", "pres
 LEVERS = ("midpoint", "radius")
 
 
-def check_overlap(overlap, R=1.0):
+def check_overlap(overlap, *, R=1.0):
     """Return the initial overlap delta0 if 0 <= delta0 < 2R (a finite number), else raise ValueError.
 
     >>> check_overlap(0.02)
@@ -68,7 +68,7 @@ def prestressed_assembly(atoms, overlap, *, lever="midpoint"):
     0.0
     """
     R = float(atoms.info["R"])
-    overlap = check_overlap(overlap, R)
+    overlap = check_overlap(overlap, R=R)
     if lever not in LEVERS:
         raise ValueError(f"lever = {lever!r}: allowed are {', '.join(map(repr, LEVERS))}")
     net = contacts.network(atoms)
@@ -77,7 +77,7 @@ def prestressed_assembly(atoms, overlap, *, lever="midpoint"):
     return stiffness.assemble(net, lever=arm, extra=geometric_blocks(net.normals, overlap / L))
 
 
-def prestressed_stiffness(atoms, overlap, K_n=1.0, K_t=1.0, lever="midpoint"):
+def prestressed_stiffness(atoms, overlap, *, K_n=1.0, K_t=1.0, lever="midpoint"):
     """(K, positions): the dense tangent stiffness (6N x 6N, dofs u and R theta) at K_n, K_t, and the shortened centres.
 
     >>> from derivations import lattice
@@ -91,7 +91,7 @@ def prestressed_stiffness(atoms, overlap, K_n=1.0, K_t=1.0, lever="midpoint"):
     return K, atoms.positions * ((2 * R - overlap) / (2 * R))
 
 
-def uniaxial_response(kind, overlap, alpha, rotation="free", R=1.0, axis=0, lever="midpoint", n=1):
+def uniaxial_response(kind, overlap, alpha, *, rotation="free", R=1.0, axis=0, lever="midpoint", n=1):
     """Wall-force increments and preload of the pre-compressed cell (or n x n x n array) under uniaxial strain.
 
     Returns a dict with dF (the increments of the wall forces on the three high
@@ -106,8 +106,8 @@ def uniaxial_response(kind, overlap, alpha, rotation="free", R=1.0, axis=0, leve
     """
     alpha = stiffness.check_alpha(alpha)
     axis = boundary.check_axis(axis)
-    atoms = lattice.array(kind, n, R)
-    overlap = check_overlap(overlap, R)
+    atoms = lattice.array(kind, n, R=R)
+    overlap = check_overlap(overlap, R=R)
     asm = prestressed_assembly(atoms, overlap, lever=lever)
     displacement = [0.0, 0.0, 0.0]
     displacement[axis] = -1.0
@@ -126,24 +126,24 @@ def uniaxial_response(kind, overlap, alpha, rotation="free", R=1.0, axis=0, leve
     reactions0 = np.zeros(6 * len(atoms))
     reactions0.reshape(-1, 6)[:, :3] = -push
     F0 = np.array(response.wall_sum(reactions0, bc))
-    a0 = n * lattice.lattice_constant(kind, R) * (2 * R - overlap) / (2 * R)
+    a0 = n * lattice.lattice_constant(kind, R=R) * (2 * R - overlap) / (2 * R)
     return {"dF": dF, "F0": F0, "a0": a0}
 
 
-def tangent_eigenvalues(kind, overlap, alpha, rotation="free", R=1.0, n=1):
+def tangent_eigenvalues(kind, overlap, alpha, *, rotation="free", R=1.0, n=1):
     """Eigenvalues of the tangent stiffness on the free dofs of the walled cell: a negative one would be a buckling mode.
 
     >>> eig = tangent_eigenvalues("bcc", 0.02, 0.5)
     >>> bool(eig.min() > -1e-12), int((abs(eig) < 1e-12).sum())  # no buckling; the 11 mechanisms of Chapter 3
     (True, 11)
     """
-    atoms = lattice.array(kind, n, R)
-    K, _ = prestressed_stiffness(atoms, check_overlap(overlap, R), 1.0, stiffness.check_alpha(alpha))
+    atoms = lattice.array(kind, n, R=R)
+    K, _ = prestressed_stiffness(atoms, check_overlap(overlap, R=R), K_n=1.0, K_t=stiffness.check_alpha(alpha))
     free = boundary.walls(atoms, [0, 0, 0], rotation=rotation).free
     return np.linalg.eigvalsh(K[np.ix_(free, free)])
 
 
-def poisson_ratio(kind, overlap, alpha, rotation="free", R=1.0, stress="force", lever="midpoint", n=1):
+def poisson_ratio(kind, overlap, alpha, *, rotation="free", R=1.0, stress="force", lever="midpoint", n=1):
     """nu = d sigma_22 / (d sigma_11 + d sigma_22) of the pre-compressed cell or array (Part I Eq. 44).
 
     ``stress`` = "force": increments of the wall forces (the face areas taken as
@@ -156,7 +156,7 @@ def poisson_ratio(kind, overlap, alpha, rotation="free", R=1.0, stress="force", 
     """
     if stress not in ("force", "cauchy"):
         raise ValueError(f"stress = {stress!r}: allowed are 'force' and 'cauchy'")
-    out = uniaxial_response(kind, overlap, alpha, rotation, R, lever=lever, n=n)
+    out = uniaxial_response(kind, overlap, alpha, rotation=rotation, R=R, lever=lever, n=n)
     dF, F0, a0 = out["dF"], out["F0"], out["a0"]
     if stress == "force":
         d11, d22 = dF[0] / a0**2, dF[1] / a0**2

@@ -80,7 +80,7 @@ def wall_forces(solution):
     return wall_sum(solution.reactions, solution.boundary)
 
 
-def poisson_ratio(forces, axis=None):
+def poisson_ratio(forces, *, axis=None):
     """nu = d sigma_lateral / (d sigma_lateral + d sigma_axial) under lateral confinement (Part I Eq. 44).
 
     ``forces``: a solution (its wall forces and strain axis are used) or the

@@ -66,7 +66,7 @@ def bulk_and_shear(T):
     return iijj / 9, (ijij - iijj / 3) / 10
 
 
-def rotation_quadrature(n_angle=8, n_beta=6):
+def rotation_quadrature(*, n_angle=8, n_beta=6):
     """Rotation matrices and weights (sum 1) of a Euler-angle product rule, exact for tensors up to order 2 n_beta - 1.
 
     >>> rotations, weights = rotation_quadrature()
@@ -102,7 +102,7 @@ def rotated(T, rotations):
     return np.einsum("rai,rbj,rck,rdl,ijkl->rabcd", rotations, rotations, rotations, rotations, T, optimize=True)
 
 
-def sphere_quadrature(n_theta=8, n_phi=16):
+def sphere_quadrature(*, n_theta=8, n_phi=16):
     """Unit vectors and weights (sum 1) of a Gauss-Legendre x trapezoid rule on the unit sphere.
 
     >>> points, weights = sphere_quadrature()
@@ -130,7 +130,7 @@ def polarization(C0, points, weights):
     return (P + P.transpose(1, 0, 2, 3) + P.transpose(0, 1, 3, 2) + P.transpose(1, 0, 3, 2)) / 4
 
 
-def self_consistent_iteration(C1, C2, C3, tol=1e-14, max_iterations=2000):
+def self_consistent_iteration(C1, C2, C3, *, tol=1e-14, max_iterations=2000):
     """(kappa, G, iterations) of the self-consistent isotropic matrix, by the fixed point on C0.
 
     >>> kappa, G, _ = self_consistent_iteration(3.0, 1.0, 2.0)

@@ -93,7 +93,7 @@ def cross_matrix(n):
     return out
 
 
-def relative_displacement_operator(n, lever=1):
+def relative_displacement_operator(n, *, lever=1):
     """The 3 x 12 matrix B of a contact (i, j): Delta = u_j - u_i + lever n x (R theta_i + R theta_j).
 
     Delta is the displacement of j's contact point relative to i's, on the
@@ -115,7 +115,7 @@ def relative_displacement_operator(n, lever=1):
     return np.concatenate([-I, X, I, X], axis=-1)
 
 
-def contact_block(n, K_n, K_t, weight=1, lever=1):
+def contact_block(n, K_n, K_t, *, weight=1, lever=1):
     """The 12 x 12 stiffness w B^T D B of one contact, on the dofs (u_i, R theta_i, u_j, R theta_j).
 
     >>> import numpy as np
@@ -123,7 +123,7 @@ def contact_block(n, K_n, K_t, weight=1, lever=1):
     >>> bool(np.allclose(K, K.T)), bool(np.all(np.linalg.eigvalsh(K) > -1e-12))
     (True, True)
     """
-    B = relative_displacement_operator(n, lever)
+    B = relative_displacement_operator(n, lever=lever)
     D = contact_matrix(n, K_n, K_t)
     if isinstance(B, sympy.MatrixBase):
         return weight * B.T * D * B
@@ -180,7 +180,7 @@ def assemble_exact(network):
     for c, dofs in enumerate(network.contact_dofs().tolist()):
         n = sympy.Matrix(g[c].tolist()) / s
         for entries, (kn, kt) in zip(parts, ((1, 0), (0, 1))):
-            block = contact_block(n, kn, kt, weights[c], lever=s)
+            block = contact_block(n, kn, kt, weight=weights[c], lever=s)
             for a, p in enumerate(dofs):
                 for b, q in enumerate(dofs):
                     if block[a, b] != 0:
@@ -235,7 +235,7 @@ class Assembly:
         return K
 
 
-def assemble(network, lever=1.0, extra=None):
+def assemble(network, *, lever=1.0, extra=None):
     """The sparse K_n A + K_t B = sum_c w_c B_c^T D_c B_c over the contacts, vectorised (Part I Section 2; Appendix A).
 
     ``lever``: the contact point's distance from each centre in units of R
@@ -250,8 +250,8 @@ def assemble(network, lever=1.0, extra=None):
     """
     n = network.normals
     lever = np.broadcast_to(np.asarray(lever, float), (len(n),))
-    blocks_A = contact_block(n, 1.0, 0.0, network.weights, lever)
-    blocks_B = contact_block(n, 0.0, 1.0, network.weights, lever)
+    blocks_A = contact_block(n, 1.0, 0.0, weight=network.weights, lever=lever)
+    blocks_B = contact_block(n, 0.0, 1.0, weight=network.weights, lever=lever)
     if extra is not None:
         extra = np.asarray(extra, float)
         if extra.shape != blocks_A.shape:

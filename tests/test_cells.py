@@ -12,7 +12,7 @@ def numeric_F11(kind, element, rotation, gaps=(), Kn=1.0, Kt=1.0, d=1e-3):
     """F11 / (-delta11) by a dense numpy least-squares solve on unscaled dofs (u, R theta)."""
     atoms = lattice.cell(kind)
     found = contacts.find_contacts(atoms)
-    w = np.array(contacts.face_weights(atoms, found, element), float)
+    w = np.array(contacts.face_weights(atoms, found, element=element), float)
     removed = {frozenset(g) for g in gaps}
     N = len(atoms)
     K = np.zeros((6 * N, 6 * N))
@@ -20,7 +20,7 @@ def numeric_F11(kind, element, rotation, gaps=(), Kn=1.0, Kt=1.0, d=1e-3):
         if frozenset((int(found.i[c]), int(found.j[c]))) in removed:
             continue
         idx = np.r_[6 * found.i[c]:6 * found.i[c] + 6, 6 * found.j[c]:6 * found.j[c] + 6]
-        K[np.ix_(idx, idx)] += stiffness.contact_block(found.normals[c], Kn, Kt, w[c])
+        K[np.ix_(idx, idx)] += stiffness.contact_block(found.normals[c], Kn, Kt, weight=w[c])
     b = boundary.walls(atoms, (-d, 0, 0), rotation=rotation)
     P = sorted(b.prescribed)
     q = np.zeros(6 * N)
@@ -39,22 +39,22 @@ def numeric_F11(kind, element, rotation, gaps=(), Kn=1.0, Kt=1.0, d=1e-3):
 ])
 def test_exact_solve_equals_an_independent_numeric_solve(kind, element, rotation, gaps):
     gap_pairs = fcc_gaps() if gaps else ()
-    F11 = response.wall_forces(cells.uniaxial(kind, element, rotation, gap_pairs))[0]
+    F11 = response.wall_forces(cells.uniaxial(kind, element=element, rotation=rotation, gaps=gap_pairs))[0]
     exact = float((F11 / -delta11).subs({K_n: 1, K_t: 0.7}))
     assert np.isclose(numeric_F11(kind, element, rotation, gap_pairs, Kt=0.7), exact, rtol=1e-10)
 
 
 def test_rotation_terms_matter_in_the_fcc_cell():
     # xi = 11/15 with rotation, 1 without: dropping the rotation terms would give 1 in both
-    free = response.wall_forces(cells.uniaxial("fcc", "lone", "free"))[0]
-    prohibited = response.wall_forces(cells.uniaxial("fcc", "lone", "prohibited"))[0]
+    free = response.wall_forces(cells.uniaxial("fcc", element="lone", rotation="free"))[0]
+    prohibited = response.wall_forces(cells.uniaxial("fcc", element="lone", rotation="prohibited"))[0]
     assert response.xi(free, prohibited) == sympy.Rational(11, 15)
     assert response.xi(prohibited, prohibited) == 1
 
 
 def test_walls_carry_no_tangential_force():
     # a sphere on a wall is free to slide along it: no reaction on its tangential dofs
-    sol = cells.uniaxial("fcc", "lone", "free")
+    sol = cells.uniaxial("fcc", element="lone", rotation="free")
     masks = lattice.face_masks(sol.network.atoms)
     for s in range(sol.network.n_spheres):
         for k in range(3):
@@ -63,11 +63,11 @@ def test_walls_carry_no_tangential_force():
 
 
 def test_bcc_mechanisms_are_counted_and_unloaded():
-    sol = cells.uniaxial("bcc", "lone", "free")
+    sol = cells.uniaxial("bcc", element="lone", rotation="free")
     assert sol.mechanisms.count == 11
     assert all(solve.is_zero_energy(sol.network, mode) for mode in (sol.mechanisms.mode(k) for k in range(sol.mechanisms.count)))
     assert response.poisson_ratio(response.wall_forces(sol)) == sympy.Rational(1, 2)
-    assert cells.uniaxial("bcc", "lone", "prohibited").mechanisms.count == 0
+    assert cells.uniaxial("bcc", element="lone", rotation="prohibited").mechanisms.count == 0
 
 
 def test_sc_shear_loses_half_its_stiffness_with_one_gap():
@@ -92,9 +92,9 @@ def test_empty_network_and_bad_options_are_errors():
     with pytest.raises(ValueError, match=r"spheres \[99\]"):
         boundary.walls(atoms, (-delta11, 0, 0), rotation=[99])
     with pytest.raises(ValueError, match="element = 'big'"):
-        cells.uniaxial("fcc", "big")
+        cells.uniaxial("fcc", element="big")
     with pytest.raises(ValueError, match="strain axis = 3"):
-        cells.uniaxial("fcc", "lone", axis=3)
+        cells.uniaxial("fcc", element="lone", axis=3)
 
 
 def test_xi_refuses_a_change_that_is_not_K_t_to_xi_K_t():
@@ -115,7 +115,7 @@ def test_rigid_body_motions_strain_no_contact(kind):
     """A rigid rotation (u = w x x, R theta = R w) and a rigid translation cost no energy; a lone spin does."""
     atoms = lattice.cell(kind, R=1.0)
     net = contacts.network(atoms)
-    x = lattice.exact_positions(atoms, 1)
+    x = lattice.exact_positions(atoms, R=1)
     for w in (sympy.Matrix([1, 0, 0]), sympy.Matrix([0, 2, -1])):
         motion = {}
         for s in range(len(atoms)):

@@ -44,9 +44,9 @@ def test_face_weights_halve_face_contacts_and_quarter_edge_contacts():
     assert set(contacts.face_weights(sc, contacts.find_contacts(sc))) == {sympy.Rational(1, 4)}
     bcc = lattice.cell("bcc")
     assert set(contacts.face_weights(bcc, contacts.find_contacts(bcc))) == {1}
-    assert set(contacts.face_weights(fcc, contacts.find_contacts(fcc), "lone")) == {1}
+    assert set(contacts.face_weights(fcc, contacts.find_contacts(fcc), element="lone")) == {1}
     with pytest.raises(ValueError, match="element = 'half'"):
-        contacts.face_weights(fcc, contacts.find_contacts(fcc), "half")
+        contacts.face_weights(fcc, contacts.find_contacts(fcc), element="half")
 
 
 def test_overlap_is_an_error_naming_the_spheres():

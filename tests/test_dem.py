@@ -11,11 +11,11 @@ from derivations.claims import ch08_dem
 # ---------------------------------------------------------------- LAMMPS input generation
 def test_input_has_every_sphere_and_the_contact_law():
     atoms = lattice.cell("fcc")
-    text = dem.lammps_input(atoms, "free", alpha=0.5)
+    text = dem.lammps_input(atoms, rotation="free", alpha=0.5)
     assert text.count("create_atoms 1 single") == len(atoms) == 14
     assert "pair_coeff * * hooke 1 " in text and "tangential linear_history 0.5 " in text
     assert "fix integrate all nve/sphere" in text
-    assert "fix integrate all nve\n" in dem.lammps_input(atoms, "prohibited")
+    assert "fix integrate all nve\n" in dem.lammps_input(atoms, rotation="prohibited")
 
 
 def test_input_diameter_carries_the_overlap():
@@ -59,15 +59,15 @@ def test_bad_settings_are_refused(settings, word):
 
 def test_bad_rotation_is_refused():
     with pytest.raises(ValueError, match="rotation"):
-        dem.lammps_input(lattice.cell("fcc"), "locked")
+        dem.lammps_input(lattice.cell("fcc"), rotation="locked")
 
 
 # ---------------------------------------------------------------- a tiny LAMMPS run and the cache
 def test_tiny_run_reproduces_the_lone_bcc_cell():
-    run = dem.run(lattice.cell("bcc"), "prohibited", alpha=0.5)
+    run = dem.run(lattice.cell("bcc"), rotation="prohibited", alpha=0.5)
     assert run["contacts"] == 8 and run["ke"] < 1e-25
     assert abs(run["nu"] - 0.2) < 1e-4  # Eq. (6) at alpha = 1/2
-    assert abs(run["nu"] - precompression.poisson_ratio("bcc", 2e-5, 0.5, "prohibited")) < 1e-6
+    assert abs(run["nu"] - precompression.poisson_ratio("bcc", 2e-5, 0.5, rotation="prohibited")) < 1e-6
 
 
 def test_cache_holds_every_case_and_agrees_with_a_rerun():

@@ -1,5 +1,4 @@
 """Fitting nu(alpha): xi of Eqs. (10), (13), (15), (16) and Cambou's mu, over 0 < alpha <= 1 only; lines."""
-import doctest
 
 import numpy as np
 import pytest
@@ -37,11 +36,6 @@ def kinked(xi=0.7, equation="15"):
         return on_curve if a <= 1 + 1e-9 else on_curve + 0.3 * (a - 1)
 
     return nu
-
-
-def test_the_docstring_examples_run():
-    failures, tried = doctest.testmod(fitting)
-    assert tried and not failures, f"{failures} of {tried} doctests failed"
 
 
 def test_the_synthetic_measurement_has_the_ratios_it_was_made_with():

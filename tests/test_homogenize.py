@@ -8,7 +8,7 @@ import sympy
 from derivations import homogenize as h
 from derivations import selfconsistent_numeric as sn
 from derivations import tensors
-from derivations.symbols import K_n, R, alpha_star, nu
+from derivations.symbols import K_n, K_t, R, alpha_star, nu, xi
 
 c1, c2, c3 = sympy.symbols("c1 c2 c3", positive=True)
 KINDS = ("fcc", "bcc", "sc")
@@ -98,12 +98,12 @@ def test_reuss_below_self_consistent_below_voigt(kind):
 def test_bulk_modulus_is_the_same_for_the_three_schemes_and_free_of_xi(kind):
     values = [h.bulk_modulus(kind, s) for s in h.SCHEMES]
     assert all(sympy.simplify(v - values[0]) == 0 for v in values)
-    assert not values[0].has(h.xi)
+    assert not values[0].has(xi)
 
 
 @pytest.mark.parametrize("kind", KINDS)
 def test_alpha_star_enters_as_xi_alpha(kind):
-    assert h.effective_alpha(kind) == h.xi * h.K_t / K_n
+    assert h.effective_alpha(kind) == xi * K_t / K_n
 
 
 def test_reuss_sc_and_voigt_closed_forms():

@@ -30,7 +30,7 @@ def test_ase_construction_equals_the_integer_enumeration(kind, n):
 
 @pytest.mark.parametrize("kind, a_over_R", [("fcc", 2 * sympy.sqrt(2)), ("bcc", 4 / sympy.sqrt(3)), ("sc", 2)])
 def test_lattice_constant_makes_nearest_neighbours_touch(kind, a_over_R):
-    assert sympy.simplify(lattice.lattice_constant(kind, R) - a_over_R * R) == 0
+    assert sympy.simplify(lattice.lattice_constant(kind, R=R) - a_over_R * R) == 0
     atoms = lattice.array(kind, 2, R=0.7)
     d = np.linalg.norm(atoms.positions[:, None] - atoms.positions[None], axis=2)
     assert np.isclose(d[d > 1e-12].min(), 1.4)
@@ -38,7 +38,7 @@ def test_lattice_constant_makes_nearest_neighbours_touch(kind, a_over_R):
 
 def test_array_spans_the_closed_cube_with_spheres_on_faces_edges_and_corners():
     atoms = lattice.array("fcc", 2, R=1.0)
-    a = lattice.lattice_constant("fcc", 1.0)
+    a = lattice.lattice_constant("fcc", R=1.0)
     assert np.isclose(atoms.positions.min(), 0) and np.isclose(atoms.positions.max(), 2 * a)
     corners = {tuple(p) for p in lattice.grid_coordinates(atoms) if set(p) <= {0, 4}}
     assert len(corners) == 8

@@ -1,5 +1,4 @@
 """Loading a random specimen: the uniaxial-strain test along x, y and z, its solve over alpha and the lateral ratios."""
-import doctest
 
 import numpy as np
 import pytest
@@ -21,11 +20,6 @@ def at_alpha_1(specimen):
         out[rotation] = problems[2].solve(1.0)
         problems[2].free_memory()
     return out
-
-
-def test_the_docstring_examples_run():
-    failures, tried = doctest.testmod(loading)
-    assert tried and not failures, f"{failures} of {tried} doctests failed"
 
 
 def test_rotation_prohibited_at_alpha_1_gives_zero_lateral_force(at_alpha_1):
@@ -78,7 +72,7 @@ def test_the_lever_arm_is_the_radius_even_for_overlapping_spheres(specimen):
 
 def test_a_random_specimen_with_a_contact_longer_than_allowed_is_refused(specimen):
     found = packing.atoms_contacts(specimen)
-    stretched = packing.Contacts(i=found.i, j=found.j, branch=found.branch * 1.01)
+    stretched = contacts.Contacts(i=found.i, j=found.j, branch=found.branch * 1.01)
     with pytest.raises(ValueError, match="random specimen's contacts"):
         stiffness.assemble(contacts.network(specimen, found=stretched))
 

@@ -1,5 +1,4 @@
 """The measurement cache of Section 4 (measure, store, read back, summarise), its command line, chapter 10's claims."""
-import doctest
 import hashlib
 import json
 
@@ -24,12 +23,6 @@ def committed():
 def committed_files_untouched(committed):
     yield
     assert {path: digest(path) for path in committed} == committed, "a test wrote to the committed cache"
-
-
-def test_the_docstring_examples_run():
-    for module in (M, ch10):
-        failures, tried = doctest.testmod(module)
-        assert tried and not failures, f"{module.__name__}: {failures} of {tried} doctests failed"
 
 
 def test_the_cache_holds_every_specimen_and_the_six():

@@ -24,14 +24,14 @@ def test_affine_route_gives_eqs_1_to_3(kind):
 
 @pytest.mark.parametrize("kind", ["fcc", "bcc", "sc"])
 def test_the_two_routes_agree(kind):
-    assert moduli.cubic_moduli_from_cell(kind, "material") == moduli.cubic_moduli_affine(kind)
+    assert moduli.cubic_moduli_from_cell(kind, element="material") == moduli.cubic_moduli_affine(kind)
 
 
 def test_lone_fcc_cell_counts_face_contacts_fully():
-    F11, F22, F33 = moduli.uniaxial_compression_forces("fcc", "lone")
+    F11, F22, F33 = moduli.uniaxial_compression_forces("fcc", element="lone")
     assert sympy.simplify(F11 + 3 * (K_n + K_t) * delta11) == 0
     assert sympy.simplify(F22 - F33) == 0 and sympy.simplify(F22 + sympy.Rational(3, 2) * (K_n - K_t) * delta11) == 0
-    F11, F22, F33 = moduli.uniaxial_compression_forces("fcc", "material")
+    F11, F22, F33 = moduli.uniaxial_compression_forces("fcc", element="material")
     assert sympy.simplify(F11 + 2 * (K_n + K_t) * delta11) == 0
     assert sympy.simplify(F22 + (K_n - K_t) * delta11) == 0
 

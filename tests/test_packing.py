@@ -17,7 +17,7 @@ def constructed(positions, L, container="box", name="constructed"):
 
 
 def test_generate_counts_and_scaling():
-    c = packing.generate(40, "periodic", seed=3)
+    c = packing.generate(40, container="periodic", seed=3)
     assert c.n == 40 and c.positions.shape == (40, 3)
     assert np.all((c.positions >= 0) & (c.positions < c.L))
     assert 0.55 < c.packing_fraction < 0.66
@@ -25,22 +25,22 @@ def test_generate_counts_and_scaling():
 
 
 def test_same_seed_same_specimen_other_seed_other():
-    a, b = packing.generate(40, "box", seed=7), packing.generate(40, "box", seed=7)
+    a, b = packing.generate(40, container="box", seed=7), packing.generate(40, container="box", seed=7)
     np.testing.assert_array_equal(a.positions, b.positions)
     assert a.L == b.L
-    c = packing.generate(40, "box", seed=8)
+    c = packing.generate(40, container="box", seed=8)
     assert not np.allclose(a.positions, c.positions)
 
 
 @pytest.mark.parametrize("n", [0, -3, 2.5, True])
 def test_bad_count(n):
     with pytest.raises(ValueError, match="sphere count"):
-        packing.generate(n, "box", seed=1)
+        packing.generate(n, container="box", seed=1)
 
 
 def test_unknown_container():
     with pytest.raises(ValueError, match="unknown container 'sphere'"):
-        packing.generate(10, "sphere", seed=1)
+        packing.generate(10, container="sphere", seed=1)
 
 
 @pytest.mark.parametrize("g", [-0.01, 0.5, float("nan"), "0.1"])
@@ -193,7 +193,7 @@ def test_stored_specimens_match_their_recorded_statistics():
     rows = packing.stored_specimens()
     assert len(rows) == len(packing.CONFIGURATIONS) * len(packing.GROWTHS)
     for row in rows:
-        now = packing.characterise(packing.specimen(row["configuration"], row["g"], row["tol"]))
+        now = packing.characterise(packing.specimen(row["configuration"], row["g"], tol=row["tol"]))
         for key, value in row.items():
             if isinstance(value, float):
                 assert now[key] == pytest.approx(value, rel=1e-9), (row["name"], key)

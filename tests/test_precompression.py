@@ -12,10 +12,10 @@ from derivations.symbols import K_n, K_t
 @pytest.mark.parametrize("kind", ["fcc", "bcc"])
 @pytest.mark.parametrize("rotation", ["free", "prohibited"])
 def test_zero_overlap_is_the_exact_linear_cell(kind, rotation):
-    exact = response.poisson_ratio(response.wall_forces(cells.uniaxial(kind, "lone", rotation)))
+    exact = response.poisson_ratio(response.wall_forces(cells.uniaxial(kind, element="lone", rotation=rotation)))
     for a in (0.25, 1.0, 1.75):
         value = float(exact.subs(K_t, sympy.nsimplify(a) * K_n))
-        assert abs(precompression.poisson_ratio(kind, 0.0, a, rotation) - value) < 1e-12
+        assert abs(precompression.poisson_ratio(kind, 0.0, a, rotation=rotation) - value) < 1e-12
 
 
 def test_overlap_to_zero_gives_one_half():

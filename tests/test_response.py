@@ -39,7 +39,7 @@ def test_wall_sum_reads_the_mask_and_the_factor():
 def test_poisson_ratio_of_forces_and_of_a_solution():
     assert response.poisson_ratio((-3.0, -1.0, -1.0)) == 0.25
     assert response.poisson_ratio((-1.0, -3.0, -1.0), axis=1) == 0.25
-    F = cells.face_forces("fcc", "lone", "prohibited")
+    F = cells.face_forces("fcc", element="lone", rotation="prohibited")
     assert response.poisson_ratio(F) == sympy.factor((K_n - K_t) / (3 * K_n + K_t))
 
 

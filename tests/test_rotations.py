@@ -1,16 +1,10 @@
 """Particle rotations: |R theta|, the ratio max / rms of Section 4 and the clusters of fast spheres (Fig. 9)."""
-import doctest
 import math
 
 import numpy as np
 import pytest
 
 from derivations import rotations
-
-
-def test_the_docstring_examples_run():
-    failures, tried = doctest.testmod(rotations)
-    assert tried and not failures, f"{failures} of {tried} doctests failed"
 
 
 def test_max_over_rms():

@@ -1,5 +1,4 @@
 """The display objects of the book: typeset faces for the page, deterministic plain text for nbval."""
-import doctest
 import re
 
 import matplotlib
@@ -9,14 +8,8 @@ import matplotlib.pyplot as plt
 import pytest
 import sympy
 
-from derivations import ledger, ledger_display, ledger_page, show
+from derivations import ledger, ledger_display, show
 from derivations.symbols import K_n, K_t, delta11, xi
-
-
-def test_the_docstring_examples_run():
-    for module in (show, ledger, ledger_display, ledger_page):
-        failures, tried = doctest.testmod(module)
-        assert tried and not failures, f"{module.__name__}: {failures} of {tried} doctests failed"
 
 
 def test_a_check_reads_as_the_line_nbval_compares_and_typesets_in_the_book():

@@ -1,5 +1,4 @@
 """Slip: the strain up to which the linear response of a random specimen holds every contact inside Coulomb's cone."""
-import doctest
 import math
 from types import SimpleNamespace
 
@@ -7,11 +6,6 @@ import numpy as np
 import pytest
 
 from derivations import loading, slip
-
-
-def test_the_docstring_examples_run():
-    failures, tried = doctest.testmod(slip)
-    assert tried and not failures, f"{failures} of {tried} doctests failed"
 
 
 def test_slip_free_displacement_of_one_contact():

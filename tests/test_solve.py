@@ -2,7 +2,6 @@
 import numpy as np
 import pytest
 import scipy.sparse as sp
-import sympy
 
 from derivations import boundary, cells, contacts, lattice, solve, stiffness
 from derivations.solve import mechanisms, pardiso
@@ -13,7 +12,7 @@ ALPHAS = (0.0, 0.25, 0.5, 1.0, 1.5, 2.0)
 
 def exact_forces(kind, element, rotation, alpha):
     """The wall forces of derivations.cells (exact, sympy) at K_n = 1, K_t = alpha, delta11 = 1."""
-    F = cells.face_forces(kind, element, rotation)
+    F = cells.face_forces(kind, element=element, rotation=rotation)
     return np.array([float(f.subs({K_n: 1, K_t: alpha, delta11: 1})) for f in F])
 
 
@@ -46,7 +45,7 @@ def test_material_element_xi_is_four_fifths():
 
 
 def test_rotations_and_translations_equal_the_exact_solution():
-    exact = cells.uniaxial("fcc", "lone", "free")
+    exact = cells.uniaxial("fcc", element="lone", rotation="free")
     q_exact = np.array([float(v.subs({K_n: 1, K_t: 1, delta11: 1})) for v in exact.q])
     q = solve.uniaxial_problem(lattice.cell("fcc"), axis="x", rotation="free").solve(1.0).q
     np.testing.assert_allclose(q, q_exact, rtol=0, atol=1e-10)

@@ -71,7 +71,7 @@ def affine_face_forces(kind, *, element):
     >>> affine_face_forces("sc", element="lone")
     (-4*K_n*delta11, 0, 0)
     """
-    return moduli.uniaxial_compression_forces(kind, element)
+    return moduli.uniaxial_compression_forces(kind, element=element)
 
 
 # The claims of Chapter 1: each id and the call that computes its value.

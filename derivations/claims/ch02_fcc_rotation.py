@@ -41,7 +41,7 @@ def _force_index(force):
 # --- The cell and its walls (Section 2.1) ---------------------------------------------------------
 
 def _fcc_edge_in_D():
-    return lattice.lattice_constant("fcc", R).subs(R, D / 2)
+    return lattice.lattice_constant("fcc", R=R).subs(R, D / 2)
 
 
 def fcc_strain():
@@ -114,7 +114,7 @@ def fcc_gaps():
 
 @lru_cache(maxsize=None)
 def _solve(element, rotation, gaps):
-    return cells.uniaxial("fcc", element, rotation, fcc_gaps() if gaps else ())
+    return cells.uniaxial("fcc", element=element, rotation=rotation, gaps=fcc_gaps() if gaps else ())
 
 
 def fcc_solution(*, element, rotation, gaps=False):
@@ -204,7 +204,7 @@ def tetrahedron_displacements():
 def _contributions():
     sol, T = _lone_free(), tetrahedron_spheres()
     return {(a, b): sympy.ImmutableMatrix([cells.face_force_contribution(sol, cells.contact_between(sol, T[a], T[b]), k,
-                                                                         _unknown_rotations()) for k in range(3)])
+                                                                         rotations=_unknown_rotations()) for k in range(3)])
             for a, b in _PAIRS}
 
 
@@ -294,7 +294,7 @@ def cell_moduli(kind, element, rotation):
     >>> cell_moduli("sc", "lone", "prohibited")
     {'C1': 2*K_n/R, 'C2': 0, 'C3': K_t/R}
     """
-    return cells.cubic_moduli(kind, element, rotation)
+    return cells.cubic_moduli(kind, element=element, rotation=rotation)
 
 
 def eq5_modulus(*, modulus):

@@ -33,12 +33,12 @@ def _check_rotation(rotation):
 
 @lru_cache(maxsize=None)
 def _uniaxial(rotation, axis):
-    return cells.uniaxial("bcc", "lone", rotation, axis=axis)
+    return cells.uniaxial("bcc", element="lone", rotation=rotation, axis=axis)
 
 
 @lru_cache(maxsize=None)
 def _shear(plane):
-    return cells.shear("bcc", "lone", "free", plane=plane)
+    return cells.shear("bcc", element="lone", rotation="free", plane=plane)
 
 
 def bcc_uniaxial(*, rotation="free", axis=0):

@@ -62,7 +62,7 @@ def _pairs(gaps):
 
 @lru_cache(maxsize=None)
 def _shear(gaps):
-    return cells.shear("sc", "lone", "free", gaps, gamma=Delta / (2 * R), simple=True)
+    return cells.shear("sc", element="lone", rotation="free", gaps=gaps, gamma=Delta / (2 * R), simple=True)
 
 
 def sc_shear(*, gaps=()):
@@ -168,7 +168,7 @@ def sc_moduli(*, rotation="free", gaps=(), axis=0):
     """
     if not gaps and axis == 0:
         return dict(cell_moduli("sc", "material", rotation))
-    return cells.cubic_moduli("sc", "material", rotation, _pairs(gaps), axis)
+    return cells.cubic_moduli("sc", element="material", rotation=rotation, gaps=_pairs(gaps), axis=axis)
 
 
 def sc_xi(*, gaps=()):
@@ -191,7 +191,7 @@ def sc_eq8(*, gaps):
 
 @lru_cache(maxsize=None)
 def _uniaxial(gaps, axis):
-    return cells.uniaxial("sc", "material", "free", gaps, axis)
+    return cells.uniaxial("sc", element="material", rotation="free", gaps=gaps, axis=axis)
 
 
 def sc_C1_checks(*, gaps):
@@ -229,7 +229,7 @@ def _cell_xis(which):
         else:
             kind, _, element = group.partition(", ")
             out.update({(group, name): value
-                        for name, value in cells.xi_per_modulus(kind.lower(), element or "material").items()})
+                        for name, value in cells.xi_per_modulus(kind.lower(), element=element or "material").items()})
     return out
 
 

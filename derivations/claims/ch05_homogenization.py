@@ -11,7 +11,7 @@ Reuss and self-consistent equations themselves are ``homogenize``'s
 import sympy
 
 from .. import contacts, homogenize, lattice
-from ..symbols import D, K_n, R, alpha, alpha_star, beta, xi
+from ..symbols import D, K_n, K_t, R, alpha, alpha_star, beta, xi
 from .registry import Claims
 
 __all__ = ["CLAIMS", "RELATIONS", "FIGURE_RELATIONS", "EQS_12_13_16", "alpha_star_of_packings", "xi_limits",
@@ -43,7 +43,7 @@ def alpha_star_of_packings(*, kinds=lattice.KINDS):
     >>> alpha_star_of_packings(kinds=("sc",))
     alpha*xi
     """
-    values = [homogenize.effective_alpha(kind).subs(homogenize.K_t, alpha * K_n) for kind in kinds]
+    values = [homogenize.effective_alpha(kind).subs(K_t, alpha * K_n) for kind in kinds]
     return sympy.simplify(_one_value(values, "the effective alphas of the packings"))
 
 
@@ -63,7 +63,7 @@ def bulk_modulus_factor(*, kind, scheme):
     >>> bulk_modulus_factor(kind="sc", scheme="voigt")
     1/9
     """
-    return sympy.simplify(homogenize.bulk_modulus(kind, scheme) / (contacts.contact_density(kind, R) * (2 * R) ** 2 * K_n))
+    return sympy.simplify(homogenize.bulk_modulus(kind, scheme) / (contacts.contact_density(kind, R=R) * (2 * R) ** 2 * K_n))
 
 
 def common_bulk_modulus(*, relations=RELATIONS):

@@ -28,7 +28,7 @@ def precompressed_bcc_nu(*, relative_overlap, alpha=0.5):
     >>> round(precompressed_bcc_nu(relative_overlap=0.01), 6), round(precompressed_bcc_nu(relative_overlap=0.0), 12)
     (0.507614, 0.5)
     """
-    return float(precompression.poisson_ratio("bcc", relative_overlap * D, alpha, "free", R=D / 2))
+    return float(precompression.poisson_ratio("bcc", relative_overlap * D, alpha, rotation="free", R=D / 2))
 
 
 def excess_over_half(*, relative_overlaps=OVERLAPS, alpha=0.5):

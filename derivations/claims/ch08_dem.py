@@ -34,7 +34,7 @@ def linear_nu(*, kind, rotation):
     >>> linear_nu(kind="bcc", rotation="free")
     1/2
     """
-    nu = response.poisson_ratio(response.wall_forces(cells.uniaxial(kind, "lone", rotation)))
+    nu = response.poisson_ratio(response.wall_forces(cells.uniaxial(kind, element="lone", rotation=rotation)))
     return sympy.factor(nu.subs(K_t, alpha * K_n))
 
 
@@ -105,7 +105,7 @@ def slip_free(*, kind):
 
 @lru_cache(maxsize=None)
 def _face_forces(kind, rotation):
-    return cells.face_forces(kind, "lone", rotation)
+    return cells.face_forces(kind, element="lone", rotation=rotation)
 
 
 def exact_face_forces(*, kind, rotation, alpha):
@@ -138,7 +138,7 @@ def gaps_form():
     >>> gaps_form()
     False
     """
-    runs = [dem.cached("fcc", 1, r, 0.5, LARGE_INCREMENT) for r in ("free", "prohibited")]
+    runs = [dem.cached("fcc", 1, r, 0.5, settings=LARGE_INCREMENT) for r in ("free", "prohibited")]
     runs += [dem.cached("fcc", 1, r, a) for r in ("free", "prohibited") for a in dem.ALPHAS]
     return any(run["max_Fn_change_loaded_faces"] > 1e-6 for run in runs)
 

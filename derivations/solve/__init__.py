@@ -3,9 +3,10 @@
 - ``exact``: ``solve_exact(network, boundary)`` for the paper's cells, every
   result a rational function of K_n, K_t;
 - ``sparse``: ``Problem(assembly, boundary)`` for arrays and random specimens,
-  any alpha, one factorisation per alpha or one for a whole sweep
-  (``krylov_sweep``); ``uniaxial_problem``, ``periodic_problem`` and
-  ``octant_problem`` build the paper's loads;
+  any alpha, one factorisation per alpha; ``uniaxial_problem``,
+  ``periodic_problem`` and ``octant_problem`` build the paper's loads;
+- ``krylov``: one factorisation for a whole sweep (``krylov_sweep``), shared
+  by problems on one assembly (``share_regimes``);
 - ``mechanisms``: the one ``Mechanisms`` class both return;
 - ``pardiso``: MKL PARDISO and the BLAS threads.
 
@@ -15,8 +16,8 @@ both kinds of solution.
 """
 from .exact import ExactSolution, is_zero_energy, solve_exact
 from .mechanisms import Mechanisms, find_mechanisms
-from .sparse import (ArraySolution, Problem, krylov_sweep, octant_problem, periodic_problem, share_regimes,
-                     uniaxial_problem)
+from .krylov import krylov_sweep, share_regimes
+from .sparse import ArraySolution, Problem, octant_problem, periodic_problem, uniaxial_problem
 
 __all__ = ["ArraySolution", "ExactSolution", "Mechanisms", "Problem", "find_mechanisms", "is_zero_energy",
            "krylov_sweep", "octant_problem", "periodic_problem", "share_regimes", "solve_exact", "uniaxial_problem"]

@@ -130,7 +130,7 @@ def exact_null_space(M):
     return N.transpose() if N.shape[0] else DomainMatrix.zeros((M.shape[1], 0), QQ)
 
 
-def exact_mechanisms(C_free, free, rotation_scale=1):
+def exact_mechanisms(C_free, free, *, rotation_scale=1):
     """The modes of a rational compatibility matrix on the free dofs, exact (rotations scaled back by ``rotation_scale``).
 
     The basis is sympy's (reduced: each mode is 1 on a dof of its own, its pivot; ``local`` = ``basis``).
@@ -192,7 +192,7 @@ def _subspace_modes(K, shift, tol, scale):
 
 
 @one_blas_thread
-def null_space(K, tol=MECHANISM_TOLERANCE, keep=None):
+def null_space(K, *, tol=MECHANISM_TOLERANCE, keep=None):
     """Orthonormal basis of the null space of a symmetric positive semidefinite sparse K.
 
     Dense eigenvalues up to ``DENSE_LIMIT`` dofs; beyond, subspace iteration
@@ -235,7 +235,7 @@ def null_space(K, tol=MECHANISM_TOLERANCE, keep=None):
     return basis
 
 
-def find_mechanisms(K, free, trivial="", keep=None):
+def find_mechanisms(K, free, *, trivial="", keep=None):
     """The zero-energy modes of K (on the free dofs ``free``), with one pivot dof per mode to hold at zero.
 
     >>> import scipy.sparse as sp

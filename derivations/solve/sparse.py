@@ -18,7 +18,6 @@ paper's loads from the atoms in one call.
 >>> round(float(response.poisson_ratio(problem.solve(0.5))), 12)  # Eq. (6): (1 - alpha) / (2 + alpha)
 0.2
 """
-import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -27,10 +26,10 @@ from .. import boundary as _boundary
 from .. import contacts, response, stiffness
 from ..stiffness import check_alpha
 from .mechanisms import Mechanisms, find_mechanisms
+from .krylov import krylov_sweep
 from .pardiso import Factor, one_blas_thread, upper
 
-__all__ = ["ArraySolution", "Problem", "Regime", "krylov_sweep", "octant_problem", "periodic_problem",
-           "share_regimes", "uniaxial_problem"]
+__all__ = ["ArraySolution", "Problem", "Regime", "octant_problem", "periodic_problem", "uniaxial_problem"]
 
 
 class Regime:
@@ -58,7 +57,7 @@ class Regime:
             probe.data = A_a.data + B_a.data
         trivial = f"{int((~use).sum())} rotation dofs carry no stiffness at alpha = 0 (set to zero)" if rotations_dropped else ""
         probe_factor = {}
-        self.mechanisms = find_mechanisms(probe, self.free[self.active], trivial, keep=probe_factor)
+        self.mechanisms = find_mechanisms(probe, self.free[self.active], trivial=trivial, keep=probe_factor)
         keep = np.ones(len(self.active), bool)
         keep[self.mechanisms.pivots] = False
         self.kept = np.where(keep)[0]  # positions in active
@@ -160,7 +159,7 @@ class ArraySolution(response.Solution):
     def relative_displacements(self):
         """(m, 3) Delta of every contact: j's contact point relative to i's (plus the imposed strain, periodic)."""
         asm = self.problem.assembly
-        Bop = stiffness.relative_displacement_operator(asm.normals, asm.lever)
+        Bop = stiffness.relative_displacement_operator(asm.normals, lever=asm.lever)
         delta = np.einsum("mij,mj->mi", Bop, self.q[asm.contact_dofs()])
         if self.problem.strain is not None:
             delta = delta + asm.contacts.branch @ self.problem.strain.T
@@ -241,7 +240,7 @@ class Problem:
         asm = self.assembly
         n = asm.normals
         El = asm.contacts.branch @ np.asarray(strain, float).T
-        Bop = stiffness.relative_displacement_operator(n, asm.lever)
+        Bop = stiffness.relative_displacement_operator(n, lever=asm.lever)
         out = []
         for Kn, Kt in ((1.0, 0.0), (0.0, 1.0)):
             f = asm.weights[:, None] * stiffness.contact_force(n, El, Kn, Kt)
@@ -267,7 +266,7 @@ class Problem:
         b = (self.bA + alpha * self.bB + self.forces[self.free])[reg.active]
         mech = reg.mechanisms
         if mech.count:
-            self._check_excitation(mech, b)
+            self.check_excitation(mech, b)
         reg.factorise(alpha)
         return self.solution_from(reg, alpha, reg.solve(b[reg.kept]))
 
@@ -309,9 +308,18 @@ class Problem:
 
     def solve_krylov(self, alphas, tol=1e-13, max_dim=1000):
         """Solutions at many alpha > 0 from one factorisation of K(alpha_0) (``krylov_sweep`` of this problem alone)."""
-        return krylov_sweep([self], alphas, tol, max_dim)[0]
+        return krylov_sweep([self], alphas, tol=tol, max_dim=max_dim)[0]
 
-    def _check_excitation(self, mech, b):
+    def adopt_regimes(self, other):
+        """Share ``other``'s regimes (mechanisms, factorisations): same assembly and free dofs, loads may differ."""
+        if self.assembly is not other.assembly or not np.array_equal(self.free, other.free):
+            raise ValueError("only problems on one assembly with the same free dofs can share a factorisation")
+        if self._regimes is not other._regimes:
+            self.free_memory()  # its own factorisations, if any, are replaced
+            self._regimes = other._regimes
+
+    def check_excitation(self, mech, b):
+        """ValueError naming the mode if the load b (on the active free dofs) has a component along a mechanism."""
         excitation = mech.basis.T @ b
         if np.any(np.abs(excitation) > 1e-9 * max(1.0, np.abs(b).max())):
             m = int(np.argmax(np.abs(excitation)))
@@ -321,94 +329,6 @@ class Problem:
         """Release PARDISO's factorisations (a new factorisation per alpha otherwise piles up)."""
         for reg in self._regimes.values():
             reg.free_memory()
-
-
-def share_regimes(problems):
-    """Let problems with the same spheres, contacts and free dofs (loads differ) share mechanisms and factorisations.
-
-    >>> from derivations import lattice, stiffness, contacts
-    >>> atoms = lattice.unit_cell("fcc")
-    >>> asm = stiffness.assemble(contacts.network(atoms))
-    >>> x, y = share_regimes([periodic_problem(atoms, axis=k, assembly=asm) for k in ("x", "y")])
-    >>> x.regime(1.0) is y.regime(1.0)
-    True
-    """
-    first = problems[0]
-    for p in problems[1:]:
-        if p.assembly is not first.assembly or not np.array_equal(p.free, first.free):
-            raise ValueError("only problems on one assembly with the same free dofs can share a factorisation")
-        if p._regimes is not first._regimes:
-            p.free_memory()  # its own factorisations, if any, are replaced
-            p._regimes = first._regimes
-    return problems
-
-
-@one_blas_thread
-def krylov_sweep(problems, alphas, tol=1e-13, max_dim=1000):
-    """Solutions of each problem at many alpha > 0 from one factorisation of K(alpha_0): a Galerkin projection.
-
-    K(alpha) = A + alpha B and b(alpha) = bA + alpha bB on the kept dofs, one
-    pair (bA, bB) per problem (they share their regimes, ``share_regimes``);
-    the space is spanned by (M^-1 B)^j M^-1 [bA, bB, ...], M = K(alpha_0), with
-    alpha_0 the alpha of the regime's factorisation when it lies among the
-    alphas (the mechanism search's K(1)), else the geometric mean of the
-    extreme alphas; it grows until every
-    load's residual |b - K x| is below tol |b| at every alpha.
-    Returns one list of solutions (one per alpha) per problem.
-
-    >>> from derivations import lattice
-    >>> (s,), = krylov_sweep([uniaxial_problem(lattice.cell("bcc"), rotation="prohibited")], [0.5])
-    >>> round(s.poisson_ratio(), 12)  # Eq. (6): (1 - alpha) / (2 + alpha)
-    0.2
-    """
-    alphas = [check_alpha(a) for a in alphas]
-    if not alphas or min(alphas) <= 0:
-        raise ValueError("krylov_sweep needs alphas > 0 (alpha = 0 is its own regime: use Problem.solve)")
-    if len(problems) > 1:
-        share_regimes(problems)
-    reg = problems[0].regime(alphas[0])
-    mech = reg.mechanisms
-    b0 = np.concatenate([np.stack([p.bA + p.forces[p.free], p.bB], axis=1)[reg.active] for p in problems], axis=1)
-    if mech.count:
-        for k, p in enumerate(problems):
-            for a in alphas:
-                p._check_excitation(mech, b0[:, 2 * k] + a * b0[:, 2 * k + 1])
-    bk = b0[reg.kept]
-    if len(bk) == 0 or not np.any(bk):  # nothing to solve for
-        for p in problems:
-            p.krylov_dimension = 0
-        return [[p.solution_from(reg, a, np.zeros(len(bk))) for a in alphas] for p in problems]
-    # M = K(alpha_0): the mechanism search's factorisation when it lies in the range, else the geometric mean
-    at = reg.factorised_at
-    reg.factorise(at if at is not None and min(alphas) <= at <= max(alphas) else math.sqrt(min(alphas) * max(alphas)))
-    A, B = reg.A_kept, reg.B_kept
-    cases = [(k, a) for k in range(len(problems)) for a in alphas]
-    scale = np.array([a for _, a in cases])
-    rhs = np.stack([bk[:, 2 * k] + a * bk[:, 2 * k + 1] for k, a in cases], axis=1)  # one column per case
-    norms = np.maximum(np.linalg.norm(rhs, axis=0), 1e-300)
-    V = np.zeros((len(bk), 0))
-    AV, BV = V.copy(), V.copy()
-    block = reg.solve_many(bk)
-    while True:
-        for _ in range(2):  # block Gram-Schmidt, twice
-            block -= V @ (V.T @ block)
-        u, sv, _ = np.linalg.svd(block, full_matrices=False)  # orthonormal, dropping dependent directions
-        q = u[:, sv > 1e-12 * max(sv.max(initial=0.0), 1e-300)] if sv.size and sv.max() > 0 else u[:, :0]
-        V, AV, BV = np.hstack([V, q]), np.hstack([AV, A @ q]), np.hstack([BV, B @ q])
-        VA, VB, Vb = V.T @ AV, V.T @ BV, V.T @ rhs
-        Y = np.stack([np.linalg.solve(VA + a * VB, Vb[:, c]) for c, a in enumerate(scale)], axis=1)
-        residual = rhs - AV @ Y - (BV @ Y) * scale
-        worst = float(np.max(np.linalg.norm(residual, axis=0) / norms))
-        if worst < tol or q.shape[1] == 0 or V.shape[1] >= max_dim:
-            break
-        block = reg.solve_many(B @ q)
-    if worst >= tol:
-        raise RuntimeError(f"the Krylov sweep stalled at a residual {worst:.3g} (dimension {V.shape[1]})")
-    for p in problems:
-        p.krylov_dimension = V.shape[1]
-    X = V @ Y
-    return [[p.solution_from(reg, a, X[:, k * len(alphas) + m]) for m, a in enumerate(alphas)]
-            for k, p in enumerate(problems)]
 
 
 def uniaxial_problem(atoms, *, axis="x", rotation="free", element="lone", gaps=(), forces=None, assembly=None,

@@ -1,236 +1,36 @@
-"""Random packings of equal spheres for Section 4: generation, the compression protocol, characterisation.
+"""Specimens: a configuration grown by 1 + g, its contacts, walls, rattlers, clusters, fabric, and its ase Atoms.
 
-The paper's six specimens (3430 and 29 660 spheres, Section 4) are not
-available, so the book makes its own. A *configuration* is a jammed random
-packing of equal spheres of radius R0 made by spheropack
-(Lubachevsky-Stillinger, ``density="max"``, seeded), in a cube with hard
-walls ("box") or periodic ("periodic"); positions are scaled so that R0 = 1.
-A *specimen* is a configuration brought to a mechanical coordination by the
-protocol of this module:
-
-    every radius is scaled up by the factor 1 + g (centres fixed), R = R0 (1 + g),
-    and every pair with centre distance <= 2R (1 + tol) is a linear contact
-    (K_n, K_t); g = 0 is the jammed packing itself.
-
-Walls (box only, the paper's frictionless walls through the centres of the
-outermost spheres): spheropack's hard walls are at 0 and L, so the centres of
-the spheres jammed against a wall lie on the plane R0 from it; these planes,
-at R0 and L - R0, are the specimen's wall planes. A sphere is on a wall when
-its grown sphere touches or overlaps the container wall under the same rule as
-a sphere-sphere contact: centre within R (1 + tol) of the container wall.
-
-Rattlers: a sphere that keeps fewer than ``Z_MIN`` = 4 contacts (sphere and
-wall contacts together, the d + 1 rule for a frictionless sphere in 3-D) is a
-rattler; the rule is applied repeatedly, because removing a rattler takes a
-contact from its neighbours. Spheres outside the largest connected cluster of
-the remaining contact network are set aside too. Rattlers and set-aside
-spheres are REMOVED from the mechanical network (``to_atoms`` leaves them
-out); they are counted and reported, never dropped silently.
-
-    python -m derivations.packing --rebuild        # regenerate every stored configuration (minutes)
-    python -m derivations.packing --statistics     # recompute data/specimens/specimens.json from the stored ones
+>>> Z_MIN
+4
 """
-import argparse
-import json
 import math
 import numbers
-import sys
-import time
 from dataclasses import dataclass
-from functools import lru_cache
-from pathlib import Path
 
 import numpy as np
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
 
-from .contacts import Contacts
+from ..contacts import Contacts
+from .configurations import Configuration, check_growth, check_tolerance, load_configuration
 
-__all__ = ["CONTAINERS", "SPECIMEN_DIR", "INDEX_FILE", "CONTACT_TOLERANCE", "OVERLAP_TOLERANCE", "Z_MIN",
-           "GROWTH_RATE", "CONFIGURATIONS", "GROWTHS", "check_count", "check_container", "check_growth",
-           "check_tolerance", "Configuration", "generate", "save_configuration", "load_configuration", "Specimen",
-           "specimen", "pairs_within", "overlaps", "check_no_overlap", "wall_planes", "wall_masks", "wall_reach",
-           "specimen_wall_masks", "specimen_contacts", "rattlers", "clusters", "mechanical_network", "fabric",
-           "fabric_anisotropy", "contact_density_D3", "characterise", "to_atoms", "atoms_wall_masks",
-           "atoms_contacts", "boundary_spheres", "stored_specimens", "write_index", "rebuild", "main"]
-
-CONTAINERS = ("box", "periodic")
-SPECIMEN_DIR = Path(__file__).with_name("data") / "specimens"
-INDEX_FILE = SPECIMEN_DIR / "specimens.json"
+__all__ = ["CONTACT_TOLERANCE", "OVERLAP_TOLERANCE", "Z_MIN", "Specimen", "specimen", "pairs_within",
+           "overlaps", "check_no_overlap", "wall_planes", "wall_masks", "wall_reach", "specimen_wall_masks",
+           "specimen_contacts", "rattlers", "clusters", "mechanical_network", "fabric", "fabric_anisotropy",
+           "contact_density_D3", "characterise", "to_atoms", "atoms_wall_masks", "atoms_contacts",
+           "boundary_spheres"]
 
 #: Relative contact tolerance: a contact is a centre distance <= 2R (1 + tol).
 CONTACT_TOLERANCE = 1e-6
+
+
 #: Relative overlap tolerance of a jammed configuration: centre distance < 2 R0 (1 - tol) is an error.
 OVERLAP_TOLERANCE = 1e-6
+
+
 #: Fewest contacts (sphere + wall) a sphere of the mechanical network keeps (d + 1 in 3-D).
 Z_MIN = 4
-#: spheropack's dimensionless growth rate Gamma (its default).
-GROWTH_RATE = 0.02
-
-#: The stored configurations: name -> (n, container, seed).
-CONFIGURATIONS = {
-    "box-3430-s1": (3430, "box", 1),
-    "box-3430-s2": (3430, "box", 2),
-    "box-3430-s3": (3430, "box", 3),
-    "periodic-3430-s1": (3430, "periodic", 1),
-    "box-29660-s1": (29660, "box", 1),
-    "box-29660-s2": (29660, "box", 2),
-    "box-29660-s3": (29660, "box", 3),
-}
-#: The protocol parameter: relative radius growth g of each specimen.
-GROWTHS = (0.0, 0.005, 0.01, 0.02, 0.03, 0.05, 0.08, 0.12)
-
-
-# ------------------------------------------------------------------ input checks
-
-
-def check_count(n):
-    """Return n if it is a whole number of spheres, n >= 1.
-
-    >>> check_count(8)
-    8
-    """
-    if isinstance(n, bool) or not isinstance(n, numbers.Integral) or n < 1:
-        raise ValueError(f"sphere count n = {n!r} must be an integer with n >= 1")
-    return int(n)
-
-
-def check_container(container):
-    """Return ``container`` if it is 'box' (hard walls) or 'periodic'.
-
-    >>> check_container("periodic")
-    'periodic'
-    """
-    if container not in CONTAINERS:
-        raise ValueError(f"unknown container {container!r}: allowed are {', '.join(map(repr, CONTAINERS))}")
-    return container
-
-
-def check_growth(g):
-    """Return the radius growth g if it is a finite number with 0 <= g < 0.5.
-
-    >>> check_growth(0.01)
-    0.01
-    """
-    if isinstance(g, bool) or not isinstance(g, numbers.Real) or not math.isfinite(g) or not 0 <= g < 0.5:
-        raise ValueError(f"radius growth g = {g!r} must be a finite number with 0 <= g < 0.5")
-    return float(g)
-
-
-def check_tolerance(tol, name="tol"):
-    """Return a relative tolerance if 0 < tol < 0.1.
-
-    >>> check_tolerance(1e-6)
-    1e-06
-    """
-    if isinstance(tol, bool) or not isinstance(tol, numbers.Real) or not 0 < tol < 0.1:
-        raise ValueError(f"{name} = {tol!r} must satisfy 0 < {name} < 0.1")
-    return float(tol)
-
-
-# ------------------------------------------------------------------ configurations
-
-
-@dataclass(frozen=True)
-class Configuration:
-    """A jammed random packing of n equal spheres of radius R0 = 1 in a cube of edge L.
-
-    Eight spheres stacked 2 x 2 x 2 in a cube of edge 4 (simple cubic, phi = pi/6):
-
-    >>> cubic = Configuration("sc-8", 8, "box", 0, 4.0, 1.0 + 2.0 * np.indices((2, 2, 2)).reshape(3, 8).T)
-    >>> cubic.periodic, round(cubic.packing_fraction, 6)
-    (False, 0.523599)
-    """
-
-    name: str
-    n: int
-    container: str
-    seed: int
-    L: float
-    positions: np.ndarray
-    R0: float = 1.0
-    growth_rate: float = GROWTH_RATE
-    status: str = ""
-
-    @property
-    def periodic(self):
-        """True for the periodic cube, False for the box with hard walls."""
-        return self.container == "periodic"
-
-    @property
-    def packing_fraction(self):
-        """Sphere volume over container volume, phi = n (4/3) pi R0^3 / L^3."""
-        return self.n * 4 / 3 * math.pi * self.R0**3 / self.L**3
-
-
-def generate(n, container="box", seed=1, growth_rate=GROWTH_RATE, name=None):
-    """Jam n equal spheres by Lubachevsky-Stillinger (spheropack, density='max'), rescaled to R0 = 1.
-
-    >>> config = generate(8)
-    >>> config.n, config.status, round(config.packing_fraction, 6)
-    (8, 'jammed', 0.523599)
-    """
-    import spheropack
-
-    n = check_count(n)
-    check_container(container)
-    if not growth_rate > 0:
-        raise ValueError(f"growth rate Gamma = {growth_rate!r} must be positive")
-    box = spheropack.Box([1.0, 1.0, 1.0], periodic=(container == "periodic"))
-    p = spheropack.pack(n, container=box, density="max", seed=int(seed), growth_rate=growth_rate, strict=True)
-    r = float(p.radii[0])
-    if not np.allclose(p.radii, r, rtol=1e-12):
-        raise ValueError("spheropack returned unequal radii")
-    positions = np.asarray(p.positions, dtype=float) / r
-    L = 1.0 / r
-    if container == "periodic":
-        positions = np.mod(positions, L)
-    return Configuration(name or f"{container}-{n}-s{seed}", n, container, int(seed), L, positions,
-                         growth_rate=float(growth_rate), status=str(p.status))
-
-
-def save_configuration(config, directory=SPECIMEN_DIR):
-    """Write a configuration as a compressed npz (positions float64, seed, n, container, L, R0, protocol).
-
-    >>> import tempfile
-    >>> cubic = Configuration("sc-8", 8, "box", 0, 4.0, 1.0 + 2.0 * np.indices((2, 2, 2)).reshape(3, 8).T)
-    >>> with tempfile.TemporaryDirectory() as folder:
-    ...     path = save_configuration(cubic, Path(folder))
-    ...     path.name, load_configuration("sc-8", Path(folder)).n
-    ('sc-8.npz', 8)
-    """
-    from importlib.metadata import version
-
-    directory.mkdir(parents=True, exist_ok=True)
-    path = directory / f"{config.name}.npz"
-    np.savez_compressed(
-        path, spheropack_version=version("spheropack"), positions=config.positions.astype(np.float64), n=config.n, container=config.container,
-        seed=config.seed, L=config.L, R0=config.R0, growth_rate=config.growth_rate, status=config.status,
-        protocol=f"spheropack.pack(n, Box([1, 1, 1], periodic={config.periodic}), density='max', seed=seed, "
-                 f"growth_rate={config.growth_rate}), positions scaled to R0 = 1; specimens: radii times (1 + g), "
-                 "contacts at centre distance <= 2R(1 + tol) (see specimens.json)",
-    )
-    return path
-
-
-@lru_cache(maxsize=None)
-def load_configuration(name, directory=SPECIMEN_DIR):
-    """A stored configuration by name (e.g. 'box-3430-s1').
-
-    >>> config = load_configuration("box-3430-s1")
-    >>> config.n, config.container, round(config.L, 6)
-    (3430, 'box', 28.639082)
-    """
-    path = Path(directory) / f"{name}.npz"
-    if not path.exists():
-        raise ValueError(f"no stored configuration {name!r} in {directory}: known are {sorted(CONFIGURATIONS)}")
-    with np.load(path) as f:
-        return Configuration(name, int(f["n"]), str(f["container"]), int(f["seed"]), float(f["L"]),
-                             f["positions"].astype(float), float(f["R0"]), float(f["growth_rate"]), str(f["status"]))
-
-
-# ------------------------------------------------------------------ geometry of a specimen
 
 
 @dataclass(frozen=True)
@@ -256,7 +56,7 @@ class Specimen:
         return self.config.R0 * (1 + self.g)
 
 
-def specimen(name, g, tol=CONTACT_TOLERANCE):
+def specimen(name, g, *, tol=CONTACT_TOLERANCE):
     """The stored configuration ``name`` brought to radius growth g.
 
     >>> specimen("box-3430-s1", 0.01).name
@@ -286,7 +86,7 @@ def pairs_within(positions, L, periodic, cutoff):
     return i, j, branch
 
 
-def overlaps(positions, L, periodic, R, tol=OVERLAP_TOLERANCE):
+def overlaps(positions, L, periodic, R, *, tol=OVERLAP_TOLERANCE):
     """Pairs whose centre distance is below 2R (1 - tol): overlaps beyond tolerance, (i, j, distance).
 
     >>> cubic = Configuration("sc-8", 8, "box", 0, 4.0, 1.0 + 2.0 * np.indices((2, 2, 2)).reshape(3, 8).T)
@@ -299,14 +99,14 @@ def overlaps(positions, L, periodic, R, tol=OVERLAP_TOLERANCE):
     return i[keep], j[keep], d[keep]
 
 
-def check_no_overlap(config, tol=OVERLAP_TOLERANCE):
+def check_no_overlap(config, *, tol=OVERLAP_TOLERANCE):
     """Raise ValueError naming the worst pair if the jammed configuration overlaps beyond tol.
 
     >>> cubic = Configuration("sc-8", 8, "box", 0, 4.0, 1.0 + 2.0 * np.indices((2, 2, 2)).reshape(3, 8).T)
     >>> check_no_overlap(cubic).name
     'sc-8'
     """
-    i, j, d = overlaps(config.positions, config.L, config.periodic, config.R0, tol)
+    i, j, d = overlaps(config.positions, config.L, config.periodic, config.R0, tol=tol)
     if len(d):
         k = int(np.argmin(d))
         raise ValueError(f"{config.name}: {len(d)} overlaps beyond tolerance {tol:g}; worst spheres {i[k]} and {j[k]} "
@@ -377,7 +177,7 @@ def specimen_contacts(spec):
     return Contacts(i=i, j=j, branch=b)
 
 
-def rattlers(n, i, j, wall_contacts=None, z_min=Z_MIN):
+def rattlers(n, i, j, *, wall_contacts=None, z_min=Z_MIN):
     """Boolean mask of rattlers: spheres left with fewer than z_min contacts after repeated removal.
 
     A triangle 0-1-2 with a fourth sphere hanging from sphere 0: with z_min = 2 only sphere 3 rattles; with
@@ -429,7 +229,7 @@ def mechanical_network(spec):
     """
     c = specimen_contacts(spec)
     walls = specimen_wall_masks(spec).sum(axis=(1, 2))
-    rattler = rattlers(spec.config.n, c.i, c.j, walls)
+    rattler = rattlers(spec.config.n, c.i, c.j, wall_contacts=walls)
     labels, _ = clusters(spec.config.n, c.i, c.j, ~rattler)
     network = labels == 0
     return network, network[c.i] & network[c.j], c, rattler
@@ -505,9 +305,6 @@ def characterise(spec):
     }
 
 
-# ------------------------------------------------------------------ what the solver needs
-
-
 def to_atoms(spec):
     """The mechanical network of a specimen as ase Atoms (rattlers removed), with its walls in ``info``.
 
@@ -570,92 +367,3 @@ def boundary_spheres(atoms):
     """
     masks = atoms_wall_masks(atoms)
     return {(axis, side): np.where(masks[:, k, s])[0] for k, axis in enumerate("xyz") for s, side in enumerate(("low", "high"))}
-
-
-# ------------------------------------------------------------------ the stored specimens
-
-
-def stored_specimens(index_file=INDEX_FILE):
-    """The recorded statistics of every stored specimen (list of dicts, from specimens.json).
-
-    >>> rows = stored_specimens()
-    >>> len(rows), rows[0]["name"]
-    (56, 'box-3430-s1-g0')
-    """
-    return json.loads(Path(index_file).read_text())["specimens"]
-
-
-def write_index(index_file=INDEX_FILE):
-    """Recompute the statistics of every stored configuration at every growth and write specimens.json.
-
-    Skipped as a doctest: it characterises all seven stored configurations at eight growths (seconds).
-
-    >>> import tempfile
-    >>> with tempfile.TemporaryDirectory() as folder:  # doctest: +SKIP
-    ...     len(write_index(Path(folder) / "specimens.json"))
-    56
-    """
-    rows = []
-    for name in _progress(list(CONFIGURATIONS), "statistics"):
-        load_configuration.cache_clear()
-        for g in GROWTHS:
-            rows.append(characterise(specimen(name, g)))
-    protocol = ("radii scaled by 1 + g about fixed centres; contact: centre distance <= 2R(1 + tol); rattlers "
-                f"(< {Z_MIN} sphere + wall contacts, repeated) and spheres outside the largest cluster removed")
-    Path(index_file).write_text(json.dumps({"protocol": protocol, "growths": list(GROWTHS), "specimens": rows},
-                                           indent=1) + "\n")
-    return rows
-
-
-def _progress(items, desc):
-    """tqdm progress over items when run interactively, the plain items otherwise."""
-    if sys.stderr.isatty():
-        from tqdm import tqdm
-
-        return tqdm(items, desc=desc)
-    return items
-
-
-def rebuild(names=None):
-    """Regenerate the stored configurations (all, or the named ones) and the statistics index.
-
-    Skipped as a doctest: it regenerates the stored configurations (minutes) and rewrites their files.
-
-    >>> len(rebuild())  # doctest: +SKIP
-    56
-    """
-    for name in _progress(list(names or CONFIGURATIONS), "packing"):
-        n, container, seed = CONFIGURATIONS[name]
-        start = time.process_time()
-        config = check_no_overlap(generate(n, container, seed, name=name))
-        save_configuration(config)
-        print(f"{name}: phi = {config.packing_fraction:.4f}, {time.process_time() - start:.0f} s CPU", file=sys.stderr)
-    load_configuration.cache_clear()
-    if all((SPECIMEN_DIR / f"{name}.npz").exists() for name in CONFIGURATIONS):
-        return write_index()
-    return None
-
-
-def main(argv=None):
-    """``python -m derivations.packing``: with no option it prints its help and writes nothing.
-
-    >>> main([])  # doctest: +ELLIPSIS
-    usage: python -m derivations.packing [-h] ...
-    0
-    """
-    parser = argparse.ArgumentParser(prog="python -m derivations.packing", description=__doc__.splitlines()[0])
-    parser.add_argument("--rebuild", action="store_true", help="regenerate every stored configuration and the index")
-    parser.add_argument("--only", nargs="*", help="with --rebuild: only these configurations")
-    parser.add_argument("--statistics", action="store_true", help="recompute specimens.json from the stored files")
-    args = parser.parse_args(argv)
-    if args.rebuild:
-        rebuild(args.only)
-    elif args.statistics:
-        write_index()
-    else:
-        parser.print_help()
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())

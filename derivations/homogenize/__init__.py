@@ -1,0 +1,156 @@
+"""Isotropic averages of the cubic packings: Voigt, Reuss and Hershey-Kroner self-consistent (Section 3, Eqs. 9-16).
+
+A statistically isotropic material made of randomly oriented cubic grains of
+stiffness (C1, C2, C3) is given a bulk modulus kappa and a shear modulus G:
+
+* Voigt (uniform strain): the orientation average of the stiffness;
+* Reuss (uniform stress): the orientation average of the compliance;
+* self-consistent (Hershey 1954, Kroner 1958): each grain is a spherical
+  inclusion in the unknown isotropic material itself, and the orientation
+  average of its T-matrix (C - C0) : [I + P : (C - C0)]^-1 vanishes, with P the
+  polarization tensor of a sphere in C0 (``tensors.polarization_tensor``).
+
+The grains of Section 3 are those of Eqs. (5), (7), (8): the moduli of Eqs.
+(1)-(3) with K_t replaced by xi K_t, derived here by that substitution in
+``moduli.cubic_moduli_affine``; then xi K_t = alpha* K_n.  Poisson's ratio is
+nu = (3 kappa - 2 G)/(2 (3 kappa + G)).  The self-consistent G solves a cubic
+polynomial; written in g = G/kappa it has rational coefficients in alpha*.
+
+The grains and the Voigt and Reuss averages are in ``homogenize.averages``, the self-consistent
+scheme in ``homogenize.selfconsistent``; this module holds the entry points that take a scheme
+and re-exports both (``homogenize.voigt_moduli``, ``homogenize.self_consistent_inverse``, ...).
+"""
+from functools import lru_cache
+
+import sympy
+
+from .. import lattice, moduli
+from ..symbols import alpha_star
+from .averages import (G, G_0, SCHEMES, check_alpha_star, check_scheme, cubic_moduli_alpha_star, cubic_moduli_with_xi,
+                       effective_alpha, g, kappa, kappa_0, poisson_from_moduli, reuss_moduli, shear_from_poisson,
+                       voigt_moduli)
+from .selfconsistent import (hershey_kroner_polynomial, self_consistent_alpha_star, self_consistent_branches,
+                             self_consistent_bulk_modulus, self_consistent_critical_points,
+                             self_consistent_discriminant_roots, self_consistent_domain, self_consistent_inverse,
+                             self_consistent_is_decreasing, self_consistent_nu, self_consistent_nu_exact,
+                             self_consistent_nu_max, self_consistent_other_branch, self_consistent_relation,
+                             self_consistent_shear_polynomial, self_consistent_shear_ratio,
+                             self_consistent_shear_ratio_exact, t_matrix_average)
+
+__all__ = ["SCHEMES", "kappa", "G", "kappa_0", "G_0", "g", "check_scheme", "check_alpha_star",
+           "cubic_moduli_with_xi", "cubic_moduli_alpha_star", "effective_alpha", "voigt_moduli",
+           "reuss_moduli", "poisson_from_moduli", "shear_from_poisson", "t_matrix_average",
+           "self_consistent_bulk_modulus", "self_consistent_shear_polynomial", "hershey_kroner_polynomial",
+           "self_consistent_relation", "self_consistent_branches", "self_consistent_inverse",
+           "self_consistent_other_branch", "self_consistent_shear_ratio_exact", "self_consistent_nu_exact",
+           "self_consistent_shear_ratio", "self_consistent_nu", "self_consistent_nu_max",
+           "self_consistent_domain", "self_consistent_alpha_star", "self_consistent_critical_points",
+           "self_consistent_discriminant_roots", "self_consistent_is_decreasing", "FIGURE_RELATIONS",
+           "bulk_modulus", "poisson_ratio_expression", "poisson_ratio", "isotropic_moduli",
+           "closed_form_is_decreasing", "is_decreasing"]
+
+
+
+#: The relations the paper draws in Figs. 8 and 10, by equation: (packing, scheme) of ``poisson_ratio``.
+FIGURE_RELATIONS = {"10": ("fcc", "voigt"), "13": ("sc", "reuss"), "15": ("bcc", "self-consistent"),
+                    "16": ("sc", "self-consistent")}
+
+
+@lru_cache(maxsize=None)
+def bulk_modulus(kind, scheme="voigt"):
+    """kappa of the packing under the scheme, in K_n and R, with xi kept (Eq. 9).
+
+    >>> bulk_modulus("sc")
+    K_n/(6*R)
+    """
+    check_scheme(scheme)
+    C = cubic_moduli_with_xi(kind)
+    if scheme == "voigt":
+        return voigt_moduli(C["C1"], C["C2"], C["C3"])[0]
+    if scheme == "reuss":
+        return reuss_moduli(C["C1"], C["C2"], C["C3"])[0]
+    return self_consistent_bulk_modulus(C["C1"], C["C2"], C["C3"])
+
+
+@lru_cache(maxsize=None)
+def poisson_ratio_expression(kind, scheme):
+    """nu(alpha*) in closed form: Voigt (Eq. 10) or Reuss (Eqs. 11-13); the self-consistent map is implicit.
+
+    >>> poisson_ratio_expression("sc", "voigt")
+    -(alpha_star - 1)/(alpha_star + 4)
+    """
+    check_scheme(scheme)
+    lattice.check_kind(kind)
+    if scheme == "self-consistent":
+        raise ValueError("the self-consistent nu(alpha*) solves a cubic and has no concise closed form: "
+                         "use self_consistent_inverse(kind) (alpha* as a function of nu, Eqs. 14-16) "
+                         "or self_consistent_nu(kind, alpha_star)")
+    C = cubic_moduli_alpha_star(kind)
+    average = voigt_moduli if scheme == "voigt" else reuss_moduli
+    k, G_value = average(C["C1"], C["C2"], C["C3"])
+    return sympy.factor(sympy.simplify(poisson_from_moduli(k, G_value)))
+
+
+@lru_cache(maxsize=None)
+def _closed_form_function(kind, scheme):
+    return sympy.lambdify(alpha_star, poisson_ratio_expression(kind, scheme), "math")
+
+
+def poisson_ratio(kind, scheme, alpha_star_value):
+    """nu of the packing under the scheme at alpha* = xi K_t/K_n >= 0 (Eqs. 10-16), as a float.
+
+    >>> round(poisson_ratio("sc", "voigt", 0.5), 6), round(poisson_ratio("sc", "self-consistent", 0.5), 6)
+    (0.111111, 0.128739)
+    """
+    lattice.check_kind(kind)
+    check_scheme(scheme)
+    a = check_alpha_star(alpha_star_value)
+    if scheme == "self-consistent":
+        return self_consistent_nu(kind, a)
+    return float(_closed_form_function(kind, scheme)(a))
+
+
+def isotropic_moduli(C, scheme):
+    """(kappa, G) of a 6 x 6 Voigt-notation cubic stiffness under the scheme (ValueError if C is not cubic).
+
+    >>> C = sympy.diag(2, 2, 2, 1, 1, 1) + sympy.diag(sympy.ones(3, 3), sympy.zeros(3, 3))  # C1 = 3, C2 = C3 = 1
+    >>> isotropic_moduli(C, "voigt")
+    (5/3, 1)
+    """
+    check_scheme(scheme)
+    constants = moduli.cubic_constants(C)
+    C1, C2, C3 = constants["C1"], constants["C2"], constants["C3"]
+    if scheme == "voigt":
+        return voigt_moduli(C1, C2, C3)
+    if scheme == "reuss":
+        return reuss_moduli(C1, C2, C3)
+    if any(sympy.sympify(c).free_symbols for c in (C1, C2, C3)):
+        raise ValueError("the self-consistent shear modulus of a symbolic stiffness is a root of a cubic: "
+                         "give numbers, or use hershey_kroner_polynomial(kind)")
+    C1, C2, C3 = (sympy.nsimplify(c, rational=True) for c in (C1, C2, C3))
+    k = self_consistent_bulk_modulus(C1, C2, C3)
+    H = sympy.Poly(self_consistent_shear_polynomial(C1, C2, C3), G_0)
+    return k, max(r for r in H.nroots(n=30) if r.is_real)
+
+
+def closed_form_is_decreasing(kind, scheme):
+    """True if d nu/d alpha* < 0 for every alpha* >= 0 (Eqs. 10-13): no positive coefficient in its numerator.
+
+    >>> closed_form_is_decreasing("sc", "voigt")
+    True
+    """
+    numerator, denominator = sympy.fraction(sympy.factor(sympy.diff(poisson_ratio_expression(kind, scheme), alpha_star)))
+    top = sympy.Poly(sympy.expand(numerator), alpha_star).all_coeffs()
+    bottom = sympy.Poly(sympy.expand(denominator), alpha_star).all_coeffs()
+    return all(c <= 0 for c in top) and any(c < 0 for c in top) and all(c >= 0 for c in bottom) and bottom[-1] > 0
+
+
+def is_decreasing(kind, scheme):
+    """True if the scheme's nu strictly decreases as alpha* grows (so xi < 1 raises nu, Section 3).
+
+    >>> is_decreasing("sc", "reuss")
+    True
+    """
+    if check_scheme(scheme) == "self-consistent":
+        return self_consistent_is_decreasing(kind)
+    return closed_form_is_decreasing(kind, scheme)

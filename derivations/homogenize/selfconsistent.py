@@ -1,0 +1,293 @@
+"""The Hershey-Kroner self-consistent scheme (Eqs. 14-16): the T-matrix average, its cubic in g = G/kappa, its branches and forward map.
+
+>>> self_consistent_inverse("sc").subs(nu, 0)
+1
+"""
+import math
+import numbers
+from functools import lru_cache
+
+import numpy as np
+import sympy
+
+from .. import lattice, tensors
+from ..symbols import alpha_star, nu
+from .averages import (G_0, check_alpha_star, cubic_moduli_alpha_star, g, kappa_0, poisson_from_moduli,
+                       shear_from_poisson)
+
+__all__ = ["t_matrix_average", "self_consistent_bulk_modulus", "self_consistent_shear_polynomial",
+           "hershey_kroner_polynomial", "self_consistent_relation", "self_consistent_branches",
+           "self_consistent_inverse", "self_consistent_other_branch", "self_consistent_shear_ratio_exact",
+           "self_consistent_nu_exact", "self_consistent_shear_ratio", "self_consistent_nu",
+           "self_consistent_nu_max", "self_consistent_domain", "self_consistent_alpha_star",
+           "self_consistent_critical_points", "self_consistent_discriminant_roots",
+           "self_consistent_is_decreasing"]
+
+@lru_cache(maxsize=None)
+def t_matrix_average(C1, C2, C3, kappa0=kappa_0, G0=G_0):
+    """Isotropic parts (t_J, t_K) of <(C - C0) : [I + P : (C - C0)]^-1> for the cubic grain in the matrix C0.
+
+    C, C0 and P are all combinations of the orthogonal projectors J, K_a, K_b
+    (checked by ``tensors.cubic_eigenvalues``), so the product and inverse act
+    on their three eigenvalues one by one.
+
+    >>> t_matrix_average(3, 1, 1, sympy.Rational(5, 3), 1)  # an isotropic grain in a matrix of its own moduli
+    (0, 0)
+    """
+    c = tensors.cubic_eigenvalues(tensors.cubic_stiffness(C1, C2, C3))
+    c0 = tensors.cubic_eigenvalues(tensors.isotropic_stiffness(kappa0, G0))
+    p = tensors.cubic_eigenvalues(tensors.polarization_tensor(kappa0, G0))
+    t = [sympy.factor((ci - c0i) / (1 + pi * (ci - c0i))) for ci, c0i, pi in zip(c, c0, p)]
+    return tensors.isotropic_part(tensors.from_cubic_eigenvalues(t))
+
+
+@lru_cache(maxsize=None)
+def self_consistent_bulk_modulus(C1, C2, C3):
+    """The kappa0 that makes the hydrostatic part t_J of the averaged T-matrix vanish (Eq. 9, self-consistent).
+
+    Skipped as a doctest (about a second of symbolic algebra in kappa_0, G_0; the example of
+    ``hershey_kroner_polynomial`` runs this function). It is (C1 + 2 C2)/3, as for Voigt and Reuss:
+
+    >>> self_consistent_bulk_modulus(3, 1, 2)  # doctest: +SKIP
+    5/3
+    """
+    t_J, _ = t_matrix_average(C1, C2, C3)
+    roots = sympy.solve(sympy.numer(sympy.together(t_J)), kappa_0)
+    if len(roots) != 1:
+        raise AssertionError(f"the hydrostatic self-consistency condition has roots {roots}, expected one")
+    return sympy.simplify(roots[0])
+
+
+@lru_cache(maxsize=None)
+def self_consistent_shear_polynomial(C1, C2, C3):
+    """The polynomial in G0 whose roots make the deviatoric part t_K vanish, at kappa0 = kappa (Hershey-Kroner).
+
+    Skipped as a doctest (two seconds of symbolic algebra in kappa_0, G_0; the example of
+    ``hershey_kroner_polynomial`` runs this function). An isotropic grain gives G0 = C3:
+
+    >>> self_consistent_shear_polynomial(3, 1, 1)  # doctest: +SKIP
+    G_0 - 1
+    """
+    _, t_K = t_matrix_average(C1, C2, C3)
+    k = self_consistent_bulk_modulus(C1, C2, C3)
+    numerator = sympy.numer(sympy.factor(sympy.together(t_K.subs(kappa_0, k))))
+    # G0 > 0 and 4 G0 + 3 kappa > 0 cannot vanish: the condition is the remaining factor.
+    never_zero = (G_0, 4 * G_0 + 3 * k)
+    factors = [f for f, _ in sympy.factor_list(numerator, G_0)[1]
+               if f.has(G_0) and not any(sympy.simplify(f / z).is_constant(G_0) for z in never_zero)]
+    if len(factors) != 1:
+        raise AssertionError(f"expected one G0-dependent factor in the self-consistency condition, got {factors}")
+    return sympy.expand(factors[0])
+
+
+@lru_cache(maxsize=None)
+def hershey_kroner_polynomial(kind):
+    """The self-consistent condition for the packing as a polynomial in g = G/kappa, rational in alpha* (Section 3).
+
+    >>> hershey_kroner_polynomial("sc")
+    Poly(16*g**3 + 30*g**2 - 63*g*alpha_star - 27*alpha_star, g, alpha_star, domain='QQ')
+    """
+    C = cubic_moduli_alpha_star(kind)
+    k = self_consistent_bulk_modulus(C["C1"], C["C2"], C["C3"])
+    H = sympy.Poly(sympy.expand(self_consistent_shear_polynomial(C["C1"], C["C2"], C["C3"]).subs(G_0, g * k)), g)
+    monic = sympy.Poly(sympy.cancel(H.as_expr() / H.LC()), g, alpha_star, domain="QQ")
+    return monic.clear_denoms()[1].primitive()[1]
+
+
+@lru_cache(maxsize=None)
+def self_consistent_relation(kind):
+    """F(alpha*, nu) = 0: the Hershey-Kroner polynomial with g = G/kappa written through nu (Eqs. 14-16).
+
+    >>> self_consistent_relation("sc")
+    Poly((4*nu**3 + 5*nu**2 - 2*nu - 3)*alpha_star - 4*nu**3 + 16*nu**2 - 13*nu + 3, alpha_star, domain='ZZ[nu]')
+    """
+    g_of_nu = shear_from_poisson(1, nu)
+    F = sympy.numer(sympy.together(hershey_kroner_polynomial(kind).as_expr().subs(g, g_of_nu)))
+    return sympy.Poly(sympy.expand(F), alpha_star).primitive()[1]
+
+
+def _square_free_sqrt(q):
+    """sqrt(q) of a polynomial in nu with the square part of its rational content taken out."""
+    content, primitive = sympy.Poly(q, nu).primitive()
+    return sympy.sqrt(content) * sympy.sqrt(primitive.as_expr())
+
+
+def self_consistent_branches(kind):
+    """The roots alpha*(nu) of F(alpha*, nu) = 0: one for SC (F linear), the two signs of the root for FCC, BCC.
+
+    >>> self_consistent_branches("sc")
+    [(nu - 3)*(2*nu - 1)**2/((nu + 1)**2*(4*nu - 3))]
+    """
+    F = self_consistent_relation(kind)
+    if F.degree() == 1:
+        c1, c0 = F.all_coeffs()
+        return [sympy.factor(-c0 / c1)]
+    if F.degree() != 2:
+        raise AssertionError(f"{kind}: the self-consistent relation has degree {F.degree()} in alpha*")
+    A, B, C = (sympy.expand(c) for c in F.all_coeffs())
+    root = _square_free_sqrt(sympy.expand(B**2 - 4 * A * C))
+    return [(-B - root) / (2 * A), (-B + root) / (2 * A)]
+
+
+def _is_physical(branch):
+    return sympy.simplify(branch.subs(nu, 0) - 1) == 0
+
+
+@lru_cache(maxsize=None)
+def self_consistent_inverse(kind):
+    """alpha*(nu) of the self-consistent scheme (Eqs. 14-16): the branch through alpha* = 1 at nu = 0.
+
+    >>> self_consistent_inverse("sc")
+    (nu - 3)*(2*nu - 1)**2/((nu + 1)**2*(4*nu - 3))
+    >>> self_consistent_inverse("sc").subs(nu, 0)
+    1
+    """
+    physical = [b for b in self_consistent_branches(kind) if _is_physical(b)]
+    if len(physical) != 1:
+        raise AssertionError(f"{kind}: {len(physical)} branches pass through the isotropic grain (alpha* = 1, nu = 0)")
+    return physical[0]
+
+
+def self_consistent_other_branch(kind):
+    """The root of F(alpha*, nu) = 0 that is not the physical one (None for SC, whose F is linear in alpha*).
+
+    >>> self_consistent_other_branch("sc") is None
+    True
+    """
+    others = [b for b in self_consistent_branches(kind) if not _is_physical(b)]
+    return others[0] if others else None
+
+
+def self_consistent_shear_ratio_exact(kind, alpha_star_value):
+    """g = G/kappa for a rational alpha*: the largest real root of the Hershey-Kroner polynomial (exact).
+
+    >>> self_consistent_shear_ratio_exact("sc", 1)  # alpha* = 1: an isotropic grain, nu = 0
+    3/2
+    """
+    value = sympy.nsimplify(alpha_star_value, rational=True)
+    check_alpha_star(value)
+    H = sympy.Poly(hershey_kroner_polynomial(kind).as_expr().subs(alpha_star, value), g)
+    return max(H.real_roots())
+
+
+def self_consistent_nu_exact(kind, alpha_star_value):
+    """nu for a rational alpha*, exactly: nu = (3 - 2 g)/(2 (3 + g)) at the largest real root g.
+
+    >>> self_consistent_nu_exact("sc", 1)
+    0
+    """
+    return sympy.simplify(poisson_from_moduli(1, self_consistent_shear_ratio_exact(kind, alpha_star_value)))
+
+
+@lru_cache(maxsize=None)
+def _hershey_kroner_coefficients(kind):
+    H = sympy.Poly(hershey_kroner_polynomial(kind).as_expr(), g)
+    return sympy.lambdify(alpha_star, H.all_coeffs(), "math")
+
+
+def self_consistent_shear_ratio(kind, alpha_star_value):
+    """g = G/kappa for alpha* >= 0: the largest real root of the cubic, its unique positive root when alpha* > 0.
+
+    >>> round(self_consistent_shear_ratio("sc", 1), 6)
+    1.5
+    """
+    a = check_alpha_star(alpha_star_value)
+    coefficients = np.array(_hershey_kroner_coefficients(lattice.check_kind(kind))(a), dtype=float)
+    roots = np.roots(coefficients)
+    real = roots[np.abs(roots.imag) <= 1e-9 * max(1.0, np.abs(roots).max())].real
+    root = float(real.max())
+    slope_coefficients = np.polyder(coefficients)
+    for _ in range(3):  # polish the root by Newton steps on the same polynomial
+        slope = np.polyval(slope_coefficients, root)
+        if slope == 0:
+            break
+        root -= np.polyval(coefficients, root) / slope
+    return max(float(root), 0.0)
+
+
+def self_consistent_nu(kind, alpha_star_value):
+    """Self-consistent nu(alpha*) (the forward map of Eqs. 14-16), from the largest real root g = G/kappa.
+
+    >>> round(self_consistent_nu("sc", 0.5), 6)
+    0.128739
+    """
+    return float(poisson_from_moduli(1.0, self_consistent_shear_ratio(kind, alpha_star_value)))
+
+
+@lru_cache(maxsize=None)
+def self_consistent_nu_max(kind):
+    """The upper end of the physical nu range of the self-consistent scheme: nu at alpha* = 0 (exact).
+
+    >>> self_consistent_nu_max("sc")
+    1/2
+    """
+    return self_consistent_nu_exact(kind, 0)
+
+
+def self_consistent_domain(kind):
+    """(nu_min, nu_max): the inverse Eqs. (14)-(16) gives the physical alpha* >= 0 for nu_min < nu <= nu_max.
+
+    >>> self_consistent_domain("sc")
+    (-1, 1/2)
+    """
+    return sympy.Integer(-1), self_consistent_nu_max(kind)
+
+
+@lru_cache(maxsize=None)
+def _inverse_function(kind):
+    return sympy.lambdify(nu, self_consistent_inverse(kind), "math")
+
+
+def self_consistent_alpha_star(kind, nu_value):
+    """alpha* for a Poisson's ratio in the physical range -1 < nu <= nu(alpha* = 0) (Eqs. 14-16, numerically).
+
+    >>> round(self_consistent_alpha_star("sc", self_consistent_nu("sc", 0.5)), 6)
+    0.5
+    """
+    lattice.check_kind(kind)
+    low, high = self_consistent_domain(kind)
+    if isinstance(nu_value, bool) or not isinstance(nu_value, (numbers.Real, sympy.Number)) or math.isnan(float(nu_value)):
+        raise ValueError(f"nu = {nu_value!r} must be a real number with {float(low)} < nu <= {float(high):.6f}")
+    value = float(nu_value)
+    if not float(low) < value <= float(high) + 1e-15:
+        raise ValueError(f"nu = {value!r} is outside the domain of the self-consistent {kind.upper()} inverse: "
+                         f"{float(low)} < nu <= {float(high):.6f} (nu at alpha* = 0) gives alpha* >= 0")
+    return max(float(_inverse_function(kind)(min(value, float(high)))), 0.0)
+
+
+def self_consistent_critical_points(kind):
+    """Real nu in -1 < nu < nu(alpha* = 0) where d alpha*/d nu could vanish: roots of Res_alpha*(F, dF/dnu).
+
+    >>> self_consistent_critical_points("sc")
+    []
+    """
+    F = self_consistent_relation(kind).as_expr()
+    resultant = sympy.Poly(sympy.resultant(F, sympy.diff(F, nu), alpha_star), nu)
+    low, high = self_consistent_domain(kind)
+    return [r for r in resultant.real_roots() if low < r < high]
+
+
+def self_consistent_discriminant_roots(kind):
+    """Real nu in the open physical range where the two branches of Eqs. (14)-(15) meet (none for SC).
+
+    >>> self_consistent_discriminant_roots("sc")
+    []
+    """
+    F = self_consistent_relation(kind)
+    if F.degree() == 1:
+        return []
+    A, B, C = F.all_coeffs()
+    low, high = self_consistent_domain(kind)
+    return [r for r in sympy.Poly(sympy.expand(B**2 - 4 * A * C), nu).real_roots() if low < r < high]
+
+
+def self_consistent_is_decreasing(kind):
+    """True if alpha*(nu), hence nu(alpha*), strictly decreases over the physical range of Eqs. (14)-(16).
+
+    >>> self_consistent_is_decreasing("sc")
+    True
+    """
+    if self_consistent_critical_points(kind) or self_consistent_discriminant_roots(kind):
+        return False
+    slope_at_zero = sympy.diff(self_consistent_inverse(kind), nu).subs(nu, 0)
+    return bool(sympy.simplify(slope_at_zero) < 0)
