@@ -13,10 +13,10 @@ def main():
         atoms = lattice.array(kind, n)
         for rotation in ("free", "prohibited"):
             t = time.perf_counter()
-            run = dem.run(atoms, rotation, alpha=0.5)
+            run = dem.run(atoms, rotation=rotation, alpha=0.5)
             t_dem = time.perf_counter() - t
             t = time.perf_counter()
-            nu = precompression.poisson_ratio(kind, 0.0, 0.5, rotation, n=n)
+            nu = precompression.poisson_ratio(kind, 0.0, 0.5, rotation=rotation, n=n)
             t_lin = time.perf_counter() - t
             print(f"{kind} {n}x{n}x{n}  {len(atoms):7d}  {rotation:10s}  {t_dem:10.2f}  {t_lin:10.3f}"
                   f"  {run['nu']:.7f}  {nu:.7f}  {run['nu'] - nu:+.1e}")

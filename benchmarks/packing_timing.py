@@ -22,7 +22,7 @@ def main(argv=None):
         cpu = []
         for n in args.n:
             start = time.process_time()
-            config = packing.generate(n, container, seed=1)
+            config = packing.generate(n, container=container, seed=1)
             cpu.append(time.process_time() - start)
             print(f"{container:9s} n = {n:6d}: phi = {config.packing_fraction:.4f}, {cpu[-1]:7.1f} s CPU", flush=True)
         if len(args.n) > 1:
