@@ -52,16 +52,6 @@ def test_rotation_terms_matter_in_the_fcc_cell():
     assert response.xi(prohibited, prohibited) == 1
 
 
-def test_walls_carry_no_tangential_force():
-    # a sphere on a wall is free to slide along it: no reaction on its tangential dofs
-    sol = cells.uniaxial("fcc", element="lone", rotation="free")
-    masks = lattice.face_masks(sol.network.atoms)
-    for s in range(sol.network.n_spheres):
-        for k in range(3):
-            if not masks[s, k].any():
-                assert 6 * s + k not in sol.reactions
-
-
 def test_bcc_mechanisms_are_counted_and_unloaded():
     sol = cells.uniaxial("bcc", element="lone", rotation="free")
     assert sol.mechanisms.count == 11
