@@ -28,10 +28,10 @@ sys.meta_path[:] = [f for f in sys.meta_path if "editable" not in (getattr(f, "_
                     and "editable" not in type(f).__module__]
 sys.path.insert(0, sys.argv[1])
 from derivations import arrays, lattice
-try:
-    from derivations import solve
+from derivations import solve
+if hasattr(solve, "octant_problem"):
     octant = lambda atoms: solve.octant_problem(atoms, axis="x", rotation="free")
-except ImportError:  # the code before the restructuring
+else:  # the code before the restructuring
     from derivations import sparse
     octant = lambda atoms: sparse.octant(atoms, "x", "free")
 import derivations
@@ -46,7 +46,9 @@ print(json.dumps(out))
 
 
 def run(tree):
-    result = subprocess.run([sys.executable, "-c", CHILD, str(tree)], capture_output=True, text=True, check=True)
+    result = subprocess.run([sys.executable, "-c", CHILD, str(tree)], capture_output=True, text=True)
+    if result.returncode:
+        raise SystemExit(f"the timing run in {tree} failed:\n{result.stderr}")
     return json.loads(result.stdout.strip().splitlines()[-1])
 
 

@@ -70,8 +70,9 @@ def test_the_rebuild_writes_the_committed_format_to_the_path_it_is_given(tmp_pat
     assert list(new) == list(old)
     for field in old:
         if field.startswith("forces_"):
-            for load_new, load_old in zip(new[field], old[field]):
-                np.testing.assert_allclose(load_new, load_old, rtol=1e-8, atol=1e-12)
+            for load_new, load_old in zip(new[field], old[field]):  # within 1e-12 of the largest force
+                scale = np.nanmax(np.abs(np.array(load_old, dtype=float)))
+                np.testing.assert_allclose(load_new, load_old, rtol=0, atol=1e-12 * scale)
         elif field == "omega_ratio":
             np.testing.assert_allclose(new[field], old[field], rtol=1e-6)
         elif field == "clusters":
