@@ -34,7 +34,7 @@ def bcc27(check_direct=True):
     t1 = time.perf_counter()
     m_pos, m_zero = problem.mechanisms(1.0), problem.mechanisms(0.0)
     t2 = time.perf_counter()
-    nu = problem.sweep(ALPHAS, "krylov")
+    nu = problem.sweep(ALPHAS, method="krylov")
     t3 = time.perf_counter()
     total = t3 - t0
     print("BCC 27^3, rotation free, 21 alphas in [0, 2]")
@@ -47,7 +47,7 @@ def bcc27(check_direct=True):
     print(f"  total {total:.2f} s = {total / len(ALPHAS):.2f} s per alpha; peak memory {peak_mb():.0f} MB")
     if check_direct:
         t4 = time.perf_counter()
-        direct = problem.sweep(ALPHAS, "direct")
+        direct = problem.sweep(ALPHAS, method="direct")
         t5 = time.perf_counter()
         print(f"  direct PARDISO, one factorisation per alpha: {t5 - t4:.2f} s ({(t5 - t4) / len(ALPHAS):.2f} s per alpha); "
               f"max |nu_krylov - nu_direct| = {np.abs(nu - direct).max():.2e}")
@@ -62,7 +62,7 @@ def scaling():
         for n in sizes:
             t0 = time.perf_counter()
             problem = solve.octant_problem(lattice.array(kind, n), axis="x", rotation="free")
-            problem.sweep(ALPHAS, "krylov")
+            problem.sweep(ALPHAS, method="krylov")
             dt = time.perf_counter() - t0
             rows.append((lattice.sphere_count(kind, n), dt))
             print(f"  {kind.upper()} {n:>3}^3 {lattice.sphere_count(kind, n):>8} {len(problem.free):>11} {dt:>9.2f}")
@@ -75,7 +75,7 @@ def against_spsolve(kind="bcc", n=9):
     """Our sweep against scipy.sparse.linalg.spsolve on the whole array's reduced stiffness, per alpha."""
     atoms = lattice.array(kind, n)
     t0 = time.perf_counter()
-    ours = solve.octant_problem(atoms, axis="x", rotation="free").sweep(ALPHAS, "krylov")
+    ours = solve.octant_problem(atoms, axis="x", rotation="free").sweep(ALPHAS, method="krylov")
     t1_ours = time.perf_counter()
     whole = solve.uniaxial_problem(atoms, axis="x", rotation="free")
     whole.mechanisms(1.0), whole.mechanisms(0.0)  # the zero-energy modes, found before the clock starts

@@ -264,6 +264,12 @@ def octant(atoms, *, axis="x", rotation="free"):
     if isinstance(rotation, str):
         prohibit_rotations(b, rotation)
     else:
+        chosen = {tuple(p) for p in grid[sorted(set(int(s) for s in rotation))].tolist()}
+        for k in range(3):
+            mirrored = {tuple(2 * mid[k] - x if a == k else x for a, x in enumerate(p)) for p in chosen}
+            if mirrored != chosen:
+                raise ValueError(f"rotation: the spheres named are not symmetric about the mid-plane normal to axis {k}; "
+                                 "the octant holds only for a mirror-symmetric set (solve the whole array instead)")
         position = {int(s): t for t, s in enumerate(keep)}
         prohibit_rotations(b, [position[int(s)] for s in rotation if int(s) in position])
     return Octant(keep, net, b)

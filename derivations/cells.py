@@ -28,8 +28,7 @@ def uniaxial(kind, *, element="lone", rotation="free", gaps=(), axis=0):
     (K_n - K_t)/(2*K_n + K_t)
     """
     _check_element(element)
-    if axis not in (0, 1, 2):
-        raise ValueError(f"strain axis = {axis!r}: allowed are 0 (x), 1 (y), 2 (z)")
+    axis = boundary.check_axis(axis)
     atoms = lattice.cell(kind)
     displacement = [0, 0, 0]
     displacement[axis] = -delta11

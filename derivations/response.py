@@ -90,6 +90,9 @@ def poisson_ratio(forces, *, axis=None):
     0.25
     """
     if hasattr(forces, "boundary"):
+        if axis is None and forces.boundary.axis is None:
+            raise ValueError(f"the boundary ({forces.boundary.description}) has no single strain axis: "
+                             "Poisson's ratio under lateral confinement needs one moved wall (give axis=)")
         axis = forces.boundary.axis if axis is None else axis
         forces = wall_forces(forces)
     axis = 0 if axis is None else axis
@@ -158,31 +161,42 @@ def fit_zeta(nu, alpha, kind):
 
 
 def boundary_work(solution):
-    """Work of the boundary on an exact solution, 1/2 sum_p q_p r_p (equals the stored energy at equilibrium).
+    """Work of the boundary, 1/2 sum_p q_p r_p (equals the stored energy at equilibrium), of either kind of solution.
+
+    A sparse solution's is that of the whole (an octant's times its ``copies``).
 
     >>> from derivations import cells
     >>> boundary_work(cells.uniaxial("sc"))  # 1/2 (4 K_n delta11) delta11
     2*K_n*delta11**2
     """
-    return sympy.factor(sympy.Rational(1, 2) * sum(solution.q[d] * r for d, r in solution.reactions.items()))
+    if isinstance(solution.reactions, dict):
+        return sympy.factor(sympy.Rational(1, 2) * sum(solution.q[d] * r for d, r in solution.reactions.items()))
+    if solution.boundary.strain is not None:
+        raise ValueError("a periodic cell's boundary does no work on its fluctuations: use the solution's energy()")
+    return 0.5 * float(np.dot(solution.q, solution.reactions)) * solution.boundary.copies
 
 
-def rotating_spheres(solution):
-    """Indices of the spheres whose rotation is not zero (exact solution).
+def rotating_spheres(solution, *, tol=1e-10):
+    """Indices of the spheres whose rotation is not zero (sparse: |R theta| above ``tol`` times the largest |q|).
 
     >>> from derivations import cells
     >>> rotating_spheres(cells.uniaxial("sc"))
     []
     """
+    if not isinstance(solution.reactions, dict):
+        size = np.linalg.norm(solution.rotations, axis=1)
+        return [int(s) for s in np.where(size > tol * max(np.abs(solution.q).max(), 1e-300))[0]]
     return [s for s in range(solution.network.n_spheres) if any(sympy.simplify(x) != 0 for x in solution.rotation(s))]
 
 
 def tangential_displacements(solution):
-    """The tangential relative displacement of every active contact (exact solution; list of 3-vectors).
+    """The tangential relative displacement of every active contact (exact: a list of 3-vectors; sparse: (m, 3)).
 
     >>> from derivations import cells
     >>> import sympy
     >>> all(v == sympy.zeros(3, 1) for v in tangential_displacements(cells.uniaxial("sc")))
     True
     """
+    if not isinstance(solution.reactions, dict):
+        return solution.tangential_displacements()
     return [solution.tangential_displacement(c) for c in range(len(solution.network.contacts))]

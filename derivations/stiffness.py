@@ -203,6 +203,7 @@ class Assembly:
     A: sp.csr_matrix
     B: sp.csr_matrix
     lever: object = 1.0  # the contact point's distance from each centre, in R (``relative_displacement_operator``)
+    extra: object = None  # (m, 12, 12) blocks added to A besides the springs (``assemble``), or None
 
     @property
     def atoms(self):
@@ -271,4 +272,4 @@ def assemble(network, *, lever=1.0, extra=None):
         data = np.bincount(position, weights=values, minlength=pattern.nnz)
         return sp.csr_matrix((data, pattern.indices.copy(), pattern.indptr.copy()), shape=pattern.shape)
 
-    return Assembly(network, on_pattern(blocks_A.ravel()), on_pattern(blocks_B.ravel()), lever)
+    return Assembly(network, on_pattern(blocks_A.ravel()), on_pattern(blocks_B.ravel()), lever, extra)

@@ -107,3 +107,11 @@ def test_strain_axis_does_not_matter_for_a_cube():
     atoms = lattice.array("fcc", 2)
     nus = [solve.uniaxial_problem(atoms, axis=axis, rotation="free").solve(0.8).poisson_ratio() for axis in ("x", "y", "z")]
     np.testing.assert_allclose(nus, nus[0], atol=1e-10)
+
+
+def test_octant_refuses_a_set_of_spheres_that_is_not_mirror_symmetric():
+    atoms = lattice.array("bcc", 2)
+    with pytest.raises(ValueError, match="not symmetric about the mid-plane"):
+        boundary.octant(atoms, rotation=[0])  # one corner only
+    corners = [s for s, g in enumerate(lattice.grid_coordinates(atoms).tolist()) if set(g) <= {0, 4}]
+    assert len(boundary.octant(atoms, rotation=corners).boundary.prescribed) > 0

@@ -18,9 +18,11 @@ def test_zeta_fit_inverts_eq4star():
 def test_wall_forces_of_both_solutions_come_from_one_sum(kind):
     exact = cells.uniaxial(kind, rotation="free")
     sparse = solve.uniaxial_problem(lattice.cell(kind), rotation="free").solve(0.4)
-    for solution in (exact, sparse):
-        assert solution.wall_forces() == response.wall_forces(solution)
-        assert response.wall_forces(solution) == response.wall_sum(solution.reactions, solution.boundary)
+    masks = lattice.face_masks(lattice.cell(kind))
+    for solution in (exact, sparse):  # the sum written out: the reactions along k of the spheres on the wall x_k = a
+        by_hand = [sum((solution.reactions[6 * s + k] for s in range(len(masks)) if masks[s, k, 1]), 0) for k in range(3)]
+        for a, b in zip(response.wall_forces(solution), by_hand):
+            assert sympy.simplify(a - b) == 0 if solution is exact else abs(a - b) < 1e-12
     at = {K_n: 1, K_t: sympy.Rational(2, 5), delta11: 1}
     np.testing.assert_allclose([float(f.subs(at)) for f in exact.wall_forces()], sparse.wall_forces(), atol=1e-12)
     nu_exact = float(response.poisson_ratio(exact).subs(at))
@@ -53,3 +55,20 @@ def test_xi_is_refused_when_no_single_xi_describes_the_change():
         response.xi(K_n, K_n)
     with pytest.raises(ValueError, match="Eqs. \\(4\\)\\* and \\(6\\)\\* are for 'fcc' and 'bcc'"):
         response.nu_eq4star(0.5, 1.0, "sc")
+
+
+def test_poisson_ratio_needs_one_strain_axis():
+    two_walls = solve.Problem(solve.uniaxial_problem(lattice.array("fcc", 2)).assembly,
+                              boundary.walls(lattice.array("fcc", 2), [-1.0, -1.0, 0.0])).solve(0.5)
+    with pytest.raises(ValueError, match="no single strain axis"):
+        response.poisson_ratio(two_walls)
+    assert response.poisson_ratio(two_walls, axis=0) == response.poisson_ratio(response.wall_forces(two_walls), axis=0)
+
+
+def test_boundary_work_and_rotations_of_a_sparse_solution():
+    s = solve.octant_problem(lattice.array("fcc", 2), rotation="free").solve(0.5)
+    assert abs(response.boundary_work(s) - s.energy()) < 1e-12 * s.energy()  # the whole array's, octant x 8
+    exact = cells.uniaxial("fcc", rotation="free")
+    sparse = solve.uniaxial_problem(lattice.cell("fcc"), rotation="free").solve(0.5)
+    assert response.rotating_spheres(sparse) == response.rotating_spheres(exact)
+    assert response.tangential_displacements(sparse).shape == (len(sparse.network), 3)

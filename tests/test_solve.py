@@ -81,15 +81,19 @@ def test_a_load_that_excites_a_mechanism_is_an_error_naming_it():
     problem = solve.uniaxial_problem(atoms, axis="x", rotation="free", forces=forces)
     with pytest.raises(ValueError, match="excites a zero-energy mode"):
         problem.solve(1.0)
-    forces[6 * corner + 3:6 * corner + 6] = 0
-    forces[6 * 8 + 1] = 0.0  # no load on a mode: solves
+    forces[:] = 0
+    centre = int(np.argmax(np.bincount(np.r_[found.i, found.j])))
+    forces[6 * centre + 1] = 1e-3  # a force on the centre sphere: the modes are rotations only, so it solves
+    loaded = solve.uniaxial_problem(atoms, axis="x", rotation="free", forces=forces).solve(1.0)
+    assert abs(loaded.translations[centre, 1]) > 1e-6
+    forces[:] = 0
     assert abs(solve.uniaxial_problem(atoms, axis="x", rotation="free", forces=forces).solve(1.0).poisson_ratio() - 0.5) < 1e-10
 
 
 def test_krylov_sweep_equals_direct_sweep():
     problem = solve.octant_problem(lattice.array("bcc", 5), axis="x", rotation="free")
     alphas = np.linspace(0, 2, 21)
-    np.testing.assert_allclose(problem.sweep(alphas, "krylov"), problem.sweep(alphas, "direct"), rtol=0, atol=1e-10)
+    np.testing.assert_allclose(problem.sweep(alphas, method="krylov"), problem.sweep(alphas, method="direct"), rtol=0, atol=1e-10)
 
 
 @pytest.mark.parametrize("kind, c", [("fcc", 3), ("bcc", 2)])
@@ -119,7 +123,7 @@ def test_bad_input_is_a_clear_error():
         with pytest.raises(ValueError, match="alpha"):
             problem.solve(alpha)
     with pytest.raises(ValueError, match="method"):
-        problem.sweep([1.0], "lu")
+        problem.sweep([1.0], method="lu")
     with pytest.raises(ValueError, match="periodic"):
         solve.periodic_problem(atoms)
 
@@ -177,3 +181,21 @@ def test_a_stiffness_that_is_not_positive_semidefinite_is_an_error():
 def test_factor_refuses_a_singular_matrix_when_asked():
     with pytest.raises(pardiso.FactorisationError):
         pardiso.Factor(pardiso.upper(sp.csr_matrix(np.array([[1.0, 1.0], [1.0, 1.0]]))), allow_perturbed=False)
+
+
+def test_a_zero_matrix_is_all_mechanisms_and_a_moment_at_alpha_zero_is_refused():
+    assert mechanisms.null_space(sp.csr_matrix((3, 3))).shape == (3, 3)
+    atoms = lattice.cell("fcc")
+    forces = np.zeros(6 * len(atoms))
+    forces[3] = 1.0
+    with pytest.raises(ValueError, match="at alpha = 0 the rotations carry no stiffness"):
+        solve.uniaxial_problem(atoms, forces=forces).solve(0.0)
+
+
+def test_energy_of_a_prestressed_assembly_is_refused():
+    from derivations import precompression
+
+    atoms = lattice.cell("bcc")
+    s = solve.Problem(precompression.prestressed_assembly(atoms, 0.02), boundary.walls(atoms, [-1.0, 0, 0])).solve(0.5)
+    with pytest.raises(ValueError, match="pre-stressed assembly"):
+        s.energy()

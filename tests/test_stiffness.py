@@ -53,7 +53,8 @@ def test_rigid_motions_strain_no_contact():
     rotation = np.r_[np.cross(omega, x_i), R * omega, np.cross(omega, x_j), R * omega]
     assert np.allclose(B @ translation, 0)
     assert np.allclose(B @ rotation, 0, atol=1e-14)
-    # a rolling motion (equal and opposite spins about an axis normal to n) is not rigid: it strains the contact
+    # rolling without slip (equal and opposite spins about an axis normal to n) strains nothing;
+    # equal spins (the two spheres turning like locked gears) slide the contact points
     t = np.cross(n, rng.standard_normal(3))
     assert np.linalg.norm(B @ np.r_[0, 0, 0, R * t, 0, 0, 0, -R * t]) == pytest.approx(0.0, abs=1e-14)
     assert np.linalg.norm(B @ np.r_[0, 0, 0, R * t, 0, 0, 0, R * t]) > 1e-3

@@ -1,4 +1,8 @@
-"""The claims stage: what computes each reproduced claim of the ledger, from the package alone (never from the paper).
+"""The claims stage: what computes each reproduced claim of the ledger, from the package alone.
+
+No computed value comes from the paper: only the few numbers the paper itself
+uses as inputs (the glass beads' measured nu, alpha ~ 0.9) are read, through
+``derivations.paper``.
 
 One module per chapter, in the book's order (``ch01_cubic_cells`` ...
 ``ch11_literature``); each holds the functions its chapter shows and calls,

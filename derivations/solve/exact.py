@@ -9,7 +9,11 @@ solve over the field QQ(K_n, K_t).
 Zero-energy modes are the null space of the compatibility matrix on the free
 dofs (``mechanisms.exact_mechanisms``). Prescribed displacements never load
 them, since the load on the free dofs is C_f^T D C_p q_p; the solution
-returned is the one orthogonal to them, and the mechanisms are reported with it.
+returned has no component along them in the scaled coordinates, block by
+block (the condensed rotations, then the translations); for a mode that mixes
+translations and rotations this can differ from the sparse solver's choice
+(orthogonal in (u, R theta)) by a motion along the mode, which strains no
+contact and changes no force. The mechanisms are reported with it.
 
 >>> from derivations import boundary, contacts, lattice
 >>> from derivations.symbols import delta11

@@ -39,9 +39,11 @@ DENSE_LIMIT = 300
 class Mechanisms:
     """Zero-energy modes of the free dofs: a basis (columns on the free dofs) and readable modes.
 
-    ``basis`` (n_free x k) is orthonormal (sparse solver) or rational (exact
-    solver, rotations as R theta); ``local`` spans the same space with one
-    ``pivots`` dof per mode; ``free`` are the free dofs' global indices;
+    ``basis`` (n_free x k) is orthonormal (sparse solver) or sympy's null-space
+    basis with the rotations as R theta (exact solver); ``local`` spans the same
+    space (sparse: 1 on its mode's pivot dof, 0 on the other modes' pivots;
+    exact: the basis itself); ``pivots`` are one dof per mode (positions in
+    ``free``), which the sparse solver holds at zero; ``free`` are the free dofs' global indices;
     ``trivial`` names modes removed before the search (every rotation at alpha = 0).
 
     >>> from derivations import cells
@@ -133,7 +135,9 @@ def exact_null_space(M):
 def exact_mechanisms(C_free, free, *, rotation_scale=1):
     """The modes of a rational compatibility matrix on the free dofs, exact (rotations scaled back by ``rotation_scale``).
 
-    The basis is sympy's (reduced: each mode is 1 on a dof of its own, its pivot; ``local`` = ``basis``).
+    The basis is sympy's null-space basis with the rotation rows multiplied by
+    ``rotation_scale`` (back to R theta); ``local`` = ``basis``; ``pivots`` are
+    the pivot columns of its row echelon form (one dof per mode).
 
     >>> C = DomainMatrix([[QQ(1), QQ(-1), QQ(0)]], (1, 3), QQ)  # one contact, three dofs of sphere 0
     >>> exact_mechanisms(C, np.arange(3)).count
@@ -210,11 +214,14 @@ def null_space(K, *, tol=MECHANISM_TOLERANCE, keep=None):
     if n == 0:
         return np.zeros((0, 0))
     scale = float(np.abs(K.diagonal()).max())
+    if scale == 0:  # no stiffness at all: every dof is a zero-energy mode
+        return np.eye(n)
     if n <= DENSE_LIMIT:
         values, vectors = np.linalg.eigh(K.toarray())
         if values[0] < -tol * scale:
-            raise ValueError(f"the stiffness has a negative eigenvalue {values[0]:.3g} (largest diagonal {scale:.3g}): "
-                             "it is not positive semidefinite, so the equilibrium is unstable (a buckling mode)")
+            raise ValueError(f"the stiffness probed for mechanisms has a negative eigenvalue {values[0]:.3g} (largest "
+                             f"diagonal {scale:.3g}): it is not positive semidefinite, so the equilibrium is unstable "
+                             "(a buckling mode)")
         return vectors[:, values < tol * scale]
     if keep is not None:
         basis, factor = _subspace_modes(K, 0.0, tol, scale)

@@ -99,8 +99,8 @@ class Factor:
     ``Factor(U)`` analyses and factorises U; ``refactor(data)`` factorises new
     values on the same pattern (the analysis is kept); ``solve(b)`` solves for
     the columns of b; ``free()`` releases PARDISO's memory. With
-    ``allow_perturbed=False`` a perturbed pivot (a singular matrix) raises
-    ``FactorisationError``.
+    ``allow_perturbed=False`` a perturbed pivot (a singular or indefinite
+    matrix) raises ``FactorisationError``, at the first factorisation or a later one.
 
     >>> f = Factor(upper(sp.csr_matrix(np.diag([2.0, 4.0]))))
     >>> f.refactor([1.0, 1.0])
@@ -109,11 +109,12 @@ class Factor:
     >>> f.free()
     """
 
-    def __init__(self, pattern, allow_perturbed=True):
+    def __init__(self, pattern, *, allow_perturbed=True):
         _locate_mkl()
         import pypardiso
 
         self.pattern = pattern
+        self.allow_perturbed = allow_perturbed
         self._solver = pypardiso.PyPardisoSolver(mtype=2)  # real symmetric positive definite
         self._solver.set_iparm(1, 1)  # use the iparm values below rather than the defaults
         self._solver.set_iparm(2, 3)  # parallel nested dissection ordering (METIS)
@@ -125,9 +126,12 @@ class Factor:
         except Exception as error:  # noqa: BLE001 (pypardiso raises its own error type for a zero pivot)
             self.free()
             raise FactorisationError(f"PARDISO could not factorise the matrix: {error}") from error
-        if not allow_perturbed and self._solver.get_iparm(14) > 0:
+        self._check_pivots()
+
+    def _check_pivots(self):
+        if not self.allow_perturbed and self._solver.get_iparm(14) > 0:
             self.free()
-            raise FactorisationError("PARDISO perturbed a pivot: the matrix is singular")
+            raise FactorisationError("PARDISO perturbed a pivot: the matrix is singular or not positive definite")
 
     def _phase(self, phase, b=None):
         self._solver.set_phase(phase)
@@ -137,7 +141,12 @@ class Factor:
     def refactor(self, data):
         """Factorise new values (same pattern) numerically, reusing the analysis."""
         self.pattern.data = np.asarray(data, float)
-        self._phase(22)
+        try:
+            self._phase(22)
+        except Exception as error:  # noqa: BLE001 (pypardiso's own error type)
+            self.free()
+            raise FactorisationError(f"PARDISO could not factorise the matrix: {error}") from error
+        self._check_pivots()
 
     def solve(self, b):
         """Solve for the columns of b (n x k)."""

@@ -27,7 +27,7 @@ from .. import contacts, response, stiffness
 from ..stiffness import check_alpha
 from .mechanisms import Mechanisms, find_mechanisms
 from .krylov import krylov_sweep
-from .pardiso import Factor, one_blas_thread, upper
+from .pardiso import Factor, FactorisationError, one_blas_thread, upper
 
 __all__ = ["ArraySolution", "Problem", "Regime", "octant_problem", "periodic_problem", "uniaxial_problem"]
 
@@ -46,6 +46,7 @@ class Regime:
 
     def __init__(self, A, B, free, rotations_dropped):
         self.free = np.asarray(free)
+        self.rotations_dropped = rotations_dropped
         use = np.ones(len(free), bool)
         if rotations_dropped:
             use = self.free % 6 < 3
@@ -100,11 +101,17 @@ class Regime:
         if self.pattern.shape[0] == 0:
             self.pattern.data = data
             return
-        if self.factor is None:
-            self.pattern.data = data
-            self.factor = Factor(self.pattern)
-        else:
-            self.factor.refactor(data)
+        try:
+            if self.factor is None:
+                self.pattern.data = data
+                self.factor = Factor(self.pattern, allow_perturbed=False)
+            else:
+                self.factor.refactor(data)
+        except FactorisationError as error:
+            self.factor, self.factorised_at = None, None
+            raise ValueError(f"the stiffness at alpha = {alpha:g} is not positive definite once its zero-energy modes "
+                             f"(found at alpha = {'0' if self.rotations_dropped else '1'}) are held: the equilibrium is "
+                             f"unstable or the modes differ at this alpha ({error})") from None
 
     def solve(self, b):
         return self.solve_many(b.reshape(-1, 1)).ravel()
@@ -142,6 +149,11 @@ class ArraySolution(response.Solution):
     @property
     def boundary(self):
         return self.problem.boundary
+
+    def _springs_only(self, what):
+        if self.problem.assembly.extra is not None:
+            raise ValueError(f"the {what} of a pre-stressed assembly is not the springs' alone (its stiffness has extra "
+                             "blocks, e.g. the geometric stiffness of a preload): read the wall forces instead")
 
     @property
     def network(self):
@@ -181,12 +193,14 @@ class ArraySolution(response.Solution):
         return asm.weights[:, None] * f
 
     def energy(self):
-        """Stored energy 1/2 sum_c w Delta^T D Delta."""
+        """Stored energy 1/2 sum_c w Delta^T D Delta (of the contact springs; refused for a pre-stressed assembly)."""
+        self._springs_only("energy")
         e = 0.5 * float(np.einsum("mi,mi->", self.contact_forces(), self.relative_displacements()))
         return e * self.problem.boundary.copies  # an octant holds 1/8 of the array's energy
 
     def stress(self):
         """Periodic cell: the mean stress sum_c l_c (x) f_c / V (tension positive)."""
+        self._springs_only("stress")
         asm = self.problem.assembly
         return np.einsum("mi,mj->ij", self.contact_forces(), asm.contacts.branch) / asm.atoms.get_volume()
 
@@ -211,7 +225,6 @@ class Problem:
             raise ValueError(f"boundary is for {boundary.n_spheres} spheres, the assembly has {assembly.n_spheres}")
         self.assembly = assembly
         self.boundary = boundary
-        self.axis = boundary.axis
         self.strain = boundary.strain
         prescribed = boundary.prescribed
         size = 6 * assembly.n_spheres
@@ -263,6 +276,10 @@ class Problem:
         """The equilibrium at alpha = K_t / K_n (K_n = 1)."""
         alpha = check_alpha(alpha)
         reg = self.regime(alpha)
+        dropped = np.setdiff1d(np.arange(len(self.free)), reg.active)
+        if len(dropped) and np.any(self.forces[self.free[dropped]]):
+            raise ValueError("at alpha = 0 the rotations carry no stiffness, so a moment on a sphere (forces on a "
+                             "rotation dof) has no equilibrium")
         b = (self.bA + alpha * self.bB + self.forces[self.free])[reg.active]
         mech = reg.mechanisms
         if mech.count:
@@ -292,7 +309,7 @@ class Problem:
         reactions[self.prescribed_dofs] = K_q[self.prescribed_dofs] - self.forces[self.prescribed_dofs]
         return ArraySolution(self, alpha, q, reactions, mech)
 
-    def sweep(self, alphas, method="direct"):
+    def sweep(self, alphas, *, method="direct"):
         """nu(alpha) for each alpha: "direct" (one factorisation per alpha) or "krylov" (one factorisation in all)."""
         alphas = [check_alpha(a) for a in alphas]
         if method not in ("direct", "krylov"):
@@ -306,7 +323,7 @@ class Problem:
         finally:
             self.free_memory()
 
-    def solve_krylov(self, alphas, tol=1e-13, max_dim=1000):
+    def solve_krylov(self, alphas, *, tol=1e-13, max_dim=1000):
         """Solutions at many alpha > 0 from one factorisation of K(alpha_0) (``krylov_sweep`` of this problem alone)."""
         return krylov_sweep([self], alphas, tol=tol, max_dim=max_dim)[0]
 
