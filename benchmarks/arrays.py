@@ -96,7 +96,7 @@ def against_spsolve(kind="bcc", n=9):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0], allow_abbrev=False)
     parser.add_argument("--quick", action="store_true", help="skip the scaling table")
     args = parser.parse_args()
     bcc27()

@@ -13,7 +13,7 @@ from derivations import packing
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0], allow_abbrev=False)
     parser.add_argument("--n", type=int, nargs="+", default=[500, 1000, 2000])
     parser.add_argument("--containers", nargs="+", default=list(packing.CONTAINERS))
     parser.add_argument("--extrapolate", type=int, nargs="+", default=[3430, 29660])

@@ -58,7 +58,7 @@ def run(name, g=0.02, axes=1):
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0], allow_abbrev=False)
     parser.add_argument("--large", action="store_true", help="only the 29 660-sphere specimen, one axis")
     args = parser.parse_args(argv)
     if args.large:
