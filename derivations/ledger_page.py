@@ -19,7 +19,7 @@ from .ledger_display import Check, badge, claim_target, escape_markdown, latex_v
 from .show import table_cell
 
 __all__ = ["GROUPS", "ClaimGroup", "claim_group", "claim_groups", "chapter_reference", "claim_markdown",
-           "group_markdown", "summary_markdown", "markdown_table", "write_downloads"]
+           "group_markdown", "summary_markdown", "markdown_table", "page_values", "write_downloads", "VALUES_ENV"]
 
 
 def markdown_table(*, statuses=STATUSES):
@@ -125,6 +125,40 @@ def chapter_reference(entry, *, root=ROOT):
         return f"{escape_markdown(path.stem)} (planned)"
     title = title.replace("`", "'").replace("<", "\\<")
     return f"{{doc}}`{title} </{path.with_suffix('').as_posix()}>`"
+
+
+#: Set by the test command when it builds the book: a pickle of the values its session computed already.
+VALUES_ENV = "GRANULAR_LEDGER_VALUES"
+
+
+def page_values():
+    """The values the ledger page shows: every claim computed now, or those named by ``$GRANULAR_LEDGER_VALUES``.
+
+    The test command computes every claim once (the ledger tests) and, when it
+    builds the book, hands them to the page in a pickle named by that variable;
+    the file must hold (value, given) for exactly the claims the package computes.
+
+    >>> import os
+    >>> os.environ.get(VALUES_ENV) is None or isinstance(page_values(), dict)
+    True
+    """
+    import os
+    import pickle
+
+    from .claims import REGISTRY
+
+    path = os.environ.get(VALUES_ENV)
+    if not path:
+        return computed_values()
+    try:
+        values = pickle.loads(Path(path).read_bytes())
+    except (OSError, pickle.UnpicklingError, EOFError) as error:
+        raise ValueError(f"${VALUES_ENV} = {path}: not a readable pickle of the ledger's values ({error})") from None
+    if not isinstance(values, dict) or set(values) != set(REGISTRY) or \
+            not all(isinstance(v, tuple) and len(v) == 2 for v in values.values()):
+        raise ValueError(f"${VALUES_ENV} = {path}: expected {{claim id: (value, given)}} for exactly the "
+                         f"{len(REGISTRY)} claims the package computes")
+    return values
 
 
 def write_downloads(folder, *, values=None, stem="ledger"):

@@ -1,7 +1,6 @@
 """The ledger: every stated number present, every reproduced claim checked by its notebook and recomputed."""
 import csv
 import dataclasses
-import functools
 import io
 import json
 import re
@@ -43,12 +42,6 @@ def test_reproduced_claim_is_checked_by_its_notebook(claim_id):
     entry = CLAIMS[claim_id]
     assert (ROOT / entry.notebook).exists(), f"{claim_id}: notebook {entry.notebook} does not exist"
     assert claim_id in checked_ids(entry.notebook), f"no ledger.check output for {claim_id} in {entry.notebook}"
-
-
-@pytest.fixture(scope="module")
-def computed_once():
-    """ledger.compute, each claim computed once for this module: verify and the command line share the values."""
-    return functools.lru_cache(maxsize=None)(ledger.compute)
 
 
 @pytest.mark.parametrize("claim_id", [i for i, c in CLAIMS.items() if c.status in ("reproduced", "differs")])

@@ -5,6 +5,8 @@ this suite that they are what the code gives) into a temporary folder, then
 every page of the table of contents is opened in Debian's Chromium through
 selenium. scripts/test.sh installs chromium and chromium-driver.
 """
+import os
+import pickle
 import re
 import shutil
 import subprocess
@@ -14,6 +16,9 @@ from urllib.parse import unquote, urlparse
 
 import pytest
 import yaml
+
+from derivations import ledger_page
+from derivations.claims import REGISTRY
 
 ROOT = Path(__file__).resolve().parents[1]
 CHROMIUM, DRIVER = shutil.which("chromium"), shutil.which("chromedriver")
@@ -33,12 +38,15 @@ def toc_pages():
 
 
 @pytest.fixture(scope="module")
-def html(tmp_path_factory):
+def html(tmp_path_factory, computed_once):
     """Build the book without executing the chapter notebooks (their stored outputs are rendered).
 
-    The ledger and errata pages are executed: they render the ledger file.
+    The ledger and errata pages are executed: they render the ledger file, with
+    the values this session computed for the ledger tests (``ledger_page.page_values``).
     """
     tmp = tmp_path_factory.mktemp("book")
+    values = tmp / "ledger-values.pickle"
+    values.write_bytes(pickle.dumps({i: computed_once(i) for i in REGISTRY}))
     config = yaml.safe_load((ROOT / "_config.yml").read_text())
     config["execute"]["execute_notebooks"] = "force"
     config["execute"]["exclude_patterns"] = ["notebooks/*"]
@@ -50,7 +58,8 @@ def html(tmp_path_factory):
     config_file.write_text(yaml.safe_dump(config))
     jupyter_book = Path(sys.executable).with_name("jupyter-book")
     subprocess.run([str(jupyter_book), "build", str(ROOT), "--config", str(config_file), "--path-output", str(tmp),
-                    "--warningiserror", "--keep-going", "--quiet"], check=True, capture_output=True, text=True)
+                    "--warningiserror", "--keep-going", "--quiet"], check=True, capture_output=True, text=True,
+                   env={**os.environ, ledger_page.VALUES_ENV: str(values)})
     return tmp / "_build" / "html"
 
 
