@@ -12,7 +12,7 @@ from ase.neighborlist import neighbor_list
 from . import lattice
 
 __all__ = ["CONTACT_TOLERANCE", "Contacts", "Network", "beta_D3", "check_equal_spheres", "contact_density",
-           "coordination", "exact_normals", "face_weights", "find_contacts", "network"]
+           "branch_grid", "coordination", "exact_normals", "face_weights", "find_contacts", "network"]
 
 #: Relative tolerance on the contact distance 2R.
 CONTACT_TOLERANCE = 1e-6
@@ -83,6 +83,23 @@ def coordination(atoms, contacts):
     return np.bincount(np.concatenate([contacts.i, contacts.j]), minlength=len(atoms))
 
 
+def branch_grid(atoms, contacts):
+    """The branch vectors of a lattice's contacts in grid steps a/2, as integers (m, 3).
+
+    >>> from derivations import lattice
+    >>> branch_grid(lattice.cell("sc"), find_contacts(lattice.cell("sc")))[0].tolist()
+    [0, 0, 2]
+    """
+    kind = atoms.info.get("kind")
+    if kind not in lattice.KINDS:
+        raise ValueError(f"atoms of kind {kind!r} are not on a lattice grid: the exact backend needs fcc, bcc or sc")
+    step = lattice.grid_step(kind, R=float(atoms.info["R"]))
+    grid = np.rint(contacts.branch / step).astype(int)
+    if not np.allclose(contacts.branch / step, grid, atol=1e-6):
+        raise ValueError("contact branch vectors are not on the lattice grid a/2")
+    return grid
+
+
 def exact_normals(atoms, contacts):
     """Unit normals as exact sympy column vectors, from the integer grid of the lattice.
 
@@ -91,12 +108,8 @@ def exact_normals(atoms, contacts):
     >>> exact_normals(atoms, find_contacts(atoms))[0].T
     Matrix([[sqrt(3)/3, sqrt(3)/3, sqrt(3)/3]])
     """
-    step = lattice.grid_step(atoms.info["kind"], R=float(atoms.info["R"]))
-    grid = np.rint(contacts.branch / step).astype(int)
-    if not np.allclose(contacts.branch / step, grid, atol=1e-6):
-        raise ValueError("contact branch vectors are not on the lattice grid a/2")
     out = []
-    for g in grid.tolist():
+    for g in branch_grid(atoms, contacts).tolist():
         v = sympy.Matrix(g)
         out.append(v / sympy.sqrt(v.dot(v)))
     return out
@@ -210,13 +223,7 @@ class Network:
         >>> g.shape, g[0].tolist(), s
         ((36, 3), [0, 1, 1], sqrt(2))
         """
-        kind = self.atoms.info.get("kind")
-        if kind not in lattice.KINDS:
-            raise ValueError(f"atoms of kind {kind!r} are not on a lattice grid: the exact backend needs fcc, bcc or sc")
-        step = lattice.grid_step(kind, R=float(self.atoms.info["R"]))
-        g = np.rint(self.contacts.branch / step).astype(int)
-        if not np.allclose(self.contacts.branch / step, g, atol=1e-6):
-            raise ValueError("contact branch vectors are not on the lattice grid a/2")
+        g = branch_grid(self.atoms, self.contacts)
         lengths2 = set((g**2).sum(axis=1).tolist())
         if len(lengths2) > 1:
             raise ValueError(f"unequal contact lengths {sorted(lengths2)} (in grid steps): equal spheres are assumed")
