@@ -111,15 +111,19 @@ def pointwise_zeta(kind, n, *, rotation="free"):
     return alphas[keep], response.zeta_eq4star(nu[keep], alphas[keep], kind)
 
 
-def fitted_zeta(kind, n, *, rotation="free", alpha_max=2.0):
-    """Least-squares zeta of Eq. (4)* / (6)* over the cached alphas in (0, alpha_max].
+def fitted_zeta(kind, n, *, rotation="free", alpha_max=2.0, method="linearised"):
+    """Least-squares zeta of Eq. (4)* / (6)* over the cached alphas in (0, alpha_max] (``response.fit_zeta``).
+
+    ``method``: "linearised" (the verdicts' fit) or "nu" (least squares in nu).
 
     >>> round(fitted_zeta("fcc", 2), 6), round(fitted_zeta("fcc", 2, rotation="prohibited"), 6)
     (0.920973, 1.0)
+    >>> round(fitted_zeta("bcc", 9), 4), round(fitted_zeta("bcc", 9, method="nu"), 4)
+    (0.8835, 0.8885)
     """
     alphas, nu = cached(kind, n, rotation)
     keep = (alphas > 0) & (alphas <= alpha_max + 1e-12)
-    return response.fit_zeta(nu[keep], alphas[keep], kind)
+    return response.fit_zeta(nu[keep], alphas[keep], kind, method=method)
 
 
 def smallest_array_with_zeta(kind, threshold, *, rotation="free", alpha_max=2.0):

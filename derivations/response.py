@@ -149,15 +149,45 @@ def zeta_eq4star(nu, alpha, kind):
         return (1 - _c(kind) * nu) / (alpha * (1 + nu))
 
 
-def fit_zeta(nu, alpha, kind):
-    """Least-squares zeta of Eq. (4)*/(6)* over the given points (exact: 1 - c nu = zeta alpha (1 + nu)).
+def fit_zeta(nu, alpha, kind, *, method="linearised"):
+    """Least-squares zeta of Eq. (4)*/(6)* over the given points, by one of two fits.
+
+    ``method="linearised"`` (the one the book's verdicts use): least squares of
+    the linear form 1 - c nu = zeta alpha (1 + nu), in closed form.
+    ``method="nu"``: least squares of nu itself, min over zeta of
+    sum (nu - nu_eq4star(alpha, zeta))^2 (a bounded scalar minimisation).
+    They weigh the points differently and so differ when the curve does not fit
+    exactly. At least one point with alpha > 0 is needed; all values finite.
 
     >>> round(fit_zeta([0.2, 0.0], [0.5, 1.0], "bcc"), 12)
     1.0
+    >>> round(fit_zeta([0.2, 0.0], [0.5, 1.0], "bcc", method="nu"), 6)
+    1.0
     """
+    c = _c(kind)
     nu, alpha = np.asarray(nu, float), np.asarray(alpha, float)
-    x, y = alpha * (1 + nu), 1 - _c(kind) * nu
-    return float(x @ y / (x @ x))
+    if nu.shape != alpha.shape or nu.ndim != 1 or nu.size == 0:
+        raise ValueError(f"nu and alpha must be 1-D arrays of the same, non-zero length; got shapes {nu.shape} and {alpha.shape}")
+    if not (np.all(np.isfinite(nu)) and np.all(np.isfinite(alpha))):
+        raise ValueError("nu and alpha must be finite; got NaN or infinity in "
+                         + ("nu" if not np.all(np.isfinite(nu)) else "alpha"))
+    if not np.any(alpha > 0) or np.any(alpha < 0):
+        raise ValueError(f"alpha must be >= 0 with at least one alpha > 0 (zeta is the slope in alpha); got {alpha.tolist()}")
+    if method == "linearised":
+        x, y = alpha * (1 + nu), 1 - c * nu
+        return float(x @ y / (x @ x))
+    if method == "nu":
+        from scipy.optimize import minimize_scalar
+
+        def misfit(z):
+            a = z * alpha
+            return float(np.sum((nu - (1 - a) / (c + a)) ** 2))
+
+        found = minimize_scalar(misfit, bounds=(0.0, 10.0), method="bounded", options={"xatol": 1e-12})
+        if not found.success:
+            raise ValueError(f"the least-squares fit in nu did not converge: {found.message}")
+        return float(found.x)
+    raise ValueError(f"method = {method!r}: one of 'linearised', 'nu'")
 
 
 def boundary_work(solution):
