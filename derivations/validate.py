@@ -1,0 +1,143 @@
+"""Checks of arguments and files at the package's public boundary, written once for every stage.
+
+Each check returns the value it accepts (converted: a float, an int, a float
+array) and otherwise raises a ``ValueError`` whose message names the
+argument, the bad value, what is allowed and, where there is one, the fix. A
+file that fails its schema raises :class:`InvalidFile`, a ``ValueError``
+that names the file. Every comparison here is written so that NaN fails it.
+
+>>> from derivations import validate
+>>> validate.real(0.25, "nu", low=-1, high=0.5, high_open=True)
+0.25
+>>> validate.real(0.7, "nu", low=-1, high=0.5, high_open=True)
+Traceback (most recent call last):
+...
+ValueError: nu = 0.7 is out of range: it must be a finite number with -1 <= nu < 0.5
+"""
+import math
+import numbers
+from pathlib import Path
+
+import numpy as np
+
+__all__ = ["InvalidFile", "choice", "finite_array", "integer", "real"]
+
+
+class InvalidFile(ValueError):
+    """A file the package reads does not match what it should hold; ``path`` names it.
+
+    >>> str(InvalidFile("specimen.npz", "it has no array 'positions'"))
+    "specimen.npz: it has no array 'positions'"
+    """
+
+    def __init__(self, path, problem):
+        self.path = Path(path)
+        self.problem = problem
+        super().__init__(f"{path}: {problem}")
+
+
+def _fix(fix):
+    return f" ({fix})" if fix else ""
+
+
+def _bounds(name, low, high, low_open, high_open):
+    parts = []
+    if low is not None:
+        parts.append(f"{low} {'<' if low_open else '<='} ")
+    parts.append(name)
+    if high is not None:
+        parts.append(f" {'<' if high_open else '<='} {high}")
+    return "".join(parts)
+
+
+def real(value, name, *, low=None, high=None, low_open=False, high_open=False, fix=None):
+    """``value`` as a float if it is a finite real number within the bounds, else a ValueError naming it.
+
+    ``low``/``high``: bounds (None for none); ``low_open``/``high_open``: strict.
+    ``fix``: a hint appended to the message. Booleans and strings are refused.
+
+    >>> real(2, "n_steps", low=0)
+    2.0
+    >>> real(float("nan"), "alpha", low=0)
+    Traceback (most recent call last):
+    ...
+    ValueError: alpha = nan must be a finite number with 0 <= alpha
+    """
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (numbers.Real, np.floating, np.integer)):
+        raise ValueError(f"{name} = {value!r} must be a real number, not {type(value).__name__}{_fix(fix)}")
+    x = float(value)
+    rule = _bounds(name, low, high, low_open, high_open)
+    if not math.isfinite(x):
+        raise ValueError(f"{name} = {value!r} must be a finite number" + (f" with {rule}" if rule != name else "") + _fix(fix))
+    inside = ((low is None or (x > low if low_open else x >= low))
+              and (high is None or (x < high if high_open else x <= high)))
+    if not inside:
+        raise ValueError(f"{name} = {value!r} is out of range: it must be a finite number with {rule}{_fix(fix)}")
+    return x
+
+
+def integer(value, name, *, low=None, high=None, fix=None):
+    """``value`` as an int if it is a whole number (not a bool, not a fractional float) within [low, high].
+
+    >>> integer(3.0, "n", low=1)
+    3
+    >>> integer(2.5, "n", low=1)
+    Traceback (most recent call last):
+    ...
+    ValueError: n = 2.5 must be a whole number
+    """
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (numbers.Real, np.floating, np.integer)):
+        raise ValueError(f"{name} = {value!r} must be a whole number, not {type(value).__name__}{_fix(fix)}")
+    if not (math.isfinite(float(value)) and float(value) == int(value)):
+        raise ValueError(f"{name} = {value!r} must be a whole number{_fix(fix)}")
+    n = int(value)
+    if (low is not None and not n >= low) or (high is not None and not n <= high):
+        raise ValueError(f"{name} = {value!r} is out of range: it must be a whole number with "
+                         f"{_bounds(name, low, high, False, False)}{_fix(fix)}")
+    return n
+
+
+def choice(value, name, allowed, *, fix=None):
+    """``value`` if it is one of ``allowed``, else a ValueError listing them.
+
+    >>> choice("bcc", "kind", ("fcc", "bcc", "sc"))
+    'bcc'
+    >>> choice("hcp", "kind", ("fcc", "bcc", "sc"))
+    Traceback (most recent call last):
+    ...
+    ValueError: kind = 'hcp' is not one of 'fcc', 'bcc', 'sc'
+    """
+    try:
+        ok = value in allowed
+    except TypeError:  # an unhashable value asked of a set or dict
+        ok = False
+    if not ok:
+        raise ValueError(f"{name} = {value!r} is not one of {', '.join(repr(a) for a in allowed)}{_fix(fix)}")
+    return value
+
+
+def finite_array(value, name, *, shape=None, fix=None):
+    """``value`` as a float array if it converts, has ``shape`` (None entries match any length) and is all finite.
+
+    The error names the first entry that is not finite.
+
+    >>> finite_array([[0, 1, 2]], "positions", shape=(None, 3)).shape
+    (1, 3)
+    >>> finite_array([[0, float("nan"), 2]], "positions", shape=(None, 3))
+    Traceback (most recent call last):
+    ...
+    ValueError: positions must be finite: entry (0, 1) is nan
+    """
+    try:
+        a = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be an array of numbers; got {type(value).__name__}{_fix(fix)}") from None
+    if shape is not None and (a.ndim != len(shape) or any(s is not None and s != n for s, n in zip(shape, a.shape))):
+        want = "(" + ", ".join("any" if s is None else str(s) for s in shape) + ")"
+        raise ValueError(f"{name} has shape {a.shape}; it must have shape {want}{_fix(fix)}")
+    bad = np.argwhere(~np.isfinite(a))
+    if bad.size:
+        where = tuple(int(i) for i in bad[0])
+        where = where[0] if len(where) == 1 else where
+        raise ValueError(f"{name} must be finite: entry {where} is {a[tuple(bad[0])]}{_fix(fix)}")
+    return a
