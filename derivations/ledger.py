@@ -8,11 +8,17 @@ call ``verify(claim_id)``, which recomputes each claim and checks it.
     python -m derivations.ledger          # the table and a count by status
     python -m derivations.ledger --json   # every entry with its stated and computed value
     python -m derivations.ledger --csv    # the same as CSV, with the checking chapter's title
+
+A claim marked ``by construction`` is compared like a reproduced one (it must agree), but its
+check cannot fail (it counts our own inputs, or compares a value with one derived from
+itself): its verdict says so and it is not counted as reproduced.
 """
 import argparse
 import csv
 import io
 import json
+import math
+import numbers
 import sys
 from collections import Counter
 from dataclasses import asdict
@@ -21,13 +27,16 @@ from pathlib import Path
 
 import sympy
 
-from .paper import CLAIMS_FILE, KINDS, STATUSES, Claim, claim, claims
+import numpy as np
+
+from .paper import CHECKED_STATUSES, CLAIMS_FILE, KINDS, STATUSES, Claim, claim, claims
 from .ledger_display import STATUS_BADGES, Check, Checks, Unchecked, checks, claim_target, format_value, latex_value
 from .symbols import NAMESPACE
 
 __all__ = ["Claim", "Check", "Checks", "Unchecked", "claims", "claim", "agrees", "check", "checks", "unchecked", "compute", "verify",
            "status_counts", "ROOT", "entries_with_values", "computed_values", "json_text", "csv_table", "chapter_title",
-           "format_value", "latex_value", "claim_target", "STATUS_BADGES", "main", "CLAIMS_FILE", "STATUSES", "KINDS", "CSV_COLUMNS"]
+           "format_value", "latex_value", "claim_target", "STATUS_BADGES", "main", "CLAIMS_FILE", "STATUSES", "CHECKED_STATUSES", "KINDS", "CSV_COLUMNS",
+           "expected_type", "check_value_type"]
 
 def agrees(entry, computed, given=None):
     """Whether a computed value reproduces the stated one: exactly (sympy), or within the tolerance.
@@ -56,22 +65,92 @@ def agrees(entry, computed, given=None):
     return computed == stated
 
 
+def expected_type(entry):
+    """What a computed value of this claim must be, in words (the error of :func:`check_value_type` quotes it).
+
+    >>> expected_type(claim("appA-eq-a14")), expected_type(claim("count-bcc-cell"))
+    ('a bool (True or False)', 'a whole number (int)')
+    """
+    if entry.kind == "exact":
+        return "an exact value (a sympy expression or an int, no float)"
+    if entry.kind == "number":
+        return "a finite real number (int, float or a sympy number)"
+    if entry.kind == "count":
+        return "a whole number (int)"
+    if isinstance(entry.stated, bool):
+        return "a bool (True or False)"
+    return "text (str)"
+
+
+def _is_bool(value):
+    return isinstance(value, (bool, np.bool_))
+
+
+def _is_finite_sympy(value):
+    return not value.has(sympy.nan, sympy.zoo, sympy.oo, -sympy.oo)
+
+
+def check_value_type(entry, computed):
+    """Refuse a computed value of the wrong type for the claim's kind: a ValueError naming the claim and the type.
+
+    1 or 1.0 for a claim whose value is True, a bool for a number or a count, a float for a count,
+    text for anything but a text claim, NaN or infinity anywhere: each is refused, never compared.
+
+    >>> check_value_type(claim("count-bcc-cell"), 9)
+    >>> check_value_type(claim("appA-eq-a14"), 1)
+    Traceback (most recent call last):
+    ...
+    ValueError: appA-eq-a14: computed value 1 (int) is not a bool (True or False), as a claim stated as True needs
+    """
+    ok = True
+    if entry.kind == "claim":
+        ok = _is_bool(computed) if isinstance(entry.stated, bool) else isinstance(computed, str)
+    elif _is_bool(computed) or isinstance(computed, str):
+        ok = False
+    elif entry.kind == "count":
+        ok = isinstance(computed, (int, np.integer, sympy.Integer))
+    elif entry.kind == "number":
+        if isinstance(computed, sympy.Basic):
+            ok = computed.is_number and _is_finite_sympy(computed) and computed.is_real is not False
+        else:
+            ok = isinstance(computed, (numbers.Real, np.floating, np.integer)) and math.isfinite(float(computed))
+    else:  # exact
+        if isinstance(computed, sympy.Basic):
+            ok = _is_finite_sympy(computed)
+        else:
+            ok = isinstance(computed, (int, np.integer))
+    if not ok:
+        stated = f"stated as {entry.stated!r}" if entry.kind == "claim" else f"of kind {entry.kind!r}"
+        raise ValueError(f"{entry.id}: computed value {computed!r} ({type(computed).__name__}) is not "
+                         f"{expected_type(entry)}, as a claim {stated} needs")
+
+
 def check(claim_id, computed, given=None):
     """Assert that ``computed`` reproduces (or, for a claim marked differs, does not reproduce) the stated value.
 
     ``given``: values of the stated formula's parameters, e.g. {"xi": 0}.
+    A value of the wrong type for the claim's kind (see :func:`check_value_type`) is a ValueError.
+    A claim marked ``by construction`` must agree too; its verdict says it cannot fail.
     Returns a :class:`Check`: its ``str`` is the line nbval compares, its display the typeset verdict.
 
     >>> check("count-bcc-cell", 9).status
     'reproduced'
+    >>> check("count-bcc-cell", True)
+    Traceback (most recent call last):
+    ...
+    ValueError: count-bcc-cell: computed value True (bool) is not a whole number (int), as a claim of kind 'count' needs
     """
     entry = claim(claim_id)
-    if entry.status not in ("reproduced", "differs"):
-        raise AssertionError(f"{claim_id} is marked {entry.status!r} in the ledger: mark it reproduced or differs first")
+    if entry.status not in CHECKED_STATUSES:
+        raise AssertionError(f"{claim_id} is marked {entry.status!r} in the ledger: mark it reproduced, by construction "
+                             "or differs first")
+    check_value_type(entry, computed)
+    if given is not None and not isinstance(given, dict):
+        raise ValueError(f"{claim_id}: given = {given!r} must be a dict of the stated formula's parameters, e.g. {{'xi': 0}}")
     ok = agrees(entry, computed, given)
     result = Check.of(entry, computed, given)
     line = result.line()
-    if entry.status == "reproduced":
+    if entry.status in ("reproduced", "by construction"):
         assert ok, f"{line}: does NOT reproduce (tolerance {entry.tolerance})"
     else:
         assert not ok, f"{line}: the ledger says differs, but it now reproduces"
@@ -85,7 +164,7 @@ def unchecked(*claim_ids):
     s3-suiker-voigt: stated ...: not reproducible here (...)
     """
     entries = tuple(claim(i) for i in claim_ids)
-    checkable = [c.id for c in entries if c.status in ("reproduced", "differs")]
+    checkable = [c.id for c in entries if c.status in CHECKED_STATUSES]
     if not entries or checkable:
         raise ValueError(f"unchecked() shows claims the book cannot check; {checkable or 'none'} given are "
                          "checked: show them with check(claim_id, value)")
@@ -122,6 +201,27 @@ def _value_of(claim_id, values):
     return values[claim_id] if values is not None else compute(claim_id)
 
 
+def _checked_values(values, ids):
+    """``values`` (None, or {id: (value, given)} as :func:`computed_values` returns) checked to cover ``ids``."""
+    if values is None:
+        return None
+    if not isinstance(values, dict):
+        raise ValueError(f"values must be a dict {{claim id: (value, given)}} as computed_values() returns, "
+                         f"got {type(values).__name__}")
+    unknown = sorted(set(values) - set(claims()))
+    if unknown:
+        raise ValueError(f"values has entries for claims the ledger does not have: {unknown[:5]}")
+    missing = [i for i in ids if i not in values]
+    if missing:
+        raise ValueError(f"values lacks {len(missing)} of the claims asked for, e.g. {missing[:3]}: pass "
+                         "computed_values() (every claim) or computed_values(ids=...) for the same ids, or values=None "
+                         "to compute them here")
+    bad = [i for i in ids if not (isinstance(values[i], tuple) and len(values[i]) == 2)]
+    if bad:
+        raise ValueError(f"values[{bad[0]!r}] = {values[bad[0]]!r} must be a pair (value, given), as compute() returns")
+    return values
+
+
 def status_counts():
     """How many claims have each status.
 
@@ -132,20 +232,25 @@ def status_counts():
     return {s: counts.get(s, 0) for s in STATUSES}
 
 
-def entries_with_values(*, values=None):
-    """Every entry as a dict with its stated value and, where the package computes it, the computed one.
+def entries_with_values(*, values=None, ids=None):
+    """Every entry (or those of ``ids``) as a dict with its stated value and, where the package computes it, the computed one.
 
     ``values``: what :func:`computed_values` returned, to reuse computations already made
-    (every claim the package computes must be in it); by default each is computed here.
+    (it must hold every claim asked for that the package computes, else a ValueError says which
+    are missing); by default each is computed here.
 
     >>> rows = entries_with_values(values={i: (0, None) for i in claims()} | {"count-bcc-cell": (9, None)})
     >>> rows[1]["id"], rows[1]["computed"]
     ('count-bcc-cell', '9')
+    >>> entries_with_values(ids=["count-bcc-cell"], values={"count-bcc-cell": (9, None)})[0]["computed"]
+    '9'
     """
     from .claims import REGISTRY
 
+    wanted = list(claims()) if ids is None else [claim(i).id for i in ids]
+    values = _checked_values(values, [i for i in wanted if i in REGISTRY])
     out = []
-    for entry in claims().values():
+    for entry in (claims()[i] for i in wanted):
         row = asdict(entry)
         row["stated"] = format_value(entry.value)
         if entry.id not in REGISTRY:
@@ -198,14 +303,16 @@ def computed_values(*, ids=None):
     return {i: compute(i) for i in wanted if i in REGISTRY}
 
 
-def json_text(*, values=None):
-    """The ledger as JSON text, exactly what ``python -m derivations.ledger --json`` prints.
+def json_text(*, values=None, ids=None):
+    """The ledger (or the entries of ``ids``) as JSON text, exactly what ``python -m derivations.ledger --json`` prints.
+
+    ``values`` as for :func:`entries_with_values` (a ValueError names the claims it lacks).
 
     >>> from derivations.claims import REGISTRY
     >>> json.loads(json_text(values={i: (0, None) for i in REGISTRY}))[0]["id"]  # stand-in values; by default computed
     'count-fcc-cell'
     """
-    return json.dumps(entries_with_values(values=values), indent=1) + "\n"
+    return json.dumps(entries_with_values(values=values, ids=ids), indent=1) + "\n"
 
 
 def csv_table(*, values=None, statuses=STATUSES):
@@ -220,6 +327,10 @@ def csv_table(*, values=None, statuses=STATUSES):
     """
     from .claims import REGISTRY
 
+    unknown = [s for s in statuses if s not in STATUSES]
+    if isinstance(statuses, str) or unknown:
+        raise ValueError(f"statuses = {statuses!r}: a sequence of {STATUSES} is needed")
+    values = _checked_values(values, [c.id for c in claims().values() if c.status in statuses and c.id in REGISTRY])
     out = io.StringIO()
     writer = csv.DictWriter(out, CSV_COLUMNS, lineterminator="\n")
     writer.writeheader()
@@ -250,6 +361,11 @@ def main(argv=None):
     output.add_argument("--csv", action="store_true",
                         help="print every entry as CSV: " + ", ".join(CSV_COLUMNS))
     args = parser.parse_args(argv)
+    try:
+        claims()
+    except ValueError as error:  # a corrupted claims file: say which and what, exit non-zero
+        print(f"{parser.prog}: error: {error}", file=sys.stderr)
+        return 1
     if args.json:
         sys.stdout.write(json_text())
         return 0

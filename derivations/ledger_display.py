@@ -23,7 +23,8 @@ __all__ = ["Check", "Checks", "Unchecked", "checks", "format_value", "latex_valu
 
 # sphinx-design badge roles; "not reproducible here" is muted (grey): the theme's secondary (white on
 # light orange) fails the contrast check of an accessibility audit (axe-core color-contrast, serious)
-STATUS_BADGES = {"reproduced": "bdg-success", "differs": "bdg-warning",
+# "by construction" (a check that cannot fail) is primary (blue): distinct from reproduced (green)
+STATUS_BADGES = {"reproduced": "bdg-success", "by construction": "bdg-primary", "differs": "bdg-warning",
                  "not reproducible here": "bdg-muted", "pending": "bdg-info"}
 _MARKDOWN_SPECIAL = re.compile(r"([\\`*_{}\[\]<>$|#~])")
 
@@ -133,7 +134,7 @@ class Check(PlainText):
         return f"{c.id}: stated {format_value(c.value)}{condition}, computed {format_value(self.computed)}"
 
     def __str__(self):
-        verdict = "reproduced" if self.status == "reproduced" else f"differs ({self.claim.reason})"
+        verdict = "reproduced" if self.status == "reproduced" else f"{self.status} ({self.claim.reason})"
         return f"{self.line()}: {verdict}"
 
     def latex_cells(self):
@@ -155,14 +156,14 @@ class Check(PlainText):
         stated, computed = self.latex_cells()
         text = (f"{self.badge()} **{self.link()}** ({escape_markdown(self.claim.where)})\n"
                 f": stated {stated}, computed {computed}")
-        if self.status == "differs":
+        if self.status != "reproduced":
             text += f"\n\n  *Why:* {escape_markdown(self.claim.reason)}"
         return text
 
     def _repr_html_(self):
         stated, computed = self.latex_cells()
         to_html = lambda s: re.sub(r"\$(.+?)\$", r"\\(\1\\)", html.escape(s, quote=False))
-        reason = f"<br><em>Why:</em> {html.escape(self.claim.reason)}" if self.status == "differs" else ""
+        reason = f"<br><em>Why:</em> {html.escape(self.claim.reason)}" if self.status != "reproduced" else ""
         return (f'<div class="claim-check"><strong>{self.status}</strong> <code>{self.claim.id}</code> '
                 f"({html.escape(self.claim.where)}): stated {to_html(stated)}, computed {to_html(computed)}"
                 f"{reason}</div>")
@@ -189,8 +190,8 @@ class Checks(PlainText):
             stated, computed = c.latex_cells()
             cells = [c.badge(), c.link(), escape_markdown(c.claim.where), table_cell(stated), table_cell(computed)]
             rows.append("| " + " | ".join(cells) + " |")
-        reasons = [f"- **{c.claim.id}** differs: {escape_markdown(c.claim.reason)}" for c in self.items
-                   if c.status == "differs"]
+        reasons = [f"- **{c.claim.id}** {c.status}: {escape_markdown(c.claim.reason)}" for c in self.items
+                   if c.status != "reproduced"]
         return "\n".join(rows) + ("\n\n" + "\n".join(reasons) if reasons else "")
 
     def _repr_html_(self):

@@ -8,7 +8,9 @@ own, the counts with :func:`summary_markdown`, and offers the ledger as CSV and 
 >>> [g.key for g in claim_groups()][:3]
 ['section-2', 'section-2-1', 'section-2-2']
 """
+import os
 import re
+import tempfile
 from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
@@ -142,7 +144,6 @@ def page_values():
     >>> os.environ.get(VALUES_ENV) is None or isinstance(page_values(), dict)
     True
     """
-    import os
     import pickle
 
     from .claims import REGISTRY
@@ -177,9 +178,21 @@ def write_downloads(folder, *, values=None, stem="ledger"):
     if values is None:
         values = computed_values()
     paths = folder / f"{stem}.csv", folder / f"{stem}.json"
-    paths[0].write_text(csv_table(values=values))
-    paths[1].write_text(json_text(values=values))
+    for path, text in zip(paths, (csv_table(values=values), json_text(values=values))):
+        _write_atomically(path, text)
     return paths
+
+
+def _write_atomically(path, text):
+    """Write ``text`` to a temporary file beside ``path``, then move it into place (no half-written file)."""
+    handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(handle, "w") as out:
+            out.write(text)
+        os.replace(temporary, path)
+    except BaseException:
+        Path(temporary).unlink(missing_ok=True)
+        raise
 
 
 def _values_markdown(entry, computed):
@@ -244,8 +257,9 @@ def claim_markdown(claim_id, *, values=None):
         lines += [checked[0].upper() + checked[1:], ""]
     else:  # the values (and tolerance), and on the next line the chapter
         lines += [shown[0] + (f" · {tolerance}" if tolerance else "") + "\\", checked, ""]
-    if entry.status != "reproduced" and entry.reason:
-        lines += [f"*Why:* {escape_markdown(entry.reason)}", ""]
+    if entry.reason:  # why it is not reproduced, or (reproduced) the criterion a threshold of ours sets
+        label = "Criterion" if entry.status == "reproduced" else "Why"
+        lines += [f"*{label}:* {escape_markdown(entry.reason)}", ""]
     lines += ["::::", ""]
     return "\n".join(lines)
 
@@ -266,7 +280,7 @@ def summary_markdown():
     """The count summary at the top of the ledger page: the claims per status (badges), then per group (linked).
 
     >>> print(summary_markdown().splitlines()[0])  # doctest: +ELLIPSIS
-    {bdg-success}`... reproduced` {bdg-warning}`... differs` ... of **...** claims.
+    {bdg-success}`... reproduced` {bdg-primary}`... by construction` {bdg-warning}`... differs` ... of **...** claims.
     """
     counts = status_counts()
     lines = [" ".join(badge(s, f"{n} {s}") for s, n in counts.items()) + f" of **{sum(counts.values())}** claims.", ""]

@@ -18,7 +18,7 @@ __all__ = ["CLAIMS", "fcc_strain", "fcc_face_area", "fcc_corner_partners", "fcc_
            "fcc_solution", "fcc_wall_forces", "fcc_xi", "fcc_rotating_spheres", "fcc_nu",
            "tetrahedron_spheres", "tetrahedron_displacements", "tetrahedron_contributions", "tetrahedron_contact_force",
            "corner_moments", "corner_rotation", "tetrahedron_totals", "tetrahedron_total_is_exact",
-           "cell_moduli", "eq5_modulus", "eq4star_nu"]
+           "cell_moduli", "EQ5_READ_OFF", "eq5_modulus", "eq4star_nu"]
 
 CLAIMS = Claims()
 
@@ -297,15 +297,24 @@ def cell_moduli(kind, element, rotation):
     return cells.cubic_moduli(kind, element=element, rotation=rotation)
 
 
-def eq5_modulus(*, modulus):
-    """(C, {"xi": xi}): the material element's C1, C2 or C3, rotation free, and the xi (off F11) Eq. (5) is compared at.
+#: The wall force each modulus of Eq. (5) reads its xi off: never the one it is computed from (C1 = F11 / ...,
+#: C2 = F22 / ...), so that the check could fail: C1 at the xi of F22, C2 and C3 (a shear) at the xi of F11.
+EQ5_READ_OFF = {"C1": "F22", "C2": "F11", "C3": "F11"}
+
+
+def eq5_modulus(*, modulus, read_off=None):
+    """(C, {"xi": xi}): the material element's C1, C2 or C3, rotation free, and the xi Eq. (5) is compared at.
+
+    xi is read off the wall force ``read_off`` (default ``EQ5_READ_OFF[modulus]``, a force the
+    modulus is not computed from: C1 read at its own F11's xi would agree by construction).
 
     >>> eq5_modulus(modulus="C1")
     (sqrt(2)*(5*K_n + 4*K_t)/(10*R), {'xi': 4/5})
     """
     if modulus not in ("C1", "C2", "C3"):
         raise ValueError(f"modulus = {modulus!r}: allowed are 'C1', 'C2', 'C3'")
-    return cell_moduli("fcc", "material", "free")[modulus], {"xi": fcc_xi(element="material")}
+    read_off = EQ5_READ_OFF[modulus] if read_off is None else read_off
+    return cell_moduli("fcc", "material", "free")[modulus], {"xi": fcc_xi(element="material", read_off=read_off)}
 
 
 def eq4star_nu():

@@ -13,7 +13,7 @@ from .ch02_fcc_rotation import cell_moduli
 from .registry import Claims
 
 __all__ = ["CLAIMS", "STRAIN_MODES", "bcc_uniaxial", "bcc_wall_forces", "bcc_xi", "bcc_nu", "bcc_eq6star",
-           "bcc_tangential_by_mode", "bcc_no_tangential", "bcc_moduli", "bcc_eq7"]
+           "bcc_tangential_by_mode", "bcc_no_tangential", "bcc_moduli", "EQ7_READ_OFF", "bcc_eq7"]
 
 CLAIMS = Claims()
 
@@ -59,13 +59,19 @@ def bcc_wall_forces(*, rotation="free"):
     return response.wall_forces(bcc_uniaxial(rotation=rotation))
 
 
-def bcc_xi():
-    """xi of the lone BCC cell, read off F11 with rotation free against rotation prohibited (Eq. 7: xi = 0).
+_FORCES = {"F11": 0, "F22": 1, "F33": 2}
 
-    >>> bcc_xi()
-    0
+
+def bcc_xi(*, read_off="F11"):
+    """xi of the lone BCC cell, read off one wall force with rotation free against rotation prohibited (Eq. 7: xi = 0).
+
+    >>> bcc_xi(), bcc_xi(read_off="F22")
+    (0, 0)
     """
-    return response.xi(bcc_wall_forces(rotation="free")[0], bcc_wall_forces(rotation="prohibited")[0])
+    if read_off not in _FORCES:
+        raise ValueError(f"read_off = {read_off!r}: allowed are 'F11', 'F22', 'F33'")
+    k = _FORCES[read_off]
+    return response.xi(bcc_wall_forces(rotation="free")[k], bcc_wall_forces(rotation="prohibited")[k])
 
 
 def bcc_nu(*, rotation="free"):
@@ -125,15 +131,23 @@ def bcc_moduli(*, rotation="free"):
     return dict(cell_moduli("bcc", "material", _check_rotation(rotation)))
 
 
-def bcc_eq7(*, modulus):
+#: The wall force each modulus of Eq. (7) reads its xi off: never the one it is computed from, so that the
+#: check could fail (C1 at the xi of F22, C2 and C3 at the xi of F11).
+EQ7_READ_OFF = {"C1": "F22", "C2": "F11", "C3": "F11"}
+
+
+def bcc_eq7(*, modulus, read_off=None):
     """One modulus of the BCC cell with rotation free and the xi at which it is compared with Eq. (7): (C, {"xi": ...}).
+
+    xi is read off ``read_off`` (default ``EQ7_READ_OFF[modulus]``, a force the modulus is not computed from).
 
     >>> bcc_eq7(modulus="C1")
     (sqrt(3)*K_n/(6*R), {'xi': 0})
     """
     if modulus not in _MODULI:
         raise ValueError(f"modulus = {modulus!r}: allowed are 'C1', 'C2', 'C3'")
-    return bcc_moduli(rotation="free")[modulus], {"xi": bcc_xi()}
+    read_off = EQ7_READ_OFF[modulus] if read_off is None else read_off
+    return bcc_moduli(rotation="free")[modulus], {"xi": bcc_xi(read_off=read_off)}
 
 
 CLAIMS.add("eq7-bcc-xi", bcc_xi)

@@ -171,22 +171,34 @@ def sc_moduli(*, rotation="free", gaps=(), axis=0):
     return cells.cubic_moduli("sc", element="material", rotation=rotation, gaps=_pairs(gaps), axis=axis)
 
 
-def sc_xi(*, gaps=()):
-    """xi of Eq. (8): the simple shear's C3 over K_t / (4R), the pure shear's with rotation prohibited.
+def sc_xi(*, gaps=(), route="simple shear"):
+    """xi of Eq. (8): C3 of the cell over K_t / (4R), the pure shear's with rotation prohibited.
 
-    >>> sc_xi(gaps=sc_gaps("one gap"))
-    1/2
+    ``route``: "simple shear" (C3 of ``sc_C3``, the top layer's force) or "pure shear"
+    (C3 of the pure-shear energy of the material element, ``sc_moduli``): two loadings.
+
+    >>> sc_xi(gaps=sc_gaps("one gap")), sc_xi(gaps=sc_gaps("one gap"), route="pure shear")
+    (1/2, 1/2)
     """
-    return response.xi(sc_C3(gaps=gaps), sc_moduli(rotation="prohibited")["C3"])
+    if route == "simple shear":
+        C3 = sc_C3(gaps=gaps)
+    elif route == "pure shear":
+        C3 = sc_moduli(rotation="free", gaps=gaps)["C3"]
+    else:
+        raise ValueError(f"route = {route!r}: allowed are 'simple shear' and 'pure shear'")
+    return response.xi(C3, sc_moduli(rotation="prohibited")["C3"])
 
 
 def sc_eq8(*, gaps):
-    """C3 of the cell with these gaps and the xi at which it is compared with Eq. (8): (C3, {"xi": ...}).
+    """C3 of the simple shear with these gaps and the xi at which it is compared with Eq. (8): (C3, {"xi": ...}).
+
+    xi comes from the other loading, the pure-shear energy of the material element (``sc_xi(route="pure
+    shear")``): read off the simple shear's own C3 it would agree by construction.
 
     >>> sc_eq8(gaps=sc_gaps("fig7"))
     (0, {'xi': 0})
     """
-    return sc_C3(gaps=gaps), {"xi": sc_xi(gaps=gaps)}
+    return sc_C3(gaps=gaps), {"xi": sc_xi(gaps=gaps, route="pure shear")}
 
 
 @lru_cache(maxsize=None)

@@ -1,18 +1,23 @@
 """Chapter 6, the paper's arrays (Figs. 3 and 5, Sections 2.1-2.2, Appendix A): the array claims, from the cached sweeps.
 
 The sweeps come from ``derivations.arrays`` (rebuild: ``python -m derivations.arrays --rebuild-cache``).
-zeta is the least-squares fit of Eq. (4)* or (6)* over the 20 alphas in (0, 2].
+zeta is the least-squares fit of Eq. (4)* or (6)* over the 20 alphas in (0, 2], linearised
+(1 - c nu = zeta alpha (1 + nu)): the fit every verdict uses; ``array_zetas`` gives it beside the
+least-squares fit in nu (``response.fit_zeta``'s two methods), which weighs the points differently.
 "A match with the rotation-prohibited lone cell" means the fitted zeta rounds
 to 1.00, the precision at which the paper quotes zeta (0.92, 0.97, 0.98): zeta >= 0.995.
 """
 from functools import partial
 
-from .. import arrays
+import numpy as np
+
+from .. import arrays, response
 from .registry import Claims
 
-__all__ = ["CLAIMS", "MATCH_ZETA", "THRESHOLDS", "ZETA_CLAIMS", "array_zeta", "smallest_matching_array",
+__all__ = ["CLAIMS", "MATCH_ZETA", "THRESHOLDS", "ZETA_CLAIMS", "array_zeta", "array_zetas", "smallest_matching_array",
            "first_arrays_reaching", "bcc_needs_more_cells", "array_deviation", "deviation_either_side",
-           "closer_at_small_alpha", "fcc_zeta_above_four_fifths"]
+           "closer_at_small_alpha", "split_zetas", "matches_then_diverges", "array_matches_then_diverges",
+           "fcc_zeta_above_four_fifths", "threshold_margins"]
 
 CLAIMS = Claims()
 
@@ -32,6 +37,15 @@ def array_zeta(*, kind, n):
     0.920973
     """
     return round(arrays.fitted_zeta(kind, n), 6)
+
+
+def array_zetas(*, kind, n):
+    """{"linearised": zeta, "nu": zeta}: both fits of Eq. (4)*/(6)* to the n^3 array (the verdicts use "linearised").
+
+    >>> {k: round(v, 4) for k, v in array_zetas(kind="bcc", n=9).items()}
+    {'linearised': 0.8835, 'nu': 0.8885}
+    """
+    return {method: float(arrays.fitted_zeta(kind, n, method=method)) for method in ("linearised", "nu")}
 
 
 def smallest_matching_array(*, kind):
@@ -97,6 +111,46 @@ def closer_at_small_alpha(*, kind, n, alpha_split=1.0):
     return bool(below < above)
 
 
+def split_zetas(alphas, nu, *, kind, alpha_split=1.0):
+    """(zeta fitted on 0 < alpha <= alpha_split, zeta fitted on alpha > alpha_split) of a curve nu(alpha) (linearised fit).
+
+    >>> a = np.array([0.5, 1.0, 1.5, 2.0])
+    >>> [round(z, 6) for z in split_zetas(a, response.nu_eq4star(a, 1.0, "bcc"), kind="bcc")]
+    [1.0, 1.0]
+    """
+    alphas, nu = np.asarray(alphas, float), np.asarray(nu, float)
+    below, above = (alphas > 0) & (alphas <= alpha_split + 1e-12), alphas > alpha_split + 1e-12
+    if not (below.any() and above.any()):
+        raise ValueError(f"alpha_split = {alpha_split!r}: the curve needs alphas on both sides of it, "
+                         f"got {alphas.min()} to {alphas.max()}")
+    return (float(response.fit_zeta(nu[below], alphas[below], kind)),
+            float(response.fit_zeta(nu[above], alphas[above], kind)))
+
+
+def matches_then_diverges(alphas, nu, *, kind, alpha_split=1.0, match=MATCH_ZETA):
+    """Section 2.2's 27^3 statement, tested quantitatively: the curve matches Eq. (4)/(6) at alpha <= alpha_split
+    (the zeta fitted there reaches ``match``, the cut of every "zeta = 1" claim) and diverges above it (the zeta
+    fitted at alpha > alpha_split is below ``match`` and below the one at small alpha).
+
+    >>> a = np.linspace(0.1, 2.0, 20)
+    >>> exact_then_off = np.where(a <= 1, response.nu_eq4star(a, 1.0, "bcc"), response.nu_eq4star(a, 0.97, "bcc"))
+    >>> matches_then_diverges(a, exact_then_off, kind="bcc"), matches_then_diverges(a, response.nu_eq4star(a, 0.98, "bcc"), kind="bcc")
+    (True, False)
+    """
+    below, above = split_zetas(alphas, nu, kind=kind, alpha_split=alpha_split)
+    return bool(below >= match and above < match and above < below)
+
+
+def array_matches_then_diverges(*, kind, n, alpha_split=1.0):
+    """``matches_then_diverges`` of the cached n^3 array with rotation free.
+
+    >>> array_matches_then_diverges(kind="bcc", n=27)
+    False
+    """
+    alphas, nu = arrays.cached(kind, n, "free")
+    return matches_then_diverges(alphas, nu, kind=kind, alpha_split=alpha_split)
+
+
 def fcc_zeta_above_four_fifths(*, n):
     """Whether the fitted zeta of the FCC n^3 array exceeds the material element's xi = 4/5 (Appendix A).
 
@@ -106,11 +160,45 @@ def fcc_zeta_above_four_fifths(*, n):
     return bool(arrays.fitted_zeta("fcc", n) > 0.8)
 
 
+def threshold_margins():
+    """[(claim id, criterion, threshold, measured, margin)] of the array claims resting on the cut MATCH_ZETA or THRESHOLDS.
+
+    The margin is how far the measurement is on the passing side (negative: it fails the cut).
+
+    >>> [(r[0], r[2], round(r[3], 4)) for r in threshold_margins() if r[0] == "fig3-fcc-zeta-7"]
+    [('fig3-fcc-zeta-7', 0.995, 0.9946)]
+    """
+    rows = []
+    for claim_id, (kind, n) in (("fig3-fcc-zeta-7", ("fcc", 7)), ("fig5-bcc-zeta-27", ("bcc", 27))):
+        zeta = float(arrays.fitted_zeta(kind, n))
+        rows.append((claim_id, f"zeta of the {kind.upper()} {n}^3 array (linearised fit) >=", MATCH_ZETA, zeta,
+                     zeta - MATCH_ZETA))
+    for claim_id, kind in (("s21-fcc-array-min", "fcc"), ("s22-bcc-array-min", "bcc")):
+        n = smallest_matching_array(kind=kind) or max(arrays.ARRAYS[kind])
+        which = "first" if smallest_matching_array(kind=kind) else "largest cached (none reaches the cut)"
+        zeta = float(arrays.fitted_zeta(kind, n))
+        rows.append((claim_id, f"zeta of the {which} {kind.upper()} array, {n}^3 >=", MATCH_ZETA, zeta,
+                     zeta - MATCH_ZETA))
+    alphas, nu = arrays.cached("bcc", 27, "free")
+    below, above = split_zetas(alphas, nu, kind="bcc")
+    rows.append(("s22-bcc-array-27-alpha", "zeta of BCC 27^3 fitted on 0 < alpha <= 1 >=", MATCH_ZETA, below,
+                 below - MATCH_ZETA))
+    rows.append(("s22-bcc-array-27-alpha", "zeta of BCC 27^3 fitted on 1 < alpha <= 2 <", MATCH_ZETA, above,
+                 MATCH_ZETA - above))
+    for z in THRESHOLDS:
+        fcc, bcc = first_arrays_reaching(threshold=z)
+        rows.append(("s22-bcc-more-cells", f"cells per edge to reach zeta >= {z}: BCC {bcc} minus FCC {fcc} >", 0,
+                     (bcc or float("inf")) - fcc, (bcc or float("inf")) - fcc))
+    zeta2 = float(arrays.fitted_zeta("fcc", 2))
+    rows.append(("appA-array-xi-gt", "zeta of the FCC 2^3 array > (the paper's 4/5)", 0.8, zeta2, zeta2 - 0.8))
+    return rows
+
+
 for _claim_id, (_kind, _n) in ZETA_CLAIMS.items():
     CLAIMS.add(_claim_id, partial(array_zeta, kind=_kind, n=_n))
 del _claim_id, _kind, _n
 CLAIMS.add("s21-fcc-array-min", lambda: smallest_matching_array(kind="fcc"))
 CLAIMS.add("s22-bcc-array-min", lambda: smallest_matching_array(kind="bcc"))
 CLAIMS.add("s22-bcc-more-cells", lambda: bcc_needs_more_cells(thresholds=THRESHOLDS))
-CLAIMS.add("s22-bcc-array-27-alpha", lambda: closer_at_small_alpha(kind="bcc", n=27))
+CLAIMS.add("s22-bcc-array-27-alpha", lambda: array_matches_then_diverges(kind="bcc", n=27))
 CLAIMS.add("appA-array-xi-gt", lambda: fcc_zeta_above_four_fifths(n=2))

@@ -13,7 +13,7 @@ from ..symbols import K_n, K_t, alpha, delta11
 
 __all__ = ["CLAIMS", "DEM_AGREEMENT", "SIGNIFICANT", "SLIP_FREE_MU", "LARGE_INCREMENT", "linear_nu", "dem_nu",
            "largest_deviation", "rotation_raises_nu", "largest_force_ratio", "agrees_without_rotation",
-           "agrees_with_rotation", "slip_free", "exact_face_forces", "face_forces_agree", "gaps_form"]
+           "agrees_with_rotation", "slip_free", "exact_face_forces", "face_forces_agree", "gaps_form", "threshold_margins"]
 
 CLAIMS = Claims()
 
@@ -21,8 +21,10 @@ CLAIMS = Claims()
 DEM_AGREEMENT = 1e-4
 #: "Significantly higher": nu with rotation exceeds nu without by more than this, for every alpha > 0.
 SIGNIFICANT = 1e-3
-#: No slip: the largest |F_t| / |F_n| stays below this friction coefficient (any realistic mu is larger).
-SLIP_FREE_MU = 0.01
+#: No slip: the largest |F_t| / |F_n| stays below this friction coefficient, the low end of the friction
+#: coefficients of glass beads (about 0.1 to 0.5; the paper does not give its own). The runs themselves use
+#: mu = 1e4, the largest LAMMPS accepts, so that they cannot slip: the check reads the force ratio instead.
+SLIP_FREE_MU = 0.1
 #: Settings of the gap runs: the lone FCC cell pre-compressed to 0.01 D and loaded by 0.0045 D (D = 2R = 2).
 LARGE_INCREMENT = {"overlap": 0.02, "increment": 0.009}
 
@@ -95,7 +97,7 @@ def agrees_with_rotation(*, kind):
 
 
 def slip_free(*, kind):
-    """Whether |F_t| / |F_n| < SLIP_FREE_MU at every contact of every lone-cell run: no slip for any mu above that.
+    """Whether |F_t| / |F_n| < SLIP_FREE_MU at every contact of every lone-cell run: no slip for a realistic mu.
 
     >>> slip_free(kind="fcc")
     True
@@ -141,6 +143,29 @@ def gaps_form():
     runs = [dem.cached("fcc", 1, r, 0.5, settings=LARGE_INCREMENT) for r in ("free", "prohibited")]
     runs += [dem.cached("fcc", 1, r, a) for r in ("free", "prohibited") for a in dem.ALPHAS]
     return any(run["max_Fn_change_loaded_faces"] > 1e-6 for run in runs)
+
+
+def threshold_margins():
+    """[(claim id, criterion, threshold, measured, margin)] of the DEM claims resting on a threshold we chose.
+
+    >>> [(r[0], r[2], round(r[3], 4)) for r in threshold_margins() if r[0] == "s21-fcc-noslip"]
+    [('s21-fcc-noslip', 0.1, 0.007)]
+    """
+    rows = []
+    for kind, norot, rot, noslip in (("fcc", "s21-fcc-norot-dem", "s21-fcc-rot-dem", "s21-fcc-noslip"),
+                                     ("bcc", "s22-bcc-norot-dem", "s22-bcc-rot-dem", "s22-bcc-noslip")):
+        for claim_id, rotation in ((norot, "prohibited"), (rot, "free")):
+            d = largest_deviation(kind=kind, rotation=rotation)
+            rows.append((claim_id, f"largest |nu_DEM - nu_exact|, lone {kind.upper()}, rotation {rotation} <",
+                         DEM_AGREEMENT, d, DEM_AGREEMENT - d))
+        free, prohibited = dem_nu(kind=kind, n=1, rotation="free"), dem_nu(kind=kind, n=1, rotation="prohibited")
+        rise = min(free[a] - prohibited[a] for a in dem.ALPHAS if a > 0)
+        rows.append((rot, f"smallest rise of nu by rotation over alpha > 0, lone {kind.upper()} >", SIGNIFICANT,
+                     rise, rise - SIGNIFICANT))
+        ratio = largest_force_ratio(kind=kind)
+        rows.append((noslip, f"largest |F_t|/|F_n|, lone {kind.upper()} runs < mu", SLIP_FREE_MU, ratio,
+                     SLIP_FREE_MU - ratio))
+    return rows
 
 
 CLAIMS.add("s21-fcc-norot-dem", lambda: agrees_without_rotation(kind="fcc"))

@@ -21,18 +21,22 @@ __all__ = ["CLAIMS", "NO_CORRELATION_P", "NU12_LIMIT", "SIZE_LIMIT", "STRONG_R2"
            "chang_not_upper_bound", "discrepancy_grows", "eq20_formula", "eq20_line", "fast_spheres_cluster",
            "fits_best", "nu1_nu2_close", "nu_significantly_positive_at_1", "omega_exceeds_10",
            "omega_uncorrelated_with_xi", "omega_xi_correlation", "prior_models_miss", "rotation_effect_grows",
-           "size_deviation", "size_offset", "sizes_share_one_line", "specimen_count", "xi_beta_points",
+           "size_deviation", "size_offset", "sizes_share_one_line", "specimen_count", "threshold_margins", "xi_beta_points",
            "xi_beta_rank_correlation", "xi_correlates_with_beta"]
 
 CLAIMS = Claims()
 
+# The thresholds the book chose where the paper's words have no number; ``threshold_margins`` shows by how
+# much the measurements pass each, and the ledger entries state them.
 #: "Roughly on top of one another": nu_1 and nu_2 of one load differ by at most this (the width of Fig. 8's markers).
 NU12_LIMIT = 0.02
-#: A "strong" correlation of xi with beta D^3 (Section 5): R^2 at least this.
+#: A "strong" correlation of xi with beta D^3 (Section 5): R^2 at least this (|r| >= 0.89, the usual reading of
+#: "strong"; the paper's own line has R^2 = 0.905).
 STRONG_R2 = 0.8
-#: "No correlation": the two-sided p-value of Pearson's r exceeds this.
+#: "No correlation": the two-sided p-value of Pearson's r exceeds this (the conventional 5 % level).
 NO_CORRELATION_P = 0.05
-#: "Independent of size": the large specimens lie within this many rms residuals of the small specimens' line.
+#: "Independent of size" at the resolution of a line: the large specimens lie within this many rms residuals of
+#: the small specimens' line (three standard deviations: not distinguishable from the scatter about it).
 SIZE_LIMIT = 3.0
 
 
@@ -283,6 +287,37 @@ def size_offset(rows, *, equation="15"):
         xl = [summary(r)[f"fit_{equation}"] for r in large if r["g"] == g]
         out.append((g, float(np.mean(xl) - np.mean(xs)), float(np.std(xs, ddof=1)) if len(xs) > 1 else math.nan))
     return out
+
+
+# ------------------------------------------------------------------ the thresholds and their margins
+
+
+def threshold_margins(*, six=None, box=None):
+    """[(claim id, criterion, threshold, measured, margin)] of the chapter's claims that rest on a threshold we chose.
+
+    ``six``/``box``: the rows of the six specimens and of every box specimen (default: the cache's).
+    The margin is how far the measurement is on the passing side of the threshold (negative: it fails).
+
+    >>> rows = threshold_margins()
+    >>> [(r[0], r[2], round(r[3], 3), round(r[4], 3)) for r in rows if r[0] == "s5-xi-beta-corr"]
+    [('s5-xi-beta-corr', 0.8, 0.818, 0.018)]
+    """
+    six = measurements.six() if six is None else six
+    box = measurements.box_rows() if box is None else box
+    r2 = eq20_line(box).r2
+    deviation = size_deviation(box)
+    p = min(omega_xi_correlation(group)[1] for group in by_size(box).values())
+    gaps = sorted(summary(r)["nu12_gap"] for r in six)
+    deciding_gap = gaps[len(gaps) // 2]  # the row that decides "most": over half of the rows within the limit
+    return [
+        ("s5-xi-beta-corr", "R^2 of the Eq. (20) line over every box specimen >=", STRONG_R2, r2, r2 - STRONG_R2),
+        ("s5-size-indep", "large specimens' largest |deviation| from the small ones' line, in rms residuals <=",
+         SIZE_LIMIT, deviation, SIZE_LIMIT - deviation),
+        ("s4-omega-no-corr", "smallest p-value of Pearson's r (rotation ratio vs xi) within a size >",
+         NO_CORRELATION_P, p, p - NO_CORRELATION_P),
+        ("s4-nu1-nu2", "largest |nu_1 - nu_2| of the specimen that decides 'most' (over half) <=", NU12_LIMIT,
+         deciding_gap, NU12_LIMIT - deciding_gap),
+    ]
 
 
 # ------------------------------------------------------------------ the claims

@@ -1828,3 +1828,5 @@
   status: differs
   reason: 'the line through (beta D^3, xi) of every one of our box specimens (both sizes, radius growths 0 to 0.12; xi fitted with Eq. 15) is flatter than Eq. (20) and our xi bends over towards 1 at large beta D^3: Eq. (20) describes the paper''s six specimens, not ours (chapter 10, Fig. 12 redone)'
   notebook: notebooks/10-section4-random-specimens.ipynb
+
+# end of the ledger: 181 entries
