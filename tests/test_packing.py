@@ -174,7 +174,7 @@ def spec_network_contacts(spec):
 def test_periodic_atoms_have_no_walls():
     atoms = packing.to_atoms(packing.specimen("periodic-3430-s1", 0.0))
     assert atoms.pbc.all()
-    with pytest.raises(ValueError, match="no wall masks"):
+    with pytest.raises(ValueError, match="periodic"):
         boundary.walls(atoms, (0, 0, 0))
 
 

@@ -27,26 +27,33 @@ the remaining contact network are set aside too. Rattlers and set-aside
 spheres are REMOVED from the mechanical network (``to_atoms`` leaves them
 out); they are counted and reported, never dropped silently.
 
-    python -m derivations.packing --rebuild        # regenerate every stored configuration (minutes)
-    python -m derivations.packing --statistics     # recompute data/specimens/specimens.json from the stored ones
+    python -m derivations.packing --rebuild        # regenerate every configuration into data/specimens.new/ (minutes)
+    python -m derivations.packing --statistics     # recompute the index into data/specimens/specimens.new.json
+
+Neither overwrites the committed files: each says where it wrote and whether
+the result equals the committed one; add ``--replace`` to write over them.
 """
 import argparse
 import json
+import os
 import sys
 import time
 from pathlib import Path
 
-from .configurations import (CONFIGURATIONS, CONTAINERS, Configuration, GROWTHS, GROWTH_RATE, INDEX_FILE,
-                             SPECIMEN_DIR, check_container, check_count, check_growth, check_tolerance,
-                             generate, load_configuration, save_configuration)
+import numpy as np
+
+from .configurations import (CONFIGURATIONS, CONTAINERS, Configuration, GROWTHS, GROWTH_RATE, INDEX_FILE, INDEX_ROW,
+                             SPECIMEN_DIR, STORED_ARRAYS, check_container, check_count, check_growth,
+                             check_tolerance, generate, load_configuration, read_configuration, read_index,
+                             save_configuration)
 from .specimens import (CONTACT_TOLERANCE, OVERLAP_TOLERANCE, Specimen, Z_MIN, atoms_contacts,
                         atoms_wall_masks, boundary_spheres, characterise, check_no_overlap, clusters,
                         contact_density_D3, fabric, fabric_anisotropy, mechanical_network, overlaps,
                         pairs_within, rattlers, specimen, specimen_contacts, specimen_wall_masks, to_atoms,
                         wall_masks, wall_planes, wall_reach)
 
-__all__ = ["CONTAINERS", "SPECIMEN_DIR", "INDEX_FILE", "GROWTH_RATE", "CONFIGURATIONS", "GROWTHS",
-           "check_count", "check_container", "check_growth", "check_tolerance", "Configuration", "generate",
+__all__ = ["CONTAINERS", "SPECIMEN_DIR", "NEW_DIR", "INDEX_FILE", "GROWTH_RATE", "CONFIGURATIONS", "GROWTHS",
+           "STORED_ARRAYS", "INDEX_ROW", "read_configuration", "read_index", "check_count", "check_container", "check_growth", "check_tolerance", "Configuration", "generate",
            "save_configuration", "load_configuration", "CONTACT_TOLERANCE", "OVERLAP_TOLERANCE", "Z_MIN",
            "Specimen", "specimen", "pairs_within", "overlaps", "check_no_overlap", "wall_planes", "wall_masks",
            "wall_reach", "specimen_wall_masks", "specimen_contacts", "rattlers", "clusters",
@@ -55,19 +62,24 @@ __all__ = ["CONTAINERS", "SPECIMEN_DIR", "INDEX_FILE", "GROWTH_RATE", "CONFIGURA
            "write_index", "rebuild", "main"]
 
 
+#: Where ``--rebuild`` writes its configurations and index unless told ``--replace`` (beside data/specimens/).
+NEW_DIR = SPECIMEN_DIR.with_name("specimens.new")
+
+
 def stored_specimens(*, index_file=INDEX_FILE):
-    """The recorded statistics of every stored specimen (list of dicts, from specimens.json).
+    """The recorded statistics of every stored specimen (list of dicts, from specimens.json, checked on load).
 
     >>> rows = stored_specimens()
     >>> len(rows), rows[0]["name"]
     (56, 'box-3430-s1-g0')
     """
-    return json.loads(Path(index_file).read_text())["specimens"]
+    return read_index(index_file)["specimens"]
 
 
-def write_index(*, index_file=INDEX_FILE):
-    """Recompute the statistics of every stored configuration at every growth and write specimens.json.
+def write_index(*, index_file=INDEX_FILE, directory=SPECIMEN_DIR):
+    """Recompute the statistics of every configuration in ``directory`` at every growth and write specimens.json.
 
+    The file is written atomically (a temporary file renamed over it).
     Skipped as a doctest: it characterises all seven stored configurations at eight growths (seconds).
 
     >>> import tempfile
@@ -78,12 +90,20 @@ def write_index(*, index_file=INDEX_FILE):
     rows = []
     for name in _progress(list(CONFIGURATIONS), "statistics"):
         load_configuration.cache_clear()
+        config = load_configuration(name, Path(directory))
         for g in GROWTHS:
-            rows.append(characterise(specimen(name, g)))
+            rows.append(characterise(Specimen(config, check_growth(g))))
     protocol = ("radii scaled by 1 + g about fixed centres; contact: centre distance <= 2R(1 + tol); rattlers "
                 f"(< {Z_MIN} sphere + wall contacts, repeated) and spheres outside the largest cluster removed")
-    Path(index_file).write_text(json.dumps({"protocol": protocol, "growths": list(GROWTHS), "specimens": rows},
-                                           indent=1) + "\n")
+    text = json.dumps({"protocol": protocol, "growths": list(GROWTHS), "specimens": rows}, indent=1) + "\n"
+    index_file = Path(index_file)
+    index_file.parent.mkdir(parents=True, exist_ok=True)
+    tmp = index_file.with_name(f".{index_file.name}.tmp{os.getpid()}")
+    try:
+        tmp.write_text(text)
+        os.replace(tmp, index_file)
+    finally:
+        tmp.unlink(missing_ok=True)
     return rows
 
 
@@ -96,43 +116,107 @@ def _progress(items, desc):
     return items
 
 
-def rebuild(*, names=None):
-    """Regenerate the stored configurations (all, or the named ones) and the statistics index.
+def rebuild(*, names=None, directory=SPECIMEN_DIR):
+    """Regenerate the stored configurations (all, or the named ones) into ``directory``, then its index.
 
-    Skipped as a doctest: it regenerates the stored configurations (minutes) and rewrites their files.
+    The index (``directory``/specimens.json) is rewritten when the directory
+    holds every configuration; the return value is its rows, else None.
+    Unknown names are refused before anything is generated. Skipped as a
+    doctest: it regenerates the stored configurations (minutes).
 
-    >>> len(rebuild())  # doctest: +SKIP
+    >>> len(rebuild(directory=NEW_DIR))  # doctest: +SKIP
     56
+    >>> rebuild(names=["box-1-s9"])
+    Traceback (most recent call last):
+    ...
+    ValueError: unknown configurations ['box-1-s9']: stored are box-3430-s1, box-3430-s2, box-3430-s3, periodic-3430-s1, box-29660-s1, box-29660-s2, box-29660-s3
     """
+    unknown = sorted(set(names or ()) - set(CONFIGURATIONS))
+    if unknown:
+        raise ValueError(f"unknown configurations {unknown}: stored are {', '.join(CONFIGURATIONS)}")
+    directory = Path(directory)
     for name in _progress(list(names or CONFIGURATIONS), "packing"):
         n, container, seed = CONFIGURATIONS[name]
         start = time.process_time()
         config = check_no_overlap(generate(n, container=container, seed=seed, name=name))
-        save_configuration(config)
+        save_configuration(config, directory=directory)
         print(f"{name}: phi = {config.packing_fraction:.4f}, {time.process_time() - start:.0f} s CPU", file=sys.stderr)
     load_configuration.cache_clear()
-    if all((SPECIMEN_DIR / f"{name}.npz").exists() for name in CONFIGURATIONS):
-        return write_index()
+    if all((directory / f"{name}.npz").exists() for name in CONFIGURATIONS):
+        return write_index(index_file=directory / INDEX_FILE.name, directory=directory)
     return None
 
 
-def main(argv=None):
-    """``python -m derivations.packing``: with no option it prints its help and writes nothing.
+def _compared(new, old):
+    """'identical to' or 'differs from' the committed file ``old``, for the command line's report.
 
-    >>> main([])  # doctest: +ELLIPSIS
-    usage: python -m derivations.packing [-h] ...
-    0
+    Configurations (npz) are compared by content: the archive's bytes carry the time it was written.
+    """
+    if not old.exists():
+        same = False
+    elif new.suffix == ".npz":
+        a, b = read_configuration(new), read_configuration(old)
+        same = (a.n, a.container, a.seed, a.L, a.R0, a.status) == (b.n, b.container, b.seed, b.L, b.R0, b.status) \
+            and np.array_equal(a.positions, b.positions)
+    else:
+        same = new.read_bytes() == old.read_bytes()
+    return f"{'identical to' if same else 'differs from'} the committed {old}"
+
+
+def main(argv=None):
+    """``python -m derivations.packing``: with no option it prints its usage and exits with status 2.
+
+    ``--rebuild`` regenerates the configurations into data/specimens.new/ and
+    ``--statistics`` the index into data/specimens/specimens.new.json, beside
+    the committed files; ``--replace`` writes over the committed ones.
+
+    >>> main([])  # the usage goes to stderr
+    2
+    >>> try:
+    ...     main(["--stat"])  # abbreviations are refused
+    ... except SystemExit as stop:
+    ...     stop.code
+    2
     """
     parser = argparse.ArgumentParser(prog="python -m derivations.packing", description=__doc__.splitlines()[0],
                                      allow_abbrev=False)
-    parser.add_argument("--rebuild", action="store_true", help="regenerate every stored configuration and the index")
-    parser.add_argument("--only", nargs="*", help="with --rebuild: only these configurations")
-    parser.add_argument("--statistics", action="store_true", help="recompute specimens.json from the stored files")
+    parser.add_argument("--rebuild", action="store_true",
+                        help=f"regenerate every stored configuration and the index, into {NEW_DIR}")
+    parser.add_argument("--only", nargs="+", metavar="NAME", help="with --rebuild: only these configurations")
+    parser.add_argument("--statistics", action="store_true",
+                        help=f"recompute the index of the stored files into {INDEX_FILE.with_suffix('.new.json')}")
+    parser.add_argument("--replace", action="store_true",
+                        help=f"with --rebuild or --statistics: write over the committed files in {SPECIMEN_DIR}")
     args = parser.parse_args(argv)
+    if args.rebuild and args.statistics:
+        parser.error("--rebuild recomputes the index too: give --rebuild or --statistics, not both")
+    if args.only is not None and not args.rebuild:
+        parser.error("--only NAME needs --rebuild (it names the configurations to regenerate)")
+    if args.replace and not (args.rebuild or args.statistics):
+        parser.error("--replace needs --rebuild or --statistics (it says where they write)")
+    if args.only:
+        unknown = sorted(set(args.only) - set(CONFIGURATIONS))
+        if unknown:
+            parser.error(f"--only: unknown configurations {unknown}: stored are {', '.join(CONFIGURATIONS)}")
     if args.rebuild:
-        rebuild(names=args.only)
+        directory = SPECIMEN_DIR if args.replace else NEW_DIR
+        rows = rebuild(names=args.only, directory=directory)
+        wrote = [directory / f"{name}.npz" for name in (args.only or CONFIGURATIONS)]
+        for path in wrote:
+            print(f"wrote {path}" + ("" if args.replace else f", {_compared(path, SPECIMEN_DIR / path.name)}"))
+        if rows is None:
+            print(f"the index was not written: {directory} does not hold every configuration "
+                  f"(rebuild the others there, or rerun with --replace)")
+        else:
+            index = directory / INDEX_FILE.name
+            print(f"wrote {index}" + ("" if args.replace else f", {_compared(index, INDEX_FILE)}"))
     elif args.statistics:
-        write_index()
+        index = INDEX_FILE if args.replace else INDEX_FILE.with_suffix(".new.json")
+        write_index(index_file=index)
+        print(f"wrote {index}" + ("" if args.replace else f", {_compared(index, INDEX_FILE)}; "
+                                  "rerun with --replace to write over it"))
     else:
-        parser.print_help()
+        parser.print_usage(sys.stderr)
+        print(f"{parser.prog}: nothing to do: give --rebuild or --statistics (see --help)", file=sys.stderr)
+        return 2
     return 0

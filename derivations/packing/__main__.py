@@ -1,5 +1,7 @@
 """``python -m derivations.packing``: the command line of ``derivations.packing`` (``--rebuild``, ``--statistics``)."""
+import sys
+
 from . import main
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

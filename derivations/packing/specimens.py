@@ -110,7 +110,7 @@ def check_no_overlap(config, *, tol=OVERLAP_TOLERANCE):
     if len(d):
         k = int(np.argmin(d))
         raise ValueError(f"{config.name}: {len(d)} overlaps beyond tolerance {tol:g}; worst spheres {i[k]} and {j[k]} "
-                         f"at centre distance {d[k]:.9g} < 2R0 = {2 * config.R0:g}")
+                         f"overlap by {2 * config.R0 - d[k]:.6g}, at centre distance {d[k]:.9g} < 2R0 = {2 * config.R0:g}")
     return config
 
 
