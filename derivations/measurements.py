@@ -11,12 +11,20 @@ rebuild it:
 
     python -m derivations.measurements --rebuild-cache      # every stored specimen (about an hour)
     python -m derivations.measurements --rebuild-cache --only box-3430-s1
+
+The command writes ``measurements.new.json`` and ``rotations.new.npz`` beside
+the committed files (which it never touches unless given ``--replace``).
+Every cache file is checked against its schema when read
+(``validate.InvalidFile`` names the file and what is wrong).
 """
 import argparse
 import json
+import math
 import os
 import sys
 import time
+import zipfile
+import zlib
 from contextlib import contextmanager
 from functools import lru_cache
 from pathlib import Path
@@ -24,16 +32,31 @@ from pathlib import Path
 import numpy as np
 
 from . import fitting, packing
+from .validate import InvalidFile
 from .loading import (ALPHAS, measured_ratios, measured_ratios_at, solve_all, specimen_atoms, sweep_wall_forces,
                       uniaxial_problems)
 from .rotations import clustering, max_over_rms, rotation_magnitudes
 
-__all__ = ["CACHE_FILE", "FIG9_GROWTH", "LARGE_GROWTHS", "ROTATIONS_FILE", "SIX", "box_rows", "cached", "key", "main",
-           "measure", "measured", "rebuild_cache", "six", "specimens_to_measure", "statistics", "store_rotations",
-           "stored_rotations", "summary"]
+__all__ = ["CACHE_FILE", "FIG9_GROWTH", "LARGE_GROWTHS", "NEW_CACHE_FILE", "NEW_ROTATIONS_FILE", "ROTATIONS_FILE",
+           "ROW_FIELDS", "SIX", "box_rows", "cached", "key", "main", "measure", "measured", "read_cache",
+           "rebuild_cache", "six", "specimens_to_measure", "statistics", "store_rotations", "stored_rotations",
+           "summary"]
 
 CACHE_FILE = Path(__file__).with_name("data") / "cache" / "measurements.json"
 ROTATIONS_FILE = Path(__file__).with_name("data") / "cache" / "rotations.npz"
+#: Where the command line's rebuild writes unless told ``--replace``: beside the committed files.
+NEW_CACHE_FILE = CACHE_FILE.with_name("measurements.new.json")
+NEW_ROTATIONS_FILE = ROTATIONS_FILE.with_name("rotations.new.npz")
+REBUILD = "python -m derivations.measurements --rebuild-cache"
+
+#: The fields of one stored measurement (a row of the cache), in the order ``measure`` writes them.
+ROW_FIELDS = ("name", "g", "spheres", "contacts", "alphas", "mechanisms_free", "forces_free", "alpha0_failure_free",
+              "omega_ratio", "clusters", "seconds_free", "mechanisms_prohibited", "forces_prohibited",
+              "alpha0_failure_prohibited", "seconds_prohibited")
+#: The fields of each clustering of a row (``rotations.clustering``), at the factors 2, 5 and 10.
+CLUSTER_FIELDS = {"count": "count", "neighbour_fraction": "fraction", "neighbour_fraction_random": "fraction",
+                  "neighbour_fraction_random_max": "fraction", "largest_cluster": "count"}
+CLUSTER_FACTORS = ("2.0", "5.0", "10.0")
 
 #: The radius growths measured on the 29 660-sphere configurations (all eight on the 3430-sphere ones).
 LARGE_GROWTHS = (0.005, 0.02, 0.05, 0.12)
@@ -135,22 +158,25 @@ def rebuild_cache(*, only=None, path=CACHE_FILE, rotations_path=ROTATIONS_FILE, 
     ValueError: unknown configurations ['box-1-s9']: stored are box-3430-s1, box-3430-s2, ..., box-29660-s3
     """
     path = Path(path)
-    data = json.loads(path.read_text()) if path.exists() else {"alphas": list(ALPHAS), "specimens": {}}
     unknown = sorted(set(only or ()) - set(packing.CONFIGURATIONS))
     if unknown:
         raise ValueError(f"unknown configurations {unknown}: stored are {', '.join(packing.CONFIGURATIONS)}")
+    data = _read_cache(path) if path.exists() else {"alphas": list(ALPHAS), "specimens": {}}
+    if data["alphas"] != list(ALPHAS):
+        raise InvalidFile(path, f"it was measured at alphas {data['alphas']}, not the package's ALPHAS: "
+                                "rebuild into another file")
     todo = [(n, g) for n, g in specimens_to_measure() if not only or n in only]
     if resume:
         todo = [(n, g) for n, g in todo if key(n, g) not in data["specimens"]]
     for name, g in (progress or (lambda x: x))(todo):
-        if resume and path.exists() and key(name, g) in json.loads(path.read_text())["specimens"]:
+        if resume and path.exists() and key(name, g) in _read_cache(path)["specimens"]:
             continue  # another run measured it meanwhile
         row = measure(name, g)
         magnitudes = row.pop("_magnitudes")
         with _locked(path):
             if g == FIG9_GROWTH:
                 store_rotations(name, g, magnitudes, path=rotations_path)
-            data = json.loads(path.read_text()) if path.exists() else data  # merge with what another run wrote
+            data = _read_cache(path) if path.exists() else data  # merge with what another run wrote
             data["specimens"][key(name, g)] = row
             _replace(path, lambda tmp: tmp.write_text(json.dumps(data, indent=0) + "\n"))
         print(f"{key(name, g)}: {data['specimens'][key(name, g)]['seconds_free']} s free", file=sys.stderr)
@@ -160,6 +186,8 @@ def rebuild_cache(*, only=None, path=CACHE_FILE, rotations_path=ROTATIONS_FILE, 
 def store_rotations(name, g, magnitudes, *, path=ROTATIONS_FILE):
     """Add one specimen's |R theta| (z load, alpha = 1, rotation free; float32) to the npz of Fig. 9.
 
+    The file is checked before it is added to and written atomically.
+
     >>> import tempfile
     >>> path = Path(tempfile.mkdtemp()) / "rotations.npz"
     >>> store_rotations("box-3430-s1", 0.02, [1.0, 2.5], path=path)
@@ -167,29 +195,171 @@ def store_rotations(name, g, magnitudes, *, path=ROTATIONS_FILE):
     array([1. , 2.5])
     """
     path = Path(path)
-    stored = dict(np.load(path)) if path.exists() else {}
-    stored[key(name, g)] = np.asarray(magnitudes, np.float32)
-    _replace(path, lambda tmp: np.savez_compressed(open(tmp, "wb"), **stored))
+    magnitudes = np.asarray(magnitudes, np.float32)
+    if magnitudes.ndim != 1 or not (np.all(np.isfinite(magnitudes)) and np.all(magnitudes >= 0)):
+        raise ValueError(f"the rotations of {key(name, g)} must be one finite |R theta| >= 0 per sphere")
+    stored = _read_rotations(path) if path.exists() else {}
+    stored[key(name, g)] = magnitudes
+
+    def write(tmp):
+        with open(tmp, "wb") as out:
+            np.savez_compressed(out, **stored)
+
+    _replace(path, write)
 
 
 def stored_rotations(name, g, *, path=ROTATIONS_FILE):
     """The stored |R theta| of a specimen's spheres (z load, alpha = 1, rotation free), in ``to_atoms`` order.
 
+    The file is checked on load: an npz archive of 1-D arrays of finite
+    values >= 0 named by ``key``; where the measurement cache written with
+    it (measurements.json beside rotations.npz, measurements.new.json beside
+    rotations.new.npz) holds the specimen, one value per sphere of it.
+
     >>> stored_rotations("box-3430-s1", 0.02).shape
     (3403,)
     """
-    with np.load(path) as stored:
-        if key(name, g) not in stored:
-            raise KeyError(f"no stored rotations for {key(name, g)!r}: stored are {sorted(stored)}")
-        return stored[key(name, g)].astype(float)
+    stored = _read_rotations(path)
+    if key(name, g) not in stored:
+        raise KeyError(f"no stored rotations for {key(name, g)!r} in {Path(path).name}: stored are {sorted(stored)}")
+    values = stored[key(name, g)].astype(float)
+    cache = Path(path).with_name(Path(path).name.replace("rotations", "measurements").replace(".npz", ".json"))
+    if cache != Path(path) and cache.exists():
+        rows = _read_cache(cache)["specimens"]
+        if key(name, g) in rows and rows[key(name, g)]["spheres"] != len(values):
+            raise InvalidFile(path, f"{key(name, g)} has {len(values)} rotations, but {cache.name} measured "
+                                    f"{rows[key(name, g)]['spheres']} spheres: rebuild both with {REBUILD}")
+    return values
+
+
+def _read_rotations(path):
+    """Every array of the rotations npz, checked (InvalidFile naming the file)."""
+    path = Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(f"{path} is missing: run {REBUILD}")
+    try:
+        archive = np.load(path, allow_pickle=False)
+        if not isinstance(archive, np.lib.npyio.NpzFile):
+            raise InvalidFile(path, "it holds a single array, not an npz archive of rotations")
+        with archive as f:
+            stored = {k: f[k] for k in f.files}
+    except (OSError, ValueError, EOFError, zipfile.BadZipFile, zlib.error) as error:
+        if isinstance(error, InvalidFile):
+            raise
+        raise InvalidFile(path, f"it is not a readable npz archive ({error}): rebuild it with {REBUILD}") from None
+    for k, values in stored.items():
+        if not values.ndim == 1 or values.dtype.kind != "f":
+            raise InvalidFile(path, f"{k} has shape {values.shape} and dtype {values.dtype}: one float per sphere")
+        bad = np.flatnonzero(~(np.isfinite(values) & (values >= 0)))
+        if bad.size:
+            raise InvalidFile(path, f"{k}: sphere {int(bad[0])} has |R theta| = {values[bad[0]]}, not a finite "
+                                    "value >= 0")
+    return stored
+
+
+def read_cache(path=CACHE_FILE):
+    """A measurement cache file, read and checked against its schema (a fresh dict; ``cached`` keeps one).
+
+    Checked: valid JSON, an object {"alphas": [...], "specimens": {key: row}},
+    every row with the fields of ``ROW_FIELDS`` under its own ``key``, a
+    stored configuration and growth, whole counts, forces of shape
+    (3 loads, alphas, 3) and finite (null only at alpha = 0 where the row
+    records why alpha = 0 failed), finite rotation ratios and clusters.
+    A file that fails raises ``validate.InvalidFile`` naming it and the entry.
+
+    >>> sorted(read_cache())
+    ['alphas', 'specimens']
+    """
+    return _read_cache(path)
+
+
+def _read_cache(path):
+    path = Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(f"{path} is missing: run {REBUILD}")
+    try:
+        data = json.loads(path.read_text())
+    except (UnicodeDecodeError, ValueError) as error:
+        raise InvalidFile(path, f"it is not valid JSON ({error}): rebuild it with {REBUILD}") from None
+    if not isinstance(data, dict) or set(data) != {"alphas", "specimens"}:
+        have = sorted(data) if isinstance(data, dict) else type(data).__name__
+        raise InvalidFile(path, f"it must be an object with the keys alphas, specimens; it has {have}")
+    alphas = data["alphas"]
+    if not (isinstance(alphas, list) and alphas and all(_real(a) and a >= 0 for a in alphas)):
+        raise InvalidFile(path, f"alphas = {alphas!r} must be a non-empty list of finite numbers >= 0")
+    if not isinstance(data["specimens"], dict):
+        raise InvalidFile(path, f"specimens must be an object of rows, not {type(data['specimens']).__name__}")
+    for name, row in data["specimens"].items():
+        problem = _row_problem(name, row, alphas)
+        if problem:
+            raise InvalidFile(path, f"specimen {name!r}: {problem}")
+    return data
+
+
+def _real(x):
+    return isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x)
+
+
+def _count(x):
+    return isinstance(x, int) and not isinstance(x, bool) and x >= 0
+
+
+def _row_problem(name, row, alphas):
+    """What is wrong with one row of the cache, or None."""
+    if not isinstance(row, dict) or set(row) != set(ROW_FIELDS):
+        have = set(row) if isinstance(row, dict) else set()
+        return f"it must have the fields of ROW_FIELDS; missing {sorted(set(ROW_FIELDS) - have)}, " \
+               f"unknown {sorted(have - set(ROW_FIELDS))}"
+    if row["name"] not in packing.CONFIGURATIONS:
+        return f"name = {row['name']!r} is not a stored configuration ({', '.join(packing.CONFIGURATIONS)})"
+    if not (_real(row["g"]) and row["g"] in packing.GROWTHS):
+        return f"g = {row['g']!r} is not one of the growths {list(packing.GROWTHS)}"
+    if name != key(row["name"], row["g"]):
+        return f"it is stored under {name!r}, but its name and g give {key(row['name'], row['g'])!r}"
+    if row["alphas"] != alphas:
+        return "its alphas differ from the file's"
+    for field in ("spheres", "contacts", "mechanisms_free", "mechanisms_prohibited"):
+        if not _count(row[field]):
+            return f"{field} = {row[field]!r} must be a whole number >= 0"
+    if not row["spheres"] >= 1:
+        return "spheres = 0: a measured specimen has spheres"
+    for field in ("seconds_free", "seconds_prohibited"):
+        if not (_real(row[field]) and row[field] >= 0):
+            return f"{field} = {row[field]!r} must be a finite number >= 0"
+    for rotation in ("free", "prohibited"):
+        failed, forces = row[f"alpha0_failure_{rotation}"], row[f"forces_{rotation}"]
+        if failed is not None and not isinstance(failed, str):
+            return f"alpha0_failure_{rotation} = {failed!r} must be null or the reason alpha = 0 failed"
+        if not (isinstance(forces, list) and len(forces) == 3
+                and all(isinstance(load, list) and len(load) == len(alphas) for load in forces)):
+            return f"forces_{rotation} must hold 3 loads x {len(alphas)} alphas"
+        for k, load in enumerate(forces):
+            for a, F in zip(alphas, load):
+                if F is None and failed is not None and a == 0:
+                    continue
+                if not (isinstance(F, list) and len(F) == 3 and all(_real(x) for x in F)):
+                    return f"forces_{rotation}, load {k}, alpha = {a}: {F!r} must be 3 finite wall forces"
+    ratios = row["omega_ratio"]
+    if not (isinstance(ratios, list) and len(ratios) == 3 and all(_real(x) and x >= 1 - 1e-9 for x in ratios)):
+        return f"omega_ratio = {ratios!r} must be 3 finite ratios max / rms >= 1"
+    clusters = row["clusters"]
+    if not (isinstance(clusters, dict) and set(clusters) == set(CLUSTER_FACTORS)):
+        return f"clusters must be an object with the factors {', '.join(CLUSTER_FACTORS)}"
+    for factor, c in clusters.items():
+        if not (isinstance(c, dict) and set(c) == set(CLUSTER_FIELDS)):
+            return f"clusters[{factor!r}] must have the fields {', '.join(CLUSTER_FIELDS)}"
+        for field, kind in CLUSTER_FIELDS.items():
+            ok = _count(c[field]) if kind == "count" else _real(c[field]) and 0 <= c[field] <= 1
+            if not ok:
+                return f"clusters[{factor!r}][{field!r}] = {c[field]!r} must be a " + \
+                    ("whole number >= 0" if kind == "count" else "fraction in [0, 1]")
+    return None
 
 
 @lru_cache(maxsize=None)
 def _cache(path):
-    """The parsed cache file, read once per path (every caller passes the path: one cache entry per file)."""
-    if not Path(path).exists():
-        raise FileNotFoundError(f"{path} is missing: run python -m derivations.measurements --rebuild-cache")
-    return json.loads(Path(path).read_text())
+    """The parsed and checked cache file, read once per path (every caller passes the path: one entry per file)."""
+    return _read_cache(path)
 
 
 def cached(name, g, *, path=CACHE_FILE):
@@ -286,8 +456,14 @@ def _summary(row):
 
 
 def main(argv=None):
-    """``python -m derivations.measurements``: without ``--rebuild-cache`` it prints its help and writes nothing.
+    """``python -m derivations.measurements``: without ``--rebuild-cache`` it prints its usage and exits with status 2.
 
+    ``--rebuild-cache`` measures into ``NEW_CACHE_FILE`` and
+    ``NEW_ROTATIONS_FILE``, beside the committed cache, unless given
+    ``--replace``; ``--only`` and ``--resume`` need ``--rebuild-cache``.
+
+    >>> main([])  # the usage goes to stderr
+    2
     >>> try:
     ...     main(["--rebuild"])  # abbreviations are refused
     ... except SystemExit as stop:
@@ -296,19 +472,37 @@ def main(argv=None):
     """
     parser = argparse.ArgumentParser(prog="python -m derivations.measurements", description=__doc__.splitlines()[0],
                                      allow_abbrev=False)
-    parser.add_argument("--rebuild-cache", action="store_true", help="measure the stored specimens into the cache")
-    parser.add_argument("--only", nargs="*", help="with --rebuild-cache: only these configurations")
-    parser.add_argument("--resume", action="store_true", help="with --rebuild-cache: skip specimens already cached")
+    parser.add_argument("--rebuild-cache", action="store_true",
+                        help=f"measure the stored specimens into {NEW_CACHE_FILE.name} (about an hour)")
+    parser.add_argument("--only", nargs="+", metavar="NAME", help="with --rebuild-cache: only these configurations")
+    parser.add_argument("--resume", action="store_true",
+                        help="with --rebuild-cache: skip specimens the file written already holds")
+    parser.add_argument("--replace", action="store_true",
+                        help=f"with --rebuild-cache: write into the committed {CACHE_FILE.name} and "
+                             f"{ROTATIONS_FILE.name} instead of beside them")
     args = parser.parse_args(argv)
     if not args.rebuild_cache:
-        parser.print_help()
-        return 0
+        for flag, given in (("--only NAME", args.only is not None), ("--resume", args.resume),
+                            ("--replace", args.replace)):
+            if given:
+                parser.error(f"{flag} needs --rebuild-cache (without it nothing is measured)")
+        parser.print_usage(sys.stderr)
+        print(f"{parser.prog}: nothing to do: give --rebuild-cache (see --help)", file=sys.stderr)
+        return 2
+    unknown = sorted(set(args.only or ()) - set(packing.CONFIGURATIONS))
+    if unknown:
+        parser.error(f"--only: unknown configurations {unknown}: stored are {', '.join(packing.CONFIGURATIONS)}")
+    path, rotations_path = (CACHE_FILE, ROTATIONS_FILE) if args.replace else (NEW_CACHE_FILE, NEW_ROTATIONS_FILE)
     progress = None
     if sys.stderr.isatty():
         from tqdm import tqdm
 
         progress = tqdm
-    rebuild_cache(only=args.only, progress=progress, resume=args.resume)
+    data = rebuild_cache(only=args.only, path=path, rotations_path=rotations_path, progress=progress,
+                         resume=args.resume)
+    print(f"wrote {path} ({len(data['specimens'])} specimens) and {rotations_path}"
+          + ("" if args.replace else f", beside the committed {CACHE_FILE.name}, which is unchanged: compare, then "
+                                     "rerun with --replace to write into the committed cache"))
     return 0
 
 

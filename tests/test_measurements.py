@@ -89,16 +89,17 @@ def test_unknown_configuration_is_named(tmp_path):
     assert not (tmp_path / "m.json").exists()
 
 
-def test_the_command_line_without_rebuild_prints_help_and_writes_nothing(capsys):
-    assert M.main([]) == 0
-    out = capsys.readouterr().out
-    assert "usage: python -m derivations.measurements" in out
-    assert all(flag in out for flag in ("--rebuild-cache", "--only", "--resume"))
+def test_the_command_line_without_rebuild_prints_its_usage_and_fails(capsys):
+    assert M.main([]) == 2
+    err = capsys.readouterr().err
+    assert "usage: python -m derivations.measurements" in err and "nothing to do" in err
+    assert all(flag in err for flag in ("--rebuild-cache", "--only", "--resume", "--replace"))
 
 
-def test_the_command_line_refuses_an_unknown_configuration_before_measuring():
-    with pytest.raises(ValueError, match="unknown configurations \\['box-1-s9'\\]"):
+def test_the_command_line_refuses_an_unknown_configuration_before_measuring(capsys):
+    with pytest.raises(SystemExit) as stop:
         M.main(["--rebuild-cache", "--only", "box-1-s9"])
+    assert stop.value.code == 2 and "unknown configurations ['box-1-s9']" in capsys.readouterr().err
 
 
 def test_correlation_of_constant_values_is_refused():
