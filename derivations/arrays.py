@@ -4,7 +4,9 @@ The sweeps are those of Section 2: uniaxial strain along x between
 frictionless walls through the outer centres, lateral walls fixed, rotation
 free or prohibited, 21 values of alpha in [0, 2]. They are solved on one
 octant (``solve.octant_problem``) with the Krylov sweep, and stored in
-``data/cache/arrays.json`` keyed by their inputs. Rebuild:
+``data/cache/arrays.json`` keyed by their inputs, checked against its schema
+when read (``validate.InvalidFile`` names the file and the entry). Rebuild
+(into ``arrays.new.json`` beside the committed file; ``--replace`` writes over it):
 
     python -m derivations.arrays --rebuild-cache
 
@@ -14,18 +16,25 @@ octant (``solve.octant_problem``) with the Krylov sweep, and stored in
 """
 import argparse
 import json
+import math
+import os
 import sys
+from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
 
 from . import contacts, lattice, response, solve, stiffness
+from .validate import InvalidFile
 
-__all__ = ["ALPHAS", "ARRAYS", "CACHE_FILE", "ROTATIONS", "VERSION", "affine_moments", "boundary_planes", "cached",
-           "eq_no_rotation", "fitted_zeta", "key", "main", "pointwise_zeta", "rebuild_cache", "smallest_array_with_zeta",
-           "sweep"]
+__all__ = ["ALPHAS", "ARRAYS", "CACHE_FILE", "NEW_CACHE_FILE", "ROTATIONS", "VERSION", "affine_moments",
+           "boundary_planes", "cached", "eq_no_rotation", "fitted_zeta", "key", "main", "pointwise_zeta", "read_cache",
+           "rebuild_cache", "smallest_array_with_zeta", "sweep"]
 
 CACHE_FILE = Path(__file__).with_name("data") / "cache" / "arrays.json"
+#: Where the command line's rebuild writes unless told ``--replace``: beside the committed cache.
+NEW_CACHE_FILE = CACHE_FILE.with_name("arrays.new.json")
+REBUILD = "python -m derivations.arrays --rebuild-cache"
 #: The paper's arrays: FCC n = 1, 2, 3, 7 (Fig. 3) and BCC n = 1, 9, 18, 27 (Fig. 5), and the sizes between.
 ARRAYS = {"fcc": (1, 2, 3, 4, 5, 6, 7, 8), "bcc": (1, 2, 3, 5, 9, 12, 18, 27)}
 ALPHAS = tuple(round(0.1 * k, 10) for k in range(21))
@@ -52,7 +61,7 @@ def sweep(kind, n, rotation, *, alphas=ALPHAS):
 
 
 def rebuild_cache(*, path=CACHE_FILE, progress=None):
-    """Compute every sweep of ``ARRAYS`` x ``ROTATIONS`` and write the cache file.
+    """Compute every sweep of ``ARRAYS`` x ``ROTATIONS`` and write the cache file (atomically).
 
     Skipped as a doctest: it recomputes all 32 sweeps (BCC arrays up to n = 27) and rewrites the cache file.
 
@@ -69,9 +78,15 @@ def rebuild_cache(*, path=CACHE_FILE, progress=None):
         entries[key(kind, n, rot)] = {"kind": kind, "n": n, "rotation": rot, "alphas": list(ALPHAS),
                                       "nu": [float(x) for x in sweep(kind, n, rot)],
                                       "spheres": lattice.sphere_count(kind, n)}
+    path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(json.dumps({"version": VERSION, "command": "python -m derivations.arrays --rebuild-cache",
-                                "sweeps": entries}, indent=0) + "\n")
+    text = json.dumps({"version": VERSION, "command": REBUILD, "sweeps": entries}, indent=0) + "\n"
+    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
+    try:
+        tmp.write_text(text)
+        os.replace(tmp, path)
+    finally:
+        tmp.unlink(missing_ok=True)
     return entries
 
 
@@ -82,12 +97,78 @@ def cached(kind, n, rotation, *, path=CACHE_FILE):
     >>> len(alphas), float(alphas[10]), round(float(nu[10]), 6)
     (21, 1.0, 0.019612)
     """
-    entries = json.loads(Path(path).read_text())["sweeps"]
+    entries = read_cache(path)["sweeps"]
     k = key(kind, n, rotation)
     if k not in entries:
         raise KeyError(f"no cached sweep {k!r}: run python -m derivations.arrays --rebuild-cache")
     e = entries[k]
     return np.array(e["alphas"]), np.array(e["nu"])
+
+
+def read_cache(path=CACHE_FILE):
+    """The cache file of the sweeps, checked against its schema (kept while the file is unchanged).
+
+    Checked: valid JSON; the keys version (``VERSION``), command, sweeps;
+    every sweep with the fields kind, n, rotation, alphas, nu, spheres stored
+    under its own ``key``, a lattice kind, a size n >= 1, a rotation of
+    ``ROTATIONS``, as many finite nu as alphas. A file that fails raises
+    ``validate.InvalidFile`` naming it and the sweep.
+
+    >>> len(read_cache()["sweeps"])
+    32
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(f"{path} is missing: run {REBUILD}")
+    stat = path.stat()
+    return _read_cache(str(path), stat.st_mtime_ns, stat.st_size)
+
+
+@lru_cache(maxsize=4)
+def _read_cache(path, mtime_ns, size):
+    try:
+        data = json.loads(Path(path).read_text())
+    except (UnicodeDecodeError, ValueError) as error:
+        raise InvalidFile(path, f"it is not valid JSON ({error}): rebuild it with {REBUILD}") from None
+    if not isinstance(data, dict) or set(data) != {"version", "command", "sweeps"}:
+        have = sorted(data) if isinstance(data, dict) else type(data).__name__
+        raise InvalidFile(path, f"it must be an object with the keys command, sweeps, version; it has {have}")
+    if data["version"] != VERSION:
+        raise InvalidFile(path, f"version = {data['version']!r}, this package reads version {VERSION}: "
+                                f"rebuild it with {REBUILD}")
+    if not isinstance(data["sweeps"], dict):
+        raise InvalidFile(path, f"sweeps must be an object, not {type(data['sweeps']).__name__}")
+    fields = {"kind", "n", "rotation", "alphas", "nu", "spheres"}
+    for name, e in data["sweeps"].items():
+        if not isinstance(e, dict) or set(e) != fields:
+            have = set(e) if isinstance(e, dict) else set()
+            raise InvalidFile(path, f"sweep {name!r}: missing fields {sorted(fields - have)}, unknown {sorted(have - fields)}")
+        problem = None
+        if e["kind"] not in lattice.KINDS:
+            problem = f"kind = {e['kind']!r} is not a lattice ({', '.join(lattice.KINDS)})"
+        elif not (isinstance(e["n"], int) and not isinstance(e["n"], bool) and e["n"] >= 1):
+            problem = f"n = {e['n']!r} must be a whole number >= 1"
+        elif e["rotation"] not in ROTATIONS:
+            problem = f"rotation = {e['rotation']!r} is not one of {', '.join(ROTATIONS)}"
+        elif not (isinstance(e["spheres"], int) and not isinstance(e["spheres"], bool) and e["spheres"] >= 1):
+            problem = f"spheres = {e['spheres']!r} must be a whole number >= 1"
+        elif not (isinstance(e["alphas"], list) and e["alphas"] and all(_real(a) and a >= 0 for a in e["alphas"])):
+            problem = "alphas must be a non-empty list of finite numbers >= 0"
+        elif not (isinstance(e["nu"], list) and len(e["nu"]) == len(e["alphas"])):
+            problem = f"it has {len(e['nu']) if isinstance(e['nu'], list) else 'no list of'} nu for " \
+                      f"{len(e['alphas'])} alphas"
+        elif not all(_real(x) for x in e["nu"]):
+            k = next(k for k, x in enumerate(e["nu"]) if not _real(x))
+            problem = f"nu at alpha = {e['alphas'][k]} is {e['nu'][k]!r}, not a finite number"
+        elif name != key(e["kind"], e["n"], e["rotation"], alphas=e["alphas"]):
+            problem = f"it is stored under the key of other inputs than its own ({key(e['kind'], e['n'], e['rotation'], alphas=e['alphas'])!r})"
+        if problem:
+            raise InvalidFile(path, f"sweep {name!r}: {problem}")
+    return data
+
+
+def _real(x):
+    return isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x)
 
 
 def eq_no_rotation(alpha, kind):
@@ -165,21 +246,36 @@ def affine_moments(atoms, *, alpha=1.0):
 
 
 def main(argv=None):
-    """``python -m derivations.arrays``: without ``--rebuild-cache`` it prints its help and computes nothing.
+    """``python -m derivations.arrays``: without ``--rebuild-cache`` it prints its usage and exits with status 2.
 
-    >>> main([])  # doctest: +ELLIPSIS
-    usage: ... [-h] [--rebuild-cache]
-    ...
+    ``--rebuild-cache`` recomputes every sweep into ``NEW_CACHE_FILE``, beside
+    the committed cache, unless given ``--replace``.
+
+    >>> main([])  # the usage goes to stderr
+    2
     """
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0], allow_abbrev=False)
-    parser.add_argument("--rebuild-cache", action="store_true", help=f"recompute every sweep into {CACHE_FILE}")
+    parser = argparse.ArgumentParser(prog="python -m derivations.arrays", description=__doc__.splitlines()[0],
+                                     allow_abbrev=False)
+    parser.add_argument("--rebuild-cache", action="store_true", help=f"recompute every sweep into {NEW_CACHE_FILE.name}")
+    parser.add_argument("--replace", action="store_true",
+                        help=f"with --rebuild-cache: write over the committed {CACHE_FILE.name}")
     args = parser.parse_args(argv)
-    if args.rebuild_cache:
-        rebuild_cache()
-        print(f"wrote {CACHE_FILE}")
+    if not args.rebuild_cache:
+        if args.replace:
+            parser.error("--replace needs --rebuild-cache (it says where the rebuild writes)")
+        parser.print_usage(sys.stderr)
+        print(f"{parser.prog}: nothing to do: give --rebuild-cache (see --help)", file=sys.stderr)
+        return 2
+    path = CACHE_FILE if args.replace else NEW_CACHE_FILE
+    rebuild_cache(path=path)
+    if args.replace:
+        print(f"wrote {path}")
     else:
-        parser.print_help()
+        same = path.read_bytes() == CACHE_FILE.read_bytes() if CACHE_FILE.exists() else False
+        print(f"wrote {path}, {'identical to' if same else 'differs from'} the committed {CACHE_FILE.name} "
+              "(unchanged): rerun with --replace to write over it")
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())
