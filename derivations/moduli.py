@@ -14,18 +14,30 @@ element of a larger array, and at full weight for the lone cell (Appendix A).
 >>> moduli.cubic_moduli_affine("sc") == moduli.cubic_moduli_from_cell("sc")
 True
 """
+import numbers
+
 import sympy
 
 from . import contacts as _contacts
-from . import lattice
+from . import lattice, validate
+from .tensors import check_matrix, check_number
 from .stiffness import contact_force
 from .symbols import K_n, K_t, R, alpha, delta11
 
-__all__ = ["VOIGT", "cell_face_forces", "cubic_constants", "cubic_moduli_affine", "cubic_moduli_from_cell", "in_alpha",
+__all__ = ["ELEMENTS", "VOIGT", "cell_face_forces", "cubic_constants", "cubic_moduli_affine", "cubic_moduli_from_cell", "in_alpha",
            "poisson_ratio_uniaxial", "stiffness_tensor_affine", "uniaxial_compression_forces", "voigt_strain"]
 
 #: Voigt order of the strain and stress components.
 VOIGT = ((0, 0), (1, 1), (2, 2), (1, 2), (0, 2), (0, 1))
+#: The two readings of the elementary cell's face contacts (``contacts.face_weights``).
+ELEMENTS = ("material", "lone")
+
+
+def _check_contact_law(K_n, K_t, R):
+    """K_n > 0, K_t >= 0 and R > 0 where they are numbers (symbols pass): the linear contact law of touching spheres."""
+    check_number(K_n, "K_n", low=0, low_open=True, fix="the normal contact stiffness must be positive")
+    check_number(K_t, "K_t", low=0, fix="the tangential contact stiffness must be >= 0; K_t = 0 is frictionless")
+    check_number(R, "R", low=0, low_open=True, fix="the sphere radius must be positive")
 
 
 def voigt_strain(k, *, magnitude=1):
@@ -37,8 +49,9 @@ def voigt_strain(k, *, magnitude=1):
     [1, 0, 0],
     [0, 0, 0]])
     """
-    if k not in range(6):
+    if isinstance(k, bool) or not isinstance(k, numbers.Integral) or k not in range(6):
         raise ValueError(f"Voigt strain mode k = {k!r}: allowed are 0, 1, 2 (normal) and 3, 4, 5 (shear 23, 13, 12)")
+    check_number(magnitude, "magnitude")
     eps = sympy.zeros(3, 3)
     a, b = VOIGT[k]
     if a == b:
@@ -55,6 +68,8 @@ def stiffness_tensor_affine(kind, *, K_n=K_n, K_t=K_t, R=R):
     >>> C.shape, C[0, 0], C[0, 1], C[5, 5]
     ((6, 6), K_n/(2*R), 0, K_t/(4*R))
     """
+    lattice.check_kind(kind)
+    _check_contact_law(K_n, K_t, R)
     cell = lattice.unit_cell(kind)
     found = _contacts.find_contacts(cell)
     normals = _contacts.exact_normals(cell, found)
@@ -78,7 +93,7 @@ def cubic_constants(C):
     >>> cubic_constants(sympy.diag(sympy.ones(3, 3) + sympy.eye(3), 3 * sympy.eye(3)))
     {'C1': 2, 'C2': 1, 'C3': 3}
     """
-    C = sympy.Matrix(C)
+    C = check_matrix(C, "C", shape=(6, 6))
     C1, C2, C3 = C[0, 0], C[0, 1], C[5, 5]
     cubic = sympy.zeros(6, 6)
     for a in range(3):
@@ -114,12 +129,15 @@ def cell_face_forces(kind, eps, *, element="material", K_n=K_n, K_t=K_t, R=R):
     [      0, 0, 0],
     [      0, 0, 0]])
     """
+    lattice.check_kind(kind)
+    eps = check_matrix(eps, "eps", shape=(3, 3), symmetric=True)
+    validate.choice(element, "element", ELEMENTS, fix="'material': face contacts at half weight; 'lone': the lone cell")
+    _check_contact_law(K_n, K_t, R)
     atoms = lattice.cell(kind)
     found = _contacts.find_contacts(atoms)
     normals = _contacts.exact_normals(atoms, found)
     weights = _contacts.face_weights(atoms, found, element=element)
     x = lattice.exact_positions(atoms, R=R)
-    eps = sympy.Matrix(eps)
     on_sphere = [sympy.zeros(3, 1) for _ in range(len(atoms))]
     for i, j, n, w in zip(found.i, found.j, normals, weights):
         relative = eps * (x[j, :] - x[i, :]).T
@@ -141,6 +159,8 @@ def cubic_moduli_from_cell(kind, *, element="material", K_n=K_n, K_t=K_t, R=R):
     >>> cubic_moduli_from_cell("sc")  # the same as route (a)
     {'C1': K_n/(2*R), 'C2': 0, 'C3': K_t/(4*R)}
     """
+    lattice.check_kind(kind)
+    _check_contact_law(K_n, K_t, R)
     a = lattice.lattice_constant(kind, R=R)
     area = a**2
     uniaxial = cell_face_forces(kind, voigt_strain(0), element=element, K_n=K_n, K_t=K_t, R=R) / area
@@ -160,6 +180,8 @@ def uniaxial_compression_forces(kind, *, element="material", K_n=K_n, K_t=K_t, R
     >>> uniaxial_compression_forces("sc")
     (-K_n*delta11, 0, 0)
     """
+    lattice.check_kind(kind)
+    _check_contact_law(K_n, K_t, R)
     eps = voigt_strain(0, magnitude=-delta11 / lattice.lattice_constant(kind, R=R))
     F = cell_face_forces(kind, eps, element=element, K_n=K_n, K_t=K_t, R=R)
     return F[0, 0], F[1, 1], F[2, 2]
@@ -172,8 +194,21 @@ def poisson_ratio_uniaxial(C1, C2):
 
     >>> poisson_ratio_uniaxial(2 * (K_n + K_t), K_n - K_t)
     (K_n - K_t)/(3*K_n + K_t)
+
+    Numbers must describe a stable cubic solid or its mechanism limit: C1 + 2 C2 > 0 (a
+    positive bulk modulus) and C1 >= C2 (C1 = C2 is the BCC mechanism of Eq. 7 at xi = 0,
+    nu = 1/2); together they give C1 + C2 > 0.
+
+    >>> poisson_ratio_uniaxial(1, 1)
+    1/2
     """
-    return sympy.simplify(C2 / (C1 + C2))
+    check_number(C1, "C1")
+    check_number(C2, "C2")
+    numeric = not any(isinstance(c, sympy.Basic) and not c.is_number for c in (C1, C2))
+    if numeric and not (float(C1 + 2 * C2) > 0 and float(C1 - C2) >= 0):
+        raise ValueError(f"C1 = {C1}, C2 = {C2} is not a stable cubic solid: nu = C2/(C1 + C2) needs "
+                         "C1 + 2 C2 > 0 and C1 >= C2 (C1 = C2 is the mechanism limit, nu = 1/2)")
+    return sympy.simplify(sympy.sympify(C2) / (C1 + C2))
 
 
 def in_alpha(expr):
@@ -182,4 +217,8 @@ def in_alpha(expr):
     >>> in_alpha((K_n - K_t) / (3 * K_n + K_t))
     -(alpha - 1)/(alpha + 3)
     """
-    return sympy.factor(sympy.simplify(sympy.sympify(expr).subs(K_t, alpha * K_n)))
+    try:
+        expr = sympy.sympify(expr, strict=True)
+    except sympy.SympifyError:
+        raise ValueError(f"expr = {expr!r} must be a sympy expression in K_n and K_t (a string is not parsed)") from None
+    return sympy.factor(sympy.simplify(expr.subs(K_t, alpha * K_n)))
