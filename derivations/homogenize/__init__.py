@@ -26,9 +26,9 @@ import sympy
 
 from .. import lattice, moduli
 from ..symbols import alpha_star
-from .averages import (G, G_0, SCHEMES, check_alpha_star, check_scheme, cubic_moduli_alpha_star, cubic_moduli_with_xi,
-                       effective_alpha, g, kappa, kappa_0, poisson_from_moduli, reuss_moduli, shear_from_poisson,
-                       voigt_moduli)
+from .averages import (G, G_0, SCHEMES, check_alpha_star, check_cubic_grain, check_scheme, cubic_moduli_alpha_star,
+                       cubic_moduli_with_xi, effective_alpha, g, kappa, kappa_0, poisson_from_moduli, reuss_moduli,
+                       shear_from_poisson, voigt_moduli)
 from .selfconsistent import (hershey_kroner_polynomial, self_consistent_alpha_star, self_consistent_branches,
                              self_consistent_bulk_modulus, self_consistent_critical_points,
                              self_consistent_discriminant_roots, self_consistent_domain, self_consistent_inverse,
@@ -37,7 +37,7 @@ from .selfconsistent import (hershey_kroner_polynomial, self_consistent_alpha_st
                              self_consistent_shear_polynomial, self_consistent_shear_ratio,
                              self_consistent_shear_ratio_exact, t_matrix_average)
 
-__all__ = ["SCHEMES", "kappa", "G", "kappa_0", "G_0", "g", "check_scheme", "check_alpha_star",
+__all__ = ["SCHEMES", "kappa", "G", "kappa_0", "G_0", "g", "check_scheme", "check_alpha_star", "check_cubic_grain",
            "cubic_moduli_with_xi", "cubic_moduli_alpha_star", "effective_alpha", "voigt_moduli",
            "reuss_moduli", "poisson_from_moduli", "shear_from_poisson", "t_matrix_average",
            "self_consistent_bulk_modulus", "self_consistent_shear_polynomial", "hershey_kroner_polynomial",
@@ -56,14 +56,17 @@ FIGURE_RELATIONS = {"10": ("fcc", "voigt"), "13": ("sc", "reuss"), "15": ("bcc",
                     "16": ("sc", "self-consistent")}
 
 
-@lru_cache(maxsize=None)
-def bulk_modulus(kind, scheme="voigt"):
+def bulk_modulus(kind, scheme):
     """kappa of the packing under the scheme, in K_n and R, with xi kept (Eq. 9).
 
-    >>> bulk_modulus("sc")
+    >>> bulk_modulus("sc", "voigt")
     K_n/(6*R)
     """
-    check_scheme(scheme)
+    return _bulk_modulus(lattice.check_kind(kind), check_scheme(scheme))
+
+
+@lru_cache(maxsize=None)
+def _bulk_modulus(kind, scheme):
     C = cubic_moduli_with_xi(kind)
     if scheme == "voigt":
         return voigt_moduli(C["C1"], C["C2"], C["C3"])[0]
@@ -72,7 +75,6 @@ def bulk_modulus(kind, scheme="voigt"):
     return self_consistent_bulk_modulus(C["C1"], C["C2"], C["C3"])
 
 
-@lru_cache(maxsize=None)
 def poisson_ratio_expression(kind, scheme):
     """nu(alpha*) in closed form: Voigt (Eq. 10) or Reuss (Eqs. 11-13); the self-consistent map is implicit.
 
@@ -81,6 +83,11 @@ def poisson_ratio_expression(kind, scheme):
     """
     check_scheme(scheme)
     lattice.check_kind(kind)
+    return _poisson_ratio_expression(kind, scheme)
+
+
+@lru_cache(maxsize=None)
+def _poisson_ratio_expression(kind, scheme):
     if scheme == "self-consistent":
         raise ValueError("the self-consistent nu(alpha*) solves a cubic and has no concise closed form: "
                          "use self_consistent_inverse(kind) (alpha* as a function of nu, Eqs. 14-16) "
@@ -120,6 +127,7 @@ def isotropic_moduli(C, scheme):
     check_scheme(scheme)
     constants = moduli.cubic_constants(C)
     C1, C2, C3 = constants["C1"], constants["C2"], constants["C3"]
+    check_cubic_grain(C1, C2, C3, definite=scheme != "voigt")
     if scheme == "voigt":
         return voigt_moduli(C1, C2, C3)
     if scheme == "reuss":
@@ -130,7 +138,11 @@ def isotropic_moduli(C, scheme):
     C1, C2, C3 = (sympy.nsimplify(c, rational=True) for c in (C1, C2, C3))
     k = self_consistent_bulk_modulus(C1, C2, C3)
     H = sympy.Poly(self_consistent_shear_polynomial(C1, C2, C3), G_0)
-    return k, max(r for r in H.nroots(n=30) if r.is_real)
+    positive = [r for r in H.nroots(n=30) if r.is_real and r > 0]
+    if len(positive) != 1:  # Hershey's cubic has exactly one positive root for a positive-definite grain
+        raise ValueError(f"the self-consistent shear polynomial {H.as_expr()} of C1 = {C1}, C2 = {C2}, C3 = {C3} "
+                         f"has {len(positive)} positive roots, not one")
+    return k, positive[0]
 
 
 def closed_form_is_decreasing(kind, scheme):
@@ -139,6 +151,9 @@ def closed_form_is_decreasing(kind, scheme):
     >>> closed_form_is_decreasing("sc", "voigt")
     True
     """
+    if check_scheme(scheme) == "self-consistent":
+        raise ValueError("scheme = 'self-consistent' has no closed form nu(alpha*): use is_decreasing(kind, scheme) "
+                         "or self_consistent_is_decreasing(kind)")
     numerator, denominator = sympy.fraction(sympy.factor(sympy.diff(poisson_ratio_expression(kind, scheme), alpha_star)))
     top = sympy.Poly(sympy.expand(numerator), alpha_star).all_coeffs()
     bottom = sympy.Poly(sympy.expand(denominator), alpha_star).all_coeffs()

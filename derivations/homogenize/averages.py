@@ -11,8 +11,9 @@ import sympy
 
 from .. import lattice, moduli, tensors
 from ..symbols import K_n, K_t, alpha_star, xi
+from ..tensors import check_number
 
-__all__ = ["SCHEMES", "kappa", "G", "kappa_0", "G_0", "g", "check_scheme", "check_alpha_star",
+__all__ = ["SCHEMES", "kappa", "G", "kappa_0", "G_0", "g", "check_scheme", "check_alpha_star", "check_cubic_grain",
            "cubic_moduli_with_xi", "cubic_moduli_alpha_star", "effective_alpha", "voigt_moduli",
            "reuss_moduli", "poisson_from_moduli", "shear_from_poisson"]
 
@@ -54,24 +55,62 @@ def check_alpha_star(value):
     return value
 
 
-@lru_cache(maxsize=None)
+def check_cubic_grain(C1, C2, C3, *, definite=True):
+    """(C1, C2, C3) unchanged if the cubic grain they describe is stable, else a ValueError saying which eigenvalue fails.
+
+    The eigenvalues of a cubic stiffness are C1 + 2 C2 (bulk), C1 - C2 and 2 C3 (the two
+    shears). ``definite``: all three > 0, as the Reuss compliance and the self-consistent
+    scheme need; otherwise the shears may vanish (the mechanism limit xi = 0 of Eqs. 7, 8),
+    as the Voigt average allows. Only numbers are checked (each must be finite);
+    a symbolic grain passes.
+
+    >>> check_cubic_grain(3, 1, 2)
+    (3, 1, 2)
+    >>> check_cubic_grain(1, 1, 1)
+    Traceback (most recent call last):
+    ...
+    ValueError: the cubic grain C1 = 1, C2 = 1, C3 = 1 is not stable: its eigenvalue C1 - C2 = 0 must be > 0 (the Reuss and self-consistent averages need a positive-definite grain stiffness; the mechanism limit C1 = C2 or C3 = 0 is a limit of the closed forms in alpha*, e.g. poisson_ratio(kind, scheme, 0))
+    """
+    values = [check_number(c, name) for c, name in ((C1, "C1"), (C2, "C2"), (C3, "C3"))]
+    if any(isinstance(c, sympy.Basic) and not c.is_number for c in values):
+        return C1, C2, C3
+    C1f, C2f, C3f = (float(c) for c in values)
+    eigen = (("C1 + 2 C2", C1f + 2 * C2f, True), ("C1 - C2", C1f - C2f, definite), ("C3", C3f, definite))
+    for name, value, strict in eigen:
+        if not (value > 0 if strict else value >= 0):
+            why = ("the Reuss and self-consistent averages need a positive-definite grain stiffness; the mechanism "
+                   "limit C1 = C2 or C3 = 0 is a limit of the closed forms in alpha*, e.g. poisson_ratio(kind, scheme, 0)"
+                   if definite else "a stable grain has a positive bulk eigenvalue and non-negative shear eigenvalues")
+            raise ValueError(f"the cubic grain C1 = {C1}, C2 = {C2}, C3 = {C3} is not stable: its eigenvalue "
+                             f"{name} = {value:g} must be {'>' if strict else '>='} 0 ({why})")
+    return C1, C2, C3
+
+
 def cubic_moduli_with_xi(kind):
     """C1, C2, C3 with rotation mechanisms: Eqs. (1)-(3) with K_t -> xi K_t (Eqs. 5, 7, 8).
 
     >>> cubic_moduli_with_xi("sc")
     {'C1': K_n/(2*R), 'C2': 0, 'C3': K_t*xi/(4*R)}
     """
-    lattice.check_kind(kind)
-    return {name: sympy.simplify(C.subs(K_t, xi * K_t)) for name, C in moduli.cubic_moduli_affine(kind).items()}
+    return _cubic_moduli_with_xi(lattice.check_kind(kind))
 
 
 @lru_cache(maxsize=None)
+def _cubic_moduli_with_xi(kind):
+    return {name: sympy.simplify(C.subs(K_t, xi * K_t)) for name, C in moduli.cubic_moduli_affine(kind).items()}
+
+
 def cubic_moduli_alpha_star(kind):
     """C1, C2, C3 in K_n and alpha* = xi K_t/K_n: xi and K_t enter only as that product (Section 3).
 
     >>> cubic_moduli_alpha_star("sc")
     {'C1': K_n/(2*R), 'C2': 0, 'C3': K_n*alpha_star/(4*R)}
     """
+    return _cubic_moduli_alpha_star(lattice.check_kind(kind))
+
+
+@lru_cache(maxsize=None)
+def _cubic_moduli_alpha_star(kind):
     out = {}
     for name, C in cubic_moduli_with_xi(kind).items():
         C_star = sympy.simplify(C.subs(K_t, alpha_star * K_n / xi))
@@ -87,6 +126,7 @@ def effective_alpha(kind):
     >>> effective_alpha("sc")
     K_t*xi/K_n
     """
+    lattice.check_kind(kind)
     a = sympy.Symbol("a", nonnegative=True)
     with_xi = cubic_moduli_with_xi(kind)
     without = {name: C.subs(K_t, a * K_n) for name, C in moduli.cubic_moduli_affine(kind).items()}
@@ -101,7 +141,10 @@ def voigt_moduli(C1, C2, C3):
 
     >>> voigt_moduli(3, 1, 2)  # kappa = (C1 + 2 C2)/3, G = (C1 - C2 + 3 C3)/5
     (5/3, 8/5)
+
+    A numeric grain must be stable, its shears possibly zero (``check_cubic_grain(..., definite=False)``).
     """
+    check_cubic_grain(C1, C2, C3, definite=False)
     a, b = tensors.isotropic_part(tensors.cubic_stiffness(C1, C2, C3))
     return sympy.simplify(a / 3), sympy.simplify(b / 2)
 
@@ -111,7 +154,10 @@ def reuss_moduli(C1, C2, C3):
 
     >>> reuss_moduli(3, 1, 2)  # G = 5 / (4/(C1 - C2) + 3/C3)
     (5/3, 10/7)
+
+    The compliance exists for a positive-definite grain only (``check_cubic_grain``).
     """
+    check_cubic_grain(C1, C2, C3)
     S = tensors.cubic_stiffness(C1, C2, C3).inv()
     a, b = tensors.isotropic_part(S)
     return sympy.simplify(1 / (3 * a)), sympy.simplify(1 / (2 * b))
@@ -122,7 +168,11 @@ def poisson_from_moduli(kappa_value, G_value):
 
     >>> poisson_from_moduli(1, sympy.Rational(3, 5))
     1/4
+
+    Numbers: kappa > 0 and G >= 0 (G = 0 is the fluid limit, nu = 1/2).
     """
+    check_number(kappa_value, "kappa", low=0, low_open=True, fix="a stable isotropic solid has kappa > 0")
+    check_number(G_value, "G", low=0, fix="a stable isotropic solid has G >= 0 (G = 0: a fluid, nu = 1/2)")
     return (3 * kappa_value - 2 * G_value) / (2 * (3 * kappa_value + G_value))
 
 
@@ -131,5 +181,10 @@ def shear_from_poisson(kappa_value, nu_value):
 
     >>> shear_from_poisson(1, sympy.Rational(1, 4))
     3/5
+
+    Numbers: kappa > 0 and -1 < nu <= 1/2 (nu = -1 is the pole of the formula; nu = 1/2 gives G = 0).
     """
+    check_number(kappa_value, "kappa", low=0, low_open=True, fix="a stable isotropic solid has kappa > 0")
+    check_number(nu_value, "nu", low=-1, high=0.5, low_open=True,
+                 fix="a stable isotropic solid has -1 < nu <= 1/2; nu = -1 is the pole of 1/(1 + nu)")
     return 3 * kappa_value * (1 - 2 * nu_value) / (2 * (1 + nu_value))

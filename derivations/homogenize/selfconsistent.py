@@ -12,8 +12,9 @@ import sympy
 
 from .. import lattice, tensors
 from ..symbols import alpha_star, nu
-from .averages import (G_0, check_alpha_star, cubic_moduli_alpha_star, g, kappa_0, poisson_from_moduli,
-                       shear_from_poisson)
+from ..tensors import check_number
+from .averages import (G_0, check_alpha_star, check_cubic_grain, cubic_moduli_alpha_star, g, kappa_0,
+                       poisson_from_moduli, shear_from_poisson)
 
 __all__ = ["t_matrix_average", "self_consistent_bulk_modulus", "self_consistent_shear_polynomial",
            "hershey_kroner_polynomial", "self_consistent_relation", "self_consistent_branches",
@@ -23,25 +24,31 @@ __all__ = ["t_matrix_average", "self_consistent_bulk_modulus", "self_consistent_
            "self_consistent_critical_points", "self_consistent_discriminant_roots",
            "self_consistent_is_decreasing"]
 
-@lru_cache(maxsize=None)
-def t_matrix_average(C1, C2, C3, kappa0=kappa_0, G0=G_0):
+def t_matrix_average(C1, C2, C3, *, kappa0=kappa_0, G0=G_0):
     """Isotropic parts (t_J, t_K) of <(C - C0) : [I + P : (C - C0)]^-1> for the cubic grain in the matrix C0.
 
     C, C0 and P are all combinations of the orthogonal projectors J, K_a, K_b
     (checked by ``tensors.cubic_eigenvalues``), so the product and inverse act
-    on their three eigenvalues one by one.
+    on their three eigenvalues one by one. Numbers must be finite, and the matrix
+    strongly elliptic, G0 > 0 and 3 kappa0 + 4 G0 > 0 (``tensors.polarization_tensor``).
 
-    >>> t_matrix_average(3, 1, 1, sympy.Rational(5, 3), 1)  # an isotropic grain in a matrix of its own moduli
+    >>> t_matrix_average(3, 1, 1, kappa0=sympy.Rational(5, 3), G0=1)  # an isotropic grain in a matrix of its own moduli
     (0, 0)
     """
+    for value, name in ((C1, "C1"), (C2, "C2"), (C3, "C3"), (kappa0, "kappa0"), (G0, "G0")):
+        check_number(value, name)
+    return _t_matrix_average(C1, C2, C3, kappa0, G0)
+
+
+@lru_cache(maxsize=None)
+def _t_matrix_average(C1, C2, C3, kappa0, G0):
+    p = tensors.cubic_eigenvalues(tensors.polarization_tensor(kappa0, G0))  # first: it checks the matrix
     c = tensors.cubic_eigenvalues(tensors.cubic_stiffness(C1, C2, C3))
     c0 = tensors.cubic_eigenvalues(tensors.isotropic_stiffness(kappa0, G0))
-    p = tensors.cubic_eigenvalues(tensors.polarization_tensor(kappa0, G0))
     t = [sympy.factor((ci - c0i) / (1 + pi * (ci - c0i))) for ci, c0i, pi in zip(c, c0, p)]
     return tensors.isotropic_part(tensors.from_cubic_eigenvalues(t))
 
 
-@lru_cache(maxsize=None)
 def self_consistent_bulk_modulus(C1, C2, C3):
     """The kappa0 that makes the hydrostatic part t_J of the averaged T-matrix vanish (Eq. 9, self-consistent).
 
@@ -50,7 +57,19 @@ def self_consistent_bulk_modulus(C1, C2, C3):
 
     >>> self_consistent_bulk_modulus(3, 1, 2)  # doctest: +SKIP
     5/3
+
+    A numeric grain must be positive definite (``check_cubic_grain``):
+
+    >>> self_consistent_bulk_modulus(-1, 0, 1)
+    Traceback (most recent call last):
+    ...
+    ValueError: the cubic grain C1 = -1, C2 = 0, C3 = 1 is not stable: its eigenvalue C1 + 2 C2 = -1 must be > 0 (the Reuss and self-consistent averages need a positive-definite grain stiffness; the mechanism limit C1 = C2 or C3 = 0 is a limit of the closed forms in alpha*, e.g. poisson_ratio(kind, scheme, 0))
     """
+    return _self_consistent_bulk_modulus(*check_cubic_grain(C1, C2, C3))
+
+
+@lru_cache(maxsize=None)
+def _self_consistent_bulk_modulus(C1, C2, C3):
     t_J, _ = t_matrix_average(C1, C2, C3)
     roots = sympy.solve(sympy.numer(sympy.together(t_J)), kappa_0)
     if len(roots) != 1:
@@ -58,7 +77,6 @@ def self_consistent_bulk_modulus(C1, C2, C3):
     return sympy.simplify(roots[0])
 
 
-@lru_cache(maxsize=None)
 def self_consistent_shear_polynomial(C1, C2, C3):
     """The polynomial in G0 whose roots make the deviatoric part t_K vanish, at kappa0 = kappa (Hershey-Kroner).
 
@@ -67,7 +85,20 @@ def self_consistent_shear_polynomial(C1, C2, C3):
 
     >>> self_consistent_shear_polynomial(3, 1, 1)  # doctest: +SKIP
     G_0 - 1
+
+    A numeric grain must be positive definite (``check_cubic_grain``): at C3 = 0 or C1 = C2
+    the factor G0 that is divided out below is the root, and the polynomial would miss it.
+
+    >>> self_consistent_shear_polynomial(1, 0, 0)
+    Traceback (most recent call last):
+    ...
+    ValueError: the cubic grain C1 = 1, C2 = 0, C3 = 0 is not stable: its eigenvalue C3 = 0 must be > 0 (the Reuss and self-consistent averages need a positive-definite grain stiffness; the mechanism limit C1 = C2 or C3 = 0 is a limit of the closed forms in alpha*, e.g. poisson_ratio(kind, scheme, 0))
     """
+    return _self_consistent_shear_polynomial(*check_cubic_grain(C1, C2, C3))
+
+
+@lru_cache(maxsize=None)
+def _self_consistent_shear_polynomial(C1, C2, C3):
     _, t_K = t_matrix_average(C1, C2, C3)
     k = self_consistent_bulk_modulus(C1, C2, C3)
     numerator = sympy.numer(sympy.factor(sympy.together(t_K.subs(kappa_0, k))))
@@ -80,13 +111,17 @@ def self_consistent_shear_polynomial(C1, C2, C3):
     return sympy.expand(factors[0])
 
 
-@lru_cache(maxsize=None)
 def hershey_kroner_polynomial(kind):
     """The self-consistent condition for the packing as a polynomial in g = G/kappa, rational in alpha* (Section 3).
 
     >>> hershey_kroner_polynomial("sc")
     Poly(16*g**3 + 30*g**2 - 63*g*alpha_star - 27*alpha_star, g, alpha_star, domain='QQ')
     """
+    return _hershey_kroner_polynomial(lattice.check_kind(kind))
+
+
+@lru_cache(maxsize=None)
+def _hershey_kroner_polynomial(kind):
     C = cubic_moduli_alpha_star(kind)
     k = self_consistent_bulk_modulus(C["C1"], C["C2"], C["C3"])
     H = sympy.Poly(sympy.expand(self_consistent_shear_polynomial(C["C1"], C["C2"], C["C3"]).subs(G_0, g * k)), g)
@@ -94,13 +129,17 @@ def hershey_kroner_polynomial(kind):
     return monic.clear_denoms()[1].primitive()[1]
 
 
-@lru_cache(maxsize=None)
 def self_consistent_relation(kind):
     """F(alpha*, nu) = 0: the Hershey-Kroner polynomial with g = G/kappa written through nu (Eqs. 14-16).
 
     >>> self_consistent_relation("sc")
     Poly((4*nu**3 + 5*nu**2 - 2*nu - 3)*alpha_star - 4*nu**3 + 16*nu**2 - 13*nu + 3, alpha_star, domain='ZZ[nu]')
     """
+    return _self_consistent_relation(lattice.check_kind(kind))
+
+
+@lru_cache(maxsize=None)
+def _self_consistent_relation(kind):
     g_of_nu = shear_from_poisson(1, nu)
     F = sympy.numer(sympy.together(hershey_kroner_polynomial(kind).as_expr().subs(g, g_of_nu)))
     return sympy.Poly(sympy.expand(F), alpha_star).primitive()[1]
@@ -133,7 +172,6 @@ def _is_physical(branch):
     return sympy.simplify(branch.subs(nu, 0) - 1) == 0
 
 
-@lru_cache(maxsize=None)
 def self_consistent_inverse(kind):
     """alpha*(nu) of the self-consistent scheme (Eqs. 14-16): the branch through alpha* = 1 at nu = 0.
 
@@ -142,6 +180,11 @@ def self_consistent_inverse(kind):
     >>> self_consistent_inverse("sc").subs(nu, 0)
     1
     """
+    return _self_consistent_inverse(lattice.check_kind(kind))
+
+
+@lru_cache(maxsize=None)
+def _self_consistent_inverse(kind):
     physical = [b for b in self_consistent_branches(kind) if _is_physical(b)]
     if len(physical) != 1:
         raise AssertionError(f"{kind}: {len(physical)} branches pass through the isotropic grain (alpha* = 1, nu = 0)")
@@ -164,8 +207,9 @@ def self_consistent_shear_ratio_exact(kind, alpha_star_value):
     >>> self_consistent_shear_ratio_exact("sc", 1)  # alpha* = 1: an isotropic grain, nu = 0
     3/2
     """
+    lattice.check_kind(kind)
+    check_alpha_star(alpha_star_value)
     value = sympy.nsimplify(alpha_star_value, rational=True)
-    check_alpha_star(value)
     H = sympy.Poly(hershey_kroner_polynomial(kind).as_expr().subs(alpha_star, value), g)
     return max(H.real_roots())
 
@@ -193,8 +237,14 @@ def self_consistent_shear_ratio(kind, alpha_star_value):
     """
     a = check_alpha_star(alpha_star_value)
     coefficients = np.array(_hershey_kroner_coefficients(lattice.check_kind(kind))(a), dtype=float)
+    if not np.all(np.isfinite(coefficients)):
+        raise ValueError(f"the Hershey-Kroner cubic of {kind.upper()} at alpha* = {a!r} has non-finite coefficients "
+                         f"{coefficients}: alpha* is too large for floating point")
     roots = np.roots(coefficients)
     real = roots[np.abs(roots.imag) <= 1e-9 * max(1.0, np.abs(roots).max())].real
+    if not real.size:
+        raise ValueError(f"the Hershey-Kroner cubic of {kind.upper()} at alpha* = {a!r} has no real root "
+                         f"(roots {roots}): a cubic always has one, so the coefficients are not trustworthy")
     root = float(real.max())
     slope_coefficients = np.polyder(coefficients)
     for _ in range(3):  # polish the root by Newton steps on the same polynomial
@@ -202,6 +252,10 @@ def self_consistent_shear_ratio(kind, alpha_star_value):
         if slope == 0:
             break
         root -= np.polyval(coefficients, root) / slope
+    # For alpha* >= 0 the largest root is >= 0 (0 at alpha* = 0, the mechanism); only round-off may push it below.
+    if not (math.isfinite(root) and root >= -1e-9 * max(1.0, abs(float(real.max())))):
+        raise ValueError(f"the self-consistent G/kappa of {kind.upper()} at alpha* = {a!r} came out as {root}: "
+                         "not a finite non-negative root")
     return max(float(root), 0.0)
 
 
@@ -211,16 +265,24 @@ def self_consistent_nu(kind, alpha_star_value):
     >>> round(self_consistent_nu("sc", 0.5), 6)
     0.128739
     """
-    return float(poisson_from_moduli(1.0, self_consistent_shear_ratio(kind, alpha_star_value)))
+    value = float(poisson_from_moduli(1.0, self_consistent_shear_ratio(kind, alpha_star_value)))
+    if not -1 < value <= 0.5:
+        raise ValueError(f"the self-consistent nu of {kind.upper()} at alpha* = {alpha_star_value!r} came out as "
+                         f"{value}, outside -1 < nu <= 1/2")
+    return value
 
 
-@lru_cache(maxsize=None)
 def self_consistent_nu_max(kind):
     """The upper end of the physical nu range of the self-consistent scheme: nu at alpha* = 0 (exact).
 
     >>> self_consistent_nu_max("sc")
     1/2
     """
+    return _self_consistent_nu_max(lattice.check_kind(kind))
+
+
+@lru_cache(maxsize=None)
+def _self_consistent_nu_max(kind):
     return self_consistent_nu_exact(kind, 0)
 
 
@@ -252,7 +314,10 @@ def self_consistent_alpha_star(kind, nu_value):
     if not float(low) < value <= float(high) + 1e-15:
         raise ValueError(f"nu = {value!r} is outside the domain of the self-consistent {kind.upper()} inverse: "
                          f"{float(low)} < nu <= {float(high):.6f} (nu at alpha* = 0) gives alpha* >= 0")
-    return max(float(_inverse_function(kind)(min(value, float(high)))), 0.0)
+    result = float(_inverse_function(kind)(min(value, float(high))))
+    if not math.isfinite(result):
+        raise ValueError(f"the self-consistent {kind.upper()} inverse at nu = {value!r} came out as {result}")
+    return max(result, 0.0)
 
 
 def self_consistent_critical_points(kind):
