@@ -14,8 +14,12 @@
 #         number -> a float; `tolerance` is half a unit in the last stated digit
 #         count  -> an int
 #         claim  -> true, or a short string (formulas with symbols outside the list above)
-#   status: reproduced | differs | not reproducible here | pending; all but reproduced give a `reason`
-#           (pending ones name the issue that will check them).
+#   status: reproduced | by construction | differs | not reproducible here | pending; all but reproduced give
+#           a `reason` (pending ones name the issue that will check them). `by construction`: the value is
+#           computed and must agree, but the check cannot fail (it counts our own inputs or compares a value
+#           with one derived from itself); the reason says why. A reproduced claim resting on a threshold the
+#           book chose states it in its `reason` ("criterion (ours): ...").
+# The file ends with the line "# end of the ledger: N entries"; derivations.paper checks N on load.
 # Issues: #3 rotation in the elementary cells, #4 isotropic homogenization,
 #         #5 array solver and DEM, #6 random packings.
 
@@ -326,7 +330,7 @@
   stated: (K_n + xi*K_t)/(sqrt(2)*R)
   tolerance: 0
   status: reproduced
-  reason: ''
+  reason: 'checked at the xi read off F22 (4/5), not off F11, from which C1 itself is computed: read off its own force C1 would agree with Eq. (5) by construction; C2 and C3 are checked at the xi of F11'
   notebook: notebooks/02-fcc-with-rotation.ipynb
 
 - id: eq5-fcc-C2
@@ -336,7 +340,7 @@
   stated: (K_n - xi*K_t)/(2*sqrt(2)*R)
   tolerance: 0
   status: reproduced
-  reason: ''
+  reason: 'checked at the xi read off F11 (4/5), a force C2 is not computed from'
   notebook: notebooks/02-fcc-with-rotation.ipynb
 
 - id: eq5-fcc-C3
@@ -686,7 +690,7 @@
   stated: true
   tolerance: 0
   status: reproduced
-  reason: ''
+  reason: 'criterion (ours): ''perfect agreement'' is max |nu_DEM - nu_exact| < 1e-4 over the alphas, ten times the shift the DEM preload (overlap 1e-5 D) causes; the margin is computed in chapter 8'
   notebook: notebooks/08-dem-lammps.ipynb
 
 - id: s21-fcc-rot-dem
@@ -696,7 +700,7 @@
   stated: true
   tolerance: 0
   status: reproduced
-  reason: ''
+  reason: 'criterion (ours): ''agrees'' is max |nu_DEM - nu_exact| < 1e-4 (ten times the preload''s shift), ''significantly higher'' a rise of nu by rotation above 1e-3 at every alpha > 0; margins computed in chapter 8'
   notebook: notebooks/08-dem-lammps.ipynb
 
 - id: s21-fcc-noslip
@@ -706,7 +710,7 @@
   stated: true
   tolerance: 0
   status: reproduced
-  reason: ''
+  reason: 'criterion: the largest |F_t|/|F_n| of every lone-FCC run stays below mu = 0.1, the low end of glass-bead friction coefficients (0.1-0.5; the paper does not give its own); the runs themselves use mu = 1e4 so that they cannot slip, hence the check reads the force ratio; the margin is computed in chapter 8'
   notebook: notebooks/08-dem-lammps.ipynb
 
 - id: s22-bcc-norot-dem
@@ -716,7 +720,7 @@
   stated: true
   tolerance: 0
   status: reproduced
-  reason: ''
+  reason: 'criterion (ours): ''perfect agreement'' is max |nu_DEM - nu_exact| < 1e-4 over the alphas, ten times the shift the DEM preload (overlap 1e-5 D) causes; the margin is computed in chapter 8'
   notebook: notebooks/08-dem-lammps.ipynb
 
 - id: s22-bcc-rot-dem
@@ -726,7 +730,7 @@
   stated: true
   tolerance: 0
   status: reproduced
-  reason: ''
+  reason: 'criterion (ours): ''agrees'' is max |nu_DEM - nu_exact| < 1e-4 (ten times the preload''s shift), ''significantly higher'' a rise of nu by rotation above 1e-3 at every alpha > 0; margins computed in chapter 8'
   notebook: notebooks/08-dem-lammps.ipynb
 
 - id: s22-bcc-noslip
@@ -736,7 +740,7 @@
   stated: true
   tolerance: 0
   status: reproduced
-  reason: ''
+  reason: 'criterion: the largest |F_t|/|F_n| of every lone-BCC run stays below mu = 0.1, the low end of glass-bead friction coefficients (0.1-0.5; the paper does not give its own); the runs themselves use mu = 1e4 so that they cannot slip, hence the check reads the force ratio; the margin is computed in chapter 8'
   notebook: notebooks/08-dem-lammps.ipynb
 
 - id: s22-bcc-precomp-001
@@ -776,7 +780,7 @@
   stated: 0.92
   tolerance: 0.005
   status: reproduced
-  reason: ''
+  reason: 'zeta = 0.9210 by the linearised fit of Eq. (4)* (1 - 3 nu = zeta alpha (1 + nu), least squares over alpha in (0, 2]), the fit every verdict uses; least squares in nu itself gives 0.9214'
   notebook: notebooks/06-arrays.ipynb
 
 - id: fig3-fcc-zeta-3
@@ -786,7 +790,7 @@
   stated: 0.97
   tolerance: 0.005
   status: reproduced
-  reason: ''
+  reason: 'zeta = 0.9662 by the linearised fit (the verdicts''); least squares in nu gives 0.9665'
   notebook: notebooks/06-arrays.ipynb
 
 - id: fig3-fcc-zeta-7
@@ -796,7 +800,7 @@
   stated: '1'
   tolerance: 0
   status: differs
-  reason: 'the linear array solution never reaches zeta = 1 exactly: the 7x7x7 FCC array fits zeta = 0.9946 over alpha in (0, 2] (pointwise 0.9954 at alpha = 0.1 to 0.9944 at alpha = 2), nu within 0.0018 of Eq. (4), a match to the eye in Fig. 3; 1 - zeta falls about as 1/n^2 and is 0.004 at n = 8'
+  reason: 'the linear array solution never reaches zeta = 1 exactly: the 7x7x7 FCC array fits zeta = 0.9946 over alpha in (0, 2] (pointwise 0.9954 at alpha = 0.1 to 0.9944 at alpha = 2), nu within 0.0018 of Eq. (4), a match to the eye in Fig. 3; 1 - zeta falls about as 1/n^2 and is 0.004 at n = 8; both fits: 0.9946 linearised (the verdicts''), 0.9946 least squares in nu; the cut zeta >= 0.995 (zeta rounding to 1.00 at the paper''s two decimals) is missed by 0.0004'
   notebook: notebooks/06-arrays.ipynb
 
 - id: s21-fcc-array-min
@@ -816,7 +820,7 @@
   stated: 0.9
   tolerance: 0.05
   status: reproduced
-  reason: ''
+  reason: 'zeta = 0.8835 by the linearised fit of Eq. (6)* (1 - 2 nu = zeta alpha (1 + nu), least squares over alpha in (0, 2]), the fit every verdict uses; least squares in nu itself gives 0.8885: both round to the stated 0.9 within its tolerance'
   notebook: notebooks/06-arrays.ipynb
 
 - id: fig5-bcc-zeta-18
@@ -826,7 +830,7 @@
   stated: 0.98
   tolerance: 0.005
   status: differs
-  reason: 'the linear 18x18x18 BCC solution fits zeta = 0.964 over alpha in (0, 2] (0.973 over (0, 1]; pointwise 0.986 at alpha = 0.1 to 0.958 at alpha = 2), 0.016 below the stated 0.98 (tolerance 0.005); the text does not say how the DEM zeta was fitted or how large the strain was; the linear solution is the small-strain limit of those runs, and a fit over alpha <= 1 alone does not close the gap'
+  reason: 'the linear 18x18x18 BCC solution fits zeta = 0.964 over alpha in (0, 2] (0.973 over (0, 1]; pointwise 0.986 at alpha = 0.1 to 0.958 at alpha = 2), 0.016 below the stated 0.98 (tolerance 0.005); the text does not say how the DEM zeta was fitted or how large the strain was; the linear solution is the small-strain limit of those runs, and a fit over alpha <= 1 alone does not close the gap; both fits: 0.9640 linearised (the verdicts''), 0.9657 least squares in nu; neither reaches 0.975'
   notebook: notebooks/06-arrays.ipynb
 
 - id: fig5-bcc-zeta-27
@@ -836,7 +840,7 @@
   stated: '1'
   tolerance: 0
   status: differs
-  reason: 'the linear 27x27x27 BCC solution fits zeta = 0.983 over alpha in (0, 2] (0.987 over (0, 1]; pointwise 0.993 at alpha = 0.1 to 0.979 at alpha = 2): close to 1, as the caption''s ''approximately 1'' says, not equal; nu differs from Eq. (6) by 0.005 at alpha = 1 and 0.008 at alpha = 2'
+  reason: 'the linear 27x27x27 BCC solution fits zeta = 0.983 over alpha in (0, 2] (0.987 over (0, 1]; pointwise 0.993 at alpha = 0.1 to 0.979 at alpha = 2): close to 1, as the caption''s ''approximately 1'' says, not equal; nu differs from Eq. (6) by 0.005 at alpha = 1 and 0.008 at alpha = 2; both fits: 0.9826 linearised (the verdicts''), 0.9834 least squares in nu; the cut zeta >= 0.995 for zeta = 1 is missed by 0.012'
   notebook: notebooks/06-arrays.ipynb
 
 - id: s22-bcc-array-min
@@ -855,8 +859,8 @@
   kind: claim
   stated: true
   tolerance: 0
-  status: reproduced
-  reason: ''
+  status: differs
+  reason: 'tested as the paper says it, quantitatively: a good match at alpha <= 1 means the zeta of Eq. (6)* fitted there rounds to 1.00 (>= 0.995, the cut of every zeta = 1 claim), diverging above means the zeta fitted at 1 < alpha <= 2 is below both; our 27x27x27 array fits 0.987 at alpha <= 1 and 0.981 above: it is closer to Eq. (6) at small alpha (the deviation grows with alpha) but does not match at alpha <= 1, the same slow approach to zeta = 1 as fig5-bcc-zeta-27 (margins in chapter 6)'
   notebook: notebooks/06-arrays.ipynb
 
 - id: s22-bcc-more-cells
@@ -866,7 +870,7 @@
   stated: true
   tolerance: 0
   status: reproduced
-  reason: ''
+  reason: 'criterion (ours): at each zeta of 0.9, 0.95 and 0.97 (the paper quotes zeta to two decimals) the first BCC array reaching it has more cells per edge than the first FCC one; zeta by the linearised fit; margins in chapter 6'
   notebook: notebooks/06-arrays.ipynb
 
 - id: s22-bcc-rot-nu
@@ -896,7 +900,7 @@
   stated: (K_n + 2*xi*K_t)/(2*sqrt(3)*R)
   tolerance: 0
   status: reproduced
-  reason: ''
+  reason: 'checked at the xi read off F22 (0), not off F11, from which C1 itself is computed (there it would agree by construction); C2 and C3 at the xi of F11'
   notebook: notebooks/03-bcc-with-rotation.ipynb
 
 - id: eq7-bcc-C2
@@ -906,7 +910,7 @@
   stated: (K_n - xi*K_t)/(2*sqrt(3)*R)
   tolerance: 0
   status: reproduced
-  reason: ''
+  reason: 'checked at the xi read off F11 (0), a force C2 is not computed from'
   notebook: notebooks/03-bcc-with-rotation.ipynb
 
 - id: eq7-bcc-C3
@@ -916,7 +920,7 @@
   stated: (2*K_n + xi*K_t)/(4*sqrt(3)*R)
   tolerance: 0
   status: reproduced
-  reason: ''
+  reason: 'checked at the xi read off F11 (0); C3 comes from the shear modes'
   notebook: notebooks/03-bcc-with-rotation.ipynb
 
 - id: eq7-bcc-xi
@@ -1026,7 +1030,7 @@
   stated: xi*K_t/(4*R)
   tolerance: 0
   status: reproduced
-  reason: ''
+  reason: 'C3 of the simple shear (the top layer''s force, one gap: K_t/(8R)) is checked at the xi of the other loading, the pure-shear energy of the material element with the same gap (1/2): at the xi of its own C3 it would agree by construction'
   notebook: notebooks/04-sc-shear-mechanisms.ipynb
 
 - id: s23-sc-C1-unchanged
@@ -1065,8 +1069,8 @@
   kind: exact
   stated: xi*alpha
   tolerance: 0
-  status: reproduced
-  reason: ''
+  status: by construction
+  reason: 'the book''s Eqs. (5), (7), (8) are Eqs. (1)-(3) with K_t replaced by xi K_t (homogenize.cubic_moduli_with_xi), so solving for the rotation-free alpha that gives the same moduli returns xi alpha by construction; what the cells contribute is checked by eq5-fcc-C1 ... eq8-sc-C3, s21-eq4star and s22-eq6star'
   notebook: notebooks/05-isotropic-homogenization.ipynb
 
 - id: s3-xi-limits
@@ -1075,8 +1079,8 @@
   kind: claim
   stated: 'xi = 1: alpha_star = alpha; xi = 0: alpha_star = 0'
   tolerance: 0
-  status: reproduced
-  reason: ''
+  status: by construction
+  reason: 'alpha* = xi alpha at xi = 1 and xi = 0, substituted into the alpha* of s3-alpha-star, which holds by construction of the code'
   notebook: notebooks/05-isotropic-homogenization.ipynb
 
 - id: eq9-kappa
@@ -1495,8 +1499,8 @@
   kind: count
   stated: 3430
   tolerance: 0
-  status: reproduced
-  reason: ''
+  status: by construction
+  reason: 'our six specimens are built at the paper''s sizes (derivations.packing grows 3430 and 29 660 spheres because the paper states them): counting their spheres returns the number we put in; chapter 9 shows the count read from the stored files'
   notebook: notebooks/09-random-packings.ipynb
 
 - id: s4-spheres-large
@@ -1505,8 +1509,8 @@
   kind: count
   stated: 29660
   tolerance: 0
-  status: reproduced
-  reason: ''
+  status: by construction
+  reason: 'our specimens are built at the paper''s sizes (derivations.packing grows 29 660 spheres because the paper states it): counting their spheres returns the number we put in; chapter 9 shows the count read from the stored files'
   notebook: notebooks/09-random-packings.ipynb
 
 - id: s4-specimens
@@ -1515,8 +1519,8 @@
   kind: count
   stated: 6
   tolerance: 0
-  status: reproduced
-  reason: ''
+  status: by construction
+  reason: 'we built six box specimens because the paper reports six (measurements.SIX): counting them returns the number we chose; chapter 10 shows the count'
   notebook: notebooks/10-section4-random-specimens.ipynb
 
 - id: s4-xi-spec1
@@ -1616,7 +1620,7 @@
   stated: true
   tolerance: 0
   status: reproduced
-  reason: ''
+  reason: 'criterion (ours): ''roughly on top of one another'' is |nu_1 - nu_2| <= 0.02 (the width of Fig. 8''s markers) at every alpha on over half of the six specimens; the margin is computed in chapter 10'
   notebook: notebooks/10-section4-random-specimens.ipynb
 
 - id: s4-noslip
@@ -1706,7 +1710,7 @@
   stated: true
   tolerance: 0
   status: reproduced
-  reason: ''
+  reason: 'criterion (ours): within each size the two-sided p-value of Pearson''s r (rotation ratio against xi) exceeds 0.05, the conventional level; the margin is computed in chapter 10'
   notebook: notebooks/10-section4-random-specimens.ipynb
 
 - id: fig9-clusters
@@ -1776,7 +1780,7 @@
   stated: true
   tolerance: 0
   status: reproduced
-  reason: ''
+  reason: 'criterion (ours): ''strong'' is R^2 >= 0.8 of the Eq. (20) line over every box specimen (|r| >= 0.89, the usual reading; the paper''s own R^2 is 0.905); the margin is computed in chapter 10'
   notebook: notebooks/10-section4-random-specimens.ipynb
 
 - id: s5-size-indep
@@ -1786,7 +1790,7 @@
   stated: true
   tolerance: 0
   status: reproduced
-  reason: 'reproduced at the resolution of a straight line through the points, as in the paper''s Fig. 12 (the large specimens lie within 3 rms residuals of the small ones'' line); at equal radius growth the 29 660-sphere specimens'' xi is a little higher than the 3430-sphere ones'', by up to a few times the seed-to-seed scatter: a small size effect, shown in chapter 10'
+  reason: 'reproduced at the resolution of a straight line through the points, as in the paper''s Fig. 12 (the large specimens lie within 3 rms residuals of the small ones'' line); at equal radius growth the 29 660-sphere specimens'' xi is a little higher than the 3430-sphere ones'', by up to a few times the seed-to-seed scatter: a small size effect, shown in chapter 10; criterion (ours): the largest deviation of the large specimens from the small specimens'' line is at most 3 rms residuals of that line (three standard deviations: indistinguishable from its scatter); the margin is computed in chapter 10'
   notebook: notebooks/10-section4-random-specimens.ipynb
 
 - id: eq20-fit
