@@ -9,13 +9,18 @@ F = <n n>.  A contact of the random packing has branch vector l = D n, and
 there are beta contacts per unit volume, so sigma_ij = beta D <f_i n_j>
 (Eq. 18, the orientation average normalised to 1).
 """
+import fractions
+import numbers
+
+import numpy as np
 import sympy
 
 from . import tensors
 from .stiffness import contact_matrix
 from .symbols import D, K_n, K_t, alpha, beta, mu, nu_s
+from .tensors import check_matrix, check_number
 
-__all__ = ["E_s", "a_c", "delta_n", "R_eff", "hertz_normal_stiffness", "mindlin_tangential_stiffness",
+__all__ = ["NU_S_RANGE", "E_s", "a_c", "delta_n", "R_eff", "hertz_normal_stiffness", "mindlin_tangential_stiffness",
            "hertz_mindlin_alpha", "hertz_mindlin_alpha_range", "isotropic_kinematic_moduli",
            "isotropic_kinematic_poisson_ratio", "symmetric_stress", "cambou_force", "representation_force",
            "equilibrium_family", "rational_rotation", "cambou_force_is_isotropic_and_linear",
@@ -23,6 +28,52 @@ __all__ = ["E_s", "a_c", "delta_n", "R_eff", "hertz_normal_stiffness", "mindlin_
            "cambou_complementary_energy", "cambou_poisson_ratio", "normal_deviatoric_fraction", "fabric_symbols",
            "kinematic_stiffness_isotropic_contacts", "static_compliance_isotropic_contacts",
            "chang_poisson_ratios_at_alpha_one"]
+
+#: The grain Poisson's ratios of Hertz-Mindlin contact: a stable isotropic solid, -1 < nu_s <= 1/2, closed at -1
+#: as the limit the paper's range 2/3 <= alpha <= 4/3 takes (alpha -> 4/3; K_n and K_t both grow without bound there).
+NU_S_RANGE = (sympy.Integer(-1), sympy.Rational(1, 2))
+_NU_S = nu_s
+
+
+def _check_nu_s(value, name):
+    if isinstance(value, sympy.Basic) and not value.is_number:
+        raise ValueError(f"{name} = {value} must be a number: the range of alpha is evaluated at numbers "
+                         "(hertz_mindlin_alpha() is the formula in nu_s)")
+    return check_number(value, name, low=NU_S_RANGE[0], high=NU_S_RANGE[1],
+                        fix="the grains must be a stable elastic solid; alpha = 2(1 - nu_s)/(2 - nu_s) goes on falling "
+                            "past nu_s = 1/2, to 0 at nu_s = 1, and has a pole at nu_s = 2")
+
+
+def _check_mu(value):
+    return check_number(value, "mu", low=0, high=1, fix="Cambou's mu lies in 0 <= mu <= 1: the normal forces carry "
+                                                        "from 2/5 (mu = 1) to all (mu = 0) of the deviatoric stress")
+
+
+def _check_normal(n):
+    n = check_matrix(n, "n", shape=(3, 1))
+    if all(x.is_number for x in n):
+        length = float(sum(x**2 for x in n))
+        if not abs(length - 1) <= 1e-9:
+            raise ValueError(f"n = {list(n)} must be a unit vector: |n|^2 = {length:.6g} (divide it by its length)")
+    return n
+
+
+def _check_stress(sigma):
+    return check_matrix(sigma, "sigma", shape=(3, 3), symmetric=True)
+
+
+def _check_fabric(F, *, invertible):
+    F = check_matrix(F, "F", shape=(3, 3), symmetric=True)
+    if sympy.simplify(F.trace() - 1) != 0:
+        raise ValueError(f"F = <n n> must have trace 1 (its normals are unit vectors); its trace is {F.trace()}")
+    if all(x.is_number for x in F):
+        lowest = float(np.linalg.eigvalsh(np.array(F.evalf(), dtype=float))[0])
+        if not (lowest > 0 if invertible else lowest >= -1e-12):
+            need = ("positive definite (the static force sigma F^-1 n needs F^-1)" if invertible
+                    else "positive semi-definite (a mean of n n)")
+            raise ValueError(f"F must be {need}; its smallest eigenvalue is {lowest:.6g}")
+    return F
+
 
 # ----------------------------------------------------------------------------- Hertz-Mindlin (Part I Eq. 8)
 
@@ -52,13 +103,23 @@ def mindlin_tangential_stiffness():
     return 8 * G_s / (2 * (2 - nu_s)) * a_c
 
 
-def hertz_mindlin_alpha():
+def hertz_mindlin_alpha(*, nu_s=None):
     """alpha = K_t/K_n of two equal spheres in Hertz-Mindlin contact: 2 (1 - nu_s)/(2 - nu_s) (Section 5).
 
-    >>> hertz_mindlin_alpha()
-    2*(nu_s - 1)/(nu_s - 2)
+    ``nu_s``: a grain Poisson's ratio in -1 <= nu_s <= 1/2 (``NU_S_RANGE``) to evaluate it at (exact for
+    a rational); None gives the formula.
+
+    >>> hertz_mindlin_alpha(), hertz_mindlin_alpha(nu_s=sympy.Rational(3, 10))
+    (2*(nu_s - 1)/(nu_s - 2), 14/17)
+    >>> hertz_mindlin_alpha(nu_s=0.7)
+    Traceback (most recent call last):
+    ...
+    ValueError: nu_s = 0.7 is out of range: it must be a finite number with -1 <= nu_s <= 1/2 (the grains must be a stable elastic solid; alpha = 2(1 - nu_s)/(2 - nu_s) goes on falling past nu_s = 1/2, to 0 at nu_s = 1, and has a pole at nu_s = 2)
     """
-    return sympy.factor(sympy.simplify(mindlin_tangential_stiffness() / hertz_normal_stiffness()))
+    ratio = sympy.factor(sympy.simplify(mindlin_tangential_stiffness() / hertz_normal_stiffness()))
+    if nu_s is None:
+        return ratio
+    return ratio.subs(_NU_S, _check_nu_s(nu_s, "nu_s"))
 
 
 def hertz_mindlin_alpha_range(nu_low, nu_high):
@@ -66,7 +127,13 @@ def hertz_mindlin_alpha_range(nu_low, nu_high):
 
     >>> hertz_mindlin_alpha_range(sympy.Rational(1, 5), sympy.Rational(3, 10))
     (14/17, 8/9)
+
+    Both ends are numbers in -1 <= nu_s <= 1/2 (``NU_S_RANGE``) with nu_low <= nu_high.
     """
+    _check_nu_s(nu_low, "nu_low")
+    _check_nu_s(nu_high, "nu_high")
+    if not float(nu_low) <= float(nu_high):
+        raise ValueError(f"nu_low = {nu_low} > nu_high = {nu_high}: give the lower grain Poisson's ratio first")
     ratio = hertz_mindlin_alpha()
     slope = sympy.factor(sympy.diff(ratio, nu_s))
     if not all(slope.subs(nu_s, x) < 0 for x in (nu_low, nu_high, (nu_low + nu_high) / 2)) or \
@@ -84,6 +151,8 @@ def isotropic_kinematic_moduli(*, K_n=K_n, K_t=K_t):
     >>> isotropic_kinematic_moduli()
     (D**2*K_n*beta/9, D**2*beta*(2*K_n + 3*K_t)/30)
     """
+    check_number(K_n, "K_n", low=0, low_open=True, fix="the normal contact stiffness must be positive")
+    check_number(K_t, "K_t", low=0, fix="the tangential contact stiffness must be >= 0")
     n = tensors.unit_vector_symbols()
     Dc = contact_matrix(sympy.Matrix(n), K_n, K_t)
     average = {}
@@ -117,6 +186,8 @@ def symmetric_stress(*, name="sigma"):
     >>> s[1, 2], s.is_symmetric()
     (tau_23, True)
     """
+    if not (isinstance(name, str) and name.isidentifier()):
+        raise ValueError(f"name = {name!r} must be a Python identifier, the stem of the six symbols name_11 ... name_33")
     s = {}
     for i in range(3):
         for j in range(i, 3):
@@ -129,8 +200,10 @@ def cambou_force(sigma, n, *, mu=mu):
 
     >>> cambou_force(sympy.diag(1, 2, 3), [0, 0, 1]).T
     Matrix([[0, 0, 9/2 - 3*mu/2]])
+
+    sigma: a symmetric 3 x 3 stress; n: a unit normal (checked where numeric); mu: 0 <= mu <= 1 where numeric.
     """
-    n = sympy.Matrix(n)
+    sigma, n, mu = _check_stress(sigma), _check_normal(n), _check_mu(mu)
     return mu * sigma * n + (1 - mu) / 2 * (5 * (n.T * sigma * n)[0] - sigma.trace()) * n
 
 
@@ -140,7 +213,9 @@ def representation_force(sigma, n, a, b, c):
     >>> representation_force(sympy.diag(1, 2, 3), [0, 0, 1], 1, 2, 3).T  # 3 + (2*3 + 3*6)
     Matrix([[0, 0, 27]])
     """
-    n = sympy.Matrix(n)
+    sigma, n = _check_stress(sigma), _check_normal(n)
+    for value, name in ((a, "a"), (b, "b"), (c, "c")):
+        check_number(value, name)
     return a * sigma * n + (b * (n.T * sigma * n)[0] + c * sigma.trace()) * n
 
 
@@ -170,7 +245,15 @@ def rational_rotation(*, p=1, q=2, r=3):
     >>> Q = rational_rotation()
     >>> Q.T * Q == sympy.eye(3), Q.det()
     (True, 1)
+
+    p, q, r: integers or fractions (a float would give an inexact rotation).
     """
+    for value, name in ((p, "p"), (q, "q"), (r, "r")):
+        exact = isinstance(value, (numbers.Integral, fractions.Fraction)) or isinstance(value, sympy.Rational)
+        if isinstance(value, bool) or not exact:
+            raise ValueError(f"{name} = {value!r} must be an integer or a fraction (sympy.Rational), "
+                             "so that the rotation is exact")
+    p, q, r = (sympy.Rational(v) if isinstance(v, fractions.Fraction) else v for v in (p, q, r))
     W = sympy.Matrix([[0, -r, q], [r, 0, -p], [-q, p, 0]]) / 7
     return (sympy.eye(3) - W).inv() * (sympy.eye(3) + W)
 
@@ -201,6 +284,7 @@ def orientation_average_of_force_moment(sigma, *, mu=mu):
     [  0, 0, 0],
     [  0, 0, 0]])
     """
+    sigma, mu = _check_stress(sigma), _check_mu(mu)
     n = tensors.unit_vector_symbols()
     f = cambou_force(sigma, n, mu=mu)
     return sympy.Matrix(3, 3, lambda i, j: sympy.factor(tensors.sphere_average(f[i] * n[j], n)))
@@ -212,6 +296,7 @@ def cambou_normalization(*, mu=mu):
     >>> cambou_normalization()
     D*beta/3
     """
+    _check_mu(mu)
     sigma = symmetric_stress()
     moment = beta * D * orientation_average_of_force_moment(sigma, mu=mu)
     c = sympy.simplify(moment[0, 0] / sigma[0, 0]) if moment[0, 1] == 0 else sympy.simplify(moment[0, 1] / sigma[0, 1])
@@ -225,8 +310,12 @@ def contact_displacement(f, n, *, K_n=K_n, K_t=K_t):
 
     >>> contact_displacement(sympy.Matrix([1, 2, 3]), [0, 0, 1]).T
     Matrix([[1/K_t, 2/K_t, 3/K_n]])
+
+    K_n > 0 and K_t > 0 where numeric: the compliances 1/K_n, 1/K_t must exist.
     """
-    n = sympy.Matrix(n)
+    f, n = check_matrix(f, "f", shape=(3, 1)), _check_normal(n)
+    check_number(K_n, "K_n", low=0, low_open=True, fix="the compliance 1/K_n needs K_n > 0")
+    check_number(K_t, "K_t", low=0, low_open=True, fix="the compliance 1/K_t needs K_t > 0")
     f_normal = (f.T * n)[0] * n
     return f_normal / K_n + (f - f_normal) / K_t
 
@@ -237,6 +326,7 @@ def cambou_complementary_energy(sigma, *, mu=mu):
     >>> sympy.factor(cambou_complementary_energy(sympy.diag(1, 0, 0)))
     3*(2*K_n*mu**2 + 3*K_t*mu**2 - 10*K_t*mu + 10*K_t)/(10*D**2*K_n*K_t*beta)
     """
+    sigma, mu = _check_stress(sigma), _check_mu(mu)
     n = tensors.unit_vector_symbols()
     f = cambou_force(sigma, n, mu=mu) / cambou_normalization(mu=mu)
     delta = contact_displacement(f, n)
@@ -265,6 +355,7 @@ def normal_deviatoric_fraction(*, mu=mu):
     >>> normal_deviatoric_fraction()
     -(3*mu - 5)/5
     """
+    _check_mu(mu)
     sigma = symmetric_stress()
     sigma = sigma.subs(sigma[2, 2], -sigma[0, 0] - sigma[1, 1])
     n = tensors.unit_vector_symbols()
@@ -296,7 +387,11 @@ def kinematic_stiffness_isotropic_contacts(F, *, K=K_n):
     >>> C = kinematic_stiffness_isotropic_contacts(sympy.eye(3) / 3)  # an isotropic fabric
     >>> C == C[0, 0] * sympy.eye(6), C[0, 0]
     (True, D**2*K_n*beta/3)
+
+    F: symmetric, trace 1 and, where numeric, positive semi-definite; K > 0 where numeric.
     """
+    F = _check_fabric(F, invertible=False)
+    check_number(K, "K", low=0, low_open=True, fix="the contact stiffness must be positive")
     T = tensors.symmetrized(lambda i, j, k, l: beta * D**2 * K * sympy.eye(3)[i, k] * F[j, l])
     return tensors.to_mandel(T)
 
@@ -306,7 +401,11 @@ def static_compliance_isotropic_contacts(F, *, K=K_n):
 
     >>> static_compliance_isotropic_contacts(sympy.eye(3) / 3)
     [3/(D**2*K_n*beta), 0, 0]
+
+    F: symmetric, trace 1 and, where numeric, positive definite (F^-1 is used); K > 0 where numeric.
     """
+    F = _check_fabric(F, invertible=True)
+    check_number(K, "K", low=0, low_open=True, fix="the contact stiffness must be positive")
     sigma = symmetric_stress()
     Finv = F.inv()
     # <n_a n_b> = F_ab for the contact normals of the packing.
