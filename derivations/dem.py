@@ -1,7 +1,8 @@
 """The DEM cross-check in LAMMPS: the same spheres, contact law and walls as the linear solver (Sections 2.1-2.2).
 
-``lammps_input`` writes a LAMMPS input for any sphere set (ase Atoms from
-``derivations.lattice`` with ``info["R"]``): Hookean normal spring K_n and
+``lammps_input`` writes a LAMMPS input for a set of equal spheres between
+walls that is at rest under its pre-compression (ase Atoms with
+``info["R"]``: the cells and arrays of ``derivations.lattice``): Hookean normal spring K_n and
 linear tangential spring K_t with history (GRANULAR package, ``pair_style
 granular`` with ``hooke`` and ``linear_history``), friction coefficient mu so
 high that nothing slips.  The spheres are drawn with the diameter 2R +
@@ -22,28 +23,177 @@ drag is zero and the recorded sums are the contact forces alone.  Rotation free:
 prohibited: ``fix nve`` (the angular velocities stay zero).
 
 The same input file runs under MPI on a cluster: ``mpirun -np N lmp -in file``.
+
+Which sphere sets: the protocol reads the wall forces at rest before loading,
+so every sphere must be in equilibrium under the pre-compression delta0 of
+its contacts (the wall-normal force of a wall sphere is the wall's). A lattice
+is, by symmetry. A random specimen of ``derivations.packing`` is not: its
+contact normals are random and (for g > 0) its overlaps 2R - d unequal, so the
+pre-compressed spheres carry net forces of order K_n delta0 and move by more
+than the loading increment before any load; it is refused, with the sphere
+and its net force named, as are a periodic specimen (no walls) and unequal radii.
+
+    python -m derivations.dem --rebuild-cache     # every case of CASES into data/cache/dem.new.json (--replace: dem.json)
+    python -m derivations.dem --write-input FILE  # the LAMMPS input of the lone FCC cell
 """
+import argparse
 import ctypes
+import difflib
 import json
 import math
 import os
 import sys
+from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
+from scipy.spatial import cKDTree
 
-from . import boundary, lattice
+from . import boundary, lattice, validate
+from .validate import InvalidFile
 
-__all__ = ["CACHE", "default_settings", "lammps_input", "write_input", "wall_forces", "contact_forces", "run",
-           "ALPHAS", "CASES", "case_key", "run_case", "rebuild_cache", "cached"]
+__all__ = ["CACHE", "NEW_CACHE", "SETTINGS", "RESULT_FIELDS", "default_settings", "check_settings", "lammps_input",
+           "write_input", "wall_forces", "contact_forces", "run", "ALPHAS", "CASES", "case_key", "run_case",
+           "rebuild_cache", "read_cache", "cached", "main"]
 
 CACHE = Path(__file__).parent / "data" / "cache" / "dem.json"
+#: Where the command line's rebuild writes unless told ``--replace``: beside the committed cache.
+NEW_CACHE = CACHE.with_name("dem.new.json")
+REBUILD = "python -m derivations.dem --rebuild-cache"
+
+#: Every setting of the writer and its allowed range: (kind, low, high, low open, high open, what it is).
+SETTINGS = {
+    "K_n": ("real", 0, None, True, False, "the normal spring stiffness"),
+    "alpha": ("real", 0, None, False, False, "K_t / K_n"),
+    "mu": ("real", 0, 1e4, True, False, "the friction coefficient (LAMMPS allows mu <= 1e4)"),
+    "overlap": ("real", 0, None, True, False, "the pre-compression overlap delta0 of every contact"),
+    "increment": ("real", 0, None, True, False, "the displacement of the loaded wall"),
+    "load_steps": ("integer", 1, None, False, False, "the steps over which the wall moves"),
+    "relax_steps": ("integer", 0, None, False, False, "the steps of relaxation after it stops"),
+    "steps_per_period": ("integer", 1, None, False, False, "time steps per period T = 2 pi sqrt(m / K_n)"),
+    "damping_ratio": ("real", 0, 1, True, False, "the contact damping as a fraction of critical"),
+    "viscous": ("real", 0, None, False, False, "the viscous drag coefficient of fix viscous"),
+    "axis": ("integer", 0, 2, False, False, "the strain axis, 0 (x), 1 (y) or 2 (z)"),
+}
+
+#: The fields of one run's result (``run``), as the cache stores them.
+RESULT_FIELDS = ("F0", "contacts", "dF", "ke", "loaded_face_contacts", "max_Fn_change_loaded_faces", "max_Ft_over_Fn",
+                 "min_Fn", "nu")
+
+#: Relative contact tolerance of a lattice's spheres (touching at 2R), as the linear solver finds them.
+LATTICE_CONTACT_TOLERANCE = 1e-6
 
 
-def _check_positive(name, value):
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) or value <= 0:
-        raise ValueError(f"{name} = {value!r} must be a finite number > 0")
-    return float(value)
+def _check_spheres(atoms):
+    """The sphere set the writer accepts: equal spheres with finite centres and walls (a lattice or a box specimen)."""
+    from ase import Atoms
+
+    if not isinstance(atoms, Atoms):
+        raise ValueError(f"expected the spheres as ase Atoms (from derivations.lattice or derivations.packing), "
+                         f"got {type(atoms).__name__}")
+    if len(atoms) == 0:
+        raise ValueError("the sphere set is empty: there is nothing to load")
+    if "R" not in atoms.info:
+        raise ValueError("atoms.info has no sphere radius 'R': build the spheres with derivations.lattice or "
+                         "derivations.packing")
+    R = validate.real(atoms.info["R"], "atoms.info['R']", low=0, low_open=True)
+    validate.finite_array(atoms.positions, "the sphere centres", shape=(None, 3))
+    radii = atoms.arrays.get("radii")
+    if radii is not None:
+        radii = validate.finite_array(radii, "atoms.arrays['radii']", shape=(len(atoms),))
+        if not np.allclose(radii, R, rtol=1e-12, atol=0):
+            raise ValueError(f"unequal radii {radii.min():g} to {radii.max():g} (info['R'] = {R:g}): the DEM input "
+                             "draws every sphere with the one diameter 2R + overlap, as the linear solver assumes "
+                             "equal spheres; give spheres of one radius")
+    if atoms.pbc.any():
+        raise ValueError(f"these spheres are periodic (pbc = {atoms.pbc.tolist()}): the DEM test loads a sphere set "
+                         "between walls, and a periodic specimen has none; use a cell or array of derivations.lattice")
+    masks = boundary.wall_masks(atoms)
+    empty = [f"{'xyz'[k]} {side}" for k in range(3) for s, side in enumerate(("low", "high")) if not masks[:, k, s].any()]
+    if empty:
+        raise ValueError(f"no sphere lies on the wall {', '.join(empty)}: the DEM test needs spheres on all six walls")
+    return R, masks
+
+
+def _check_at_rest(atoms, ij, d, R, s):
+    """Refuse a sphere set whose spheres are not at rest under the pre-compression (the forces read at step 0)."""
+    _, masks = _check_spheres(atoms)
+    positions = atoms.positions
+    normal = (positions[ij[:, 1]] - positions[ij[:, 0]]) / d[:, None] if len(ij) else np.zeros((0, 3))
+    push = (s["K_n"] * (2 * R + s["overlap"] - d))[:, None] * normal  # on sphere j, away from i
+    net = np.zeros((len(atoms), 3))
+    np.add.at(net, ij[:, 1], push)
+    np.add.at(net, ij[:, 0], -push)
+    for k in range(3):
+        net[masks[:, k, :].any(axis=1), k] = 0.0  # the wall carries the wall-normal force of its spheres
+    size = np.linalg.norm(net, axis=1)
+    scale = s["K_n"] * s["overlap"]
+    worst = int(np.argmax(size))
+    if not size[worst] <= 1e-6 * scale:
+        raise ValueError(f"the pre-compressed spheres are not at rest: sphere {worst} carries a net contact force "
+                         f"{size[worst]:.3g} (K_n overlap = {scale:.3g}), and {int((size > 1e-6 * scale).sum())} spheres "
+                         "do; the DEM test reads the wall forces at rest before loading, so it takes sphere sets in "
+                         "equilibrium under an equal pre-compression of every contact, such as the cells and arrays "
+                         "of derivations.lattice (a random specimen's contacts do not balance)")
+
+
+def check_settings(atoms, **settings):
+    """The writer's settings for ``atoms``: the defaults updated with ``settings``, each checked against its range.
+
+    Each of ``SETTINGS`` is checked against its range (an unknown name is
+    refused, with the nearest known one); the increment must be smaller than
+    the smallest pre-compression of a contact, and the overlap must close
+    every contact of the sphere set without bringing any other pair into
+    contact, so the DEM network is the linear solver's; the pre-compressed
+    spheres must be at rest (see the module's note on sphere sets). Derived
+    quantities (time step, loading velocity) must be finite and positive.
+
+    >>> check_settings(lattice.cell("fcc"), alpha=0.25)["alpha"]
+    0.25
+    >>> check_settings(lattice.cell("fcc"), dampng_ratio=0.1)
+    Traceback (most recent call last):
+    ...
+    ValueError: unknown setting 'dampng_ratio' (did you mean 'damping_ratio'?): allowed are K_n, alpha, axis, damping_ratio, increment, load_steps, mu, overlap, relax_steps, steps_per_period, viscous
+    """
+    R, _ = _check_spheres(atoms)
+    s = default_settings(atoms)
+    for name in settings:
+        if name not in s:
+            near = difflib.get_close_matches(name, list(s), n=1)
+            raise ValueError(f"unknown setting {name!r}" + (f" (did you mean {near[0]!r}?)" if near else "")
+                             + f": allowed are {', '.join(sorted(s))}")
+    s.update(settings)
+    for name, (kind, low, high, low_open, high_open, what) in SETTINGS.items():
+        if kind == "integer":
+            s[name] = validate.integer(s[name], name, low=low, high=high, fix=what)
+        else:
+            s[name] = validate.real(s[name], name, low=low, high=high, low_open=low_open, high_open=high_open, fix=what)
+    tol = float(atoms.info["tol"]) if atoms.info.get("kind") == "random" else LATTICE_CONTACT_TOLERANCE
+    tree = cKDTree(atoms.positions)
+    ij = tree.query_pairs(2 * R + s["overlap"], output_type="ndarray")
+    d = np.linalg.norm(atoms.positions[ij[:, 1]] - atoms.positions[ij[:, 0]], axis=1) if len(ij) else np.zeros(0)
+    contact = d <= 2 * R * (1 + tol)
+    if (~contact).any():
+        k = int(np.argmin(np.where(contact, np.inf, d)))
+        raise ValueError(f"overlap = {s['overlap']!r} brings {int((~contact).sum())} pairs into contact that are not "
+                         f"contacts of the sphere set (the nearest, spheres {int(ij[k, 0])} and {int(ij[k, 1])}, at a gap "
+                         f"of {d[k] - 2 * R:.6g}): choose overlap < {d[k] - 2 * R:.6g}")
+    _check_at_rest(atoms, ij[contact], d[contact], R, s)
+    widest = float(d[contact].max()) if contact.any() else 2 * R
+    smallest = 2 * R + s["overlap"] - widest  # the smallest pre-compression of a contact
+    if not smallest > 0:
+        raise ValueError(f"overlap = {s['overlap']!r} leaves contacts of the sphere set open (the widest at centre "
+                         f"distance {widest:.9g} > 2R + overlap): choose overlap > {widest - 2 * R:.6g}")
+    if not s["increment"] < smallest:
+        raise ValueError(f"increment = {s['increment']!r} must be smaller than the overlap {s['overlap']!r}"
+                         + (f" less the widest contact gap, {smallest:.6g}" if smallest < s["overlap"] else "")
+                         + ", or contacts open")
+    dt = 2 * math.pi / math.sqrt(s["K_n"]) / s["steps_per_period"]  # T / steps with the mass 1
+    validate.real(dt, "the time step T / steps_per_period", low=0, low_open=True,
+                  fix="choose K_n and steps_per_period so that it is a finite positive number")
+    validate.real(s["increment"] / (s["load_steps"] * dt), "the loading velocity increment / (load_steps dt)",
+                  low=0, low_open=True, fix="choose fewer load_steps or a larger increment")
+    return s
 
 
 def default_settings(atoms):
@@ -56,7 +206,8 @@ def default_settings(atoms):
     >>> s["overlap"], s["increment"], s["steps_per_period"]
     (2e-05, 2e-07, 100)
     """
-    R = float(atoms.info["R"])
+    R = validate.real(atoms.info.get("R"), "atoms.info['R']", low=0, low_open=True,
+                      fix="build the spheres with derivations.lattice or derivations.packing")
     return {
         "K_n": 1.0, "alpha": 0.5, "mu": 1.0e4, "overlap": 1e-5 * 2 * R, "increment": 1e-7 * 2 * R,
         "load_steps": 2000, "relax_steps": 6000, "steps_per_period": 100, "damping_ratio": 0.3, "viscous": 0.02, "axis": 0,
@@ -75,35 +226,17 @@ def lammps_input(atoms, *, rotation="free", **settings):
     'fix integrate all nve'
     """
     boundary.check_rotation(rotation)
-    s = default_settings(atoms)
-    unknown = set(settings) - set(s)
-    if unknown:
-        raise ValueError(f"unknown settings {sorted(unknown)}: allowed are {sorted(s)}")
-    s.update(settings)
-    R = float(atoms.info["R"])
-    K_n = _check_positive("K_n", s["K_n"])
-    alpha = s["alpha"]
-    if isinstance(alpha, bool) or not isinstance(alpha, (int, float)) or not math.isfinite(alpha) or alpha < 0:
-        raise ValueError(f"alpha = K_t/K_n = {alpha!r} must be a finite number >= 0")
-    mu = _check_positive("mu", s["mu"])
-    if mu > 1e4:
-        raise ValueError(f"friction coefficient mu = {mu!r}: LAMMPS allows mu <= 1e4")
-    overlap = _check_positive("overlap", s["overlap"])
-    increment = _check_positive("increment", s["increment"])
-    if increment >= overlap:
-        raise ValueError(f"increment = {increment!r} must be smaller than the overlap {overlap!r}, or contacts open")
-    if s["axis"] not in (0, 1, 2):
-        raise ValueError(f"strain axis = {s['axis']!r}: allowed are 0 (x), 1 (y), 2 (z)")
-    load_steps, relax_steps = int(s["load_steps"]), int(s["relax_steps"])
+    s = check_settings(atoms, **settings)
+    R, masks = _check_spheres(atoms)
+    K_n, alpha, mu, overlap, increment = s["K_n"], s["alpha"], s["mu"], s["overlap"], s["increment"]
+    load_steps, relax_steps = s["load_steps"], s["relax_steps"]
     K_t = alpha * K_n
-    volume = 4.0 / 3.0 * math.pi * R**3
     mass = 1.0
     T = 2 * math.pi * math.sqrt(mass / K_n)  # period of one sphere on one normal spring
     dt = T / s["steps_per_period"]
     eta_n = 2 * s["damping_ratio"] * math.sqrt(K_n * mass / 2)  # fraction of critical damping of a two-sphere contact
     velocity = increment / (load_steps * dt)
     axis = "xyz"[s["axis"]]
-    masks = lattice.face_masks(atoms)
     lo, hi = atoms.positions.min(axis=0) - 2 * R, atoms.positions.max(axis=0) + 2 * R
     lines = [
         "# uniaxial strain of a sphere set between frictionless walls (derivations.dem)",
@@ -152,7 +285,7 @@ def lammps_input(atoms, *, rotation="free", **settings):
 
 
 def write_input(atoms, path, *, rotation="free", **settings):
-    """Write the LAMMPS input of ``lammps_input`` to ``path``: run it with ``mpirun -np N lmp -in path``.
+    """Write the LAMMPS input of ``lammps_input`` to ``path`` (atomically): run it with ``mpirun -np N lmp -in path``.
 
     >>> import tempfile
     >>> with tempfile.TemporaryDirectory() as folder:
@@ -161,8 +294,22 @@ def write_input(atoms, path, *, rotation="free", **settings):
     ('in.fcc', 14)
     """
     text = lammps_input(atoms, rotation=rotation, **settings)
-    Path(path).write_text(text)
-    return Path(path)
+    path = Path(path)
+    if not path.parent.is_dir():
+        raise FileNotFoundError(f"{path}: the folder {path.parent} does not exist")
+    _write_atomically(path, text)
+    return path
+
+
+def _write_atomically(path, text):
+    """Write ``text`` to a temporary file beside ``path`` and rename it over ``path``."""
+    path = Path(path)
+    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
+    try:
+        tmp.write_text(text)
+        os.replace(tmp, path)
+    finally:
+        tmp.unlink(missing_ok=True)
 
 
 def _load_lammps():
@@ -224,8 +371,7 @@ def run(atoms, *, rotation="free", **settings):
     0.188122
     """
     text = lammps_input(atoms, rotation=rotation, **settings)
-    s = default_settings(atoms)
-    s.update(settings)
+    s = check_settings(atoms, **settings)
     lammps = _load_lammps()
     lmp = lammps.lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
     try:
@@ -248,9 +394,13 @@ def run(atoms, *, rotation="free", **settings):
     nu = dF[lateral] / (dF[axis] + dF[lateral])
     ratio = float(np.max(forces[:, 1] / forces[:, 0]))
     # contacts between two spheres on the same wall normal to the loading axis (e.g. corner - face centre)
-    masks = lattice.face_masks(atoms)[:, axis, :]
+    masks = boundary.wall_masks(atoms)[:, axis, :]
     on_face = np.array([any(masks[i, w] and masks[j, w] for w in (0, 1)) for i, j in pairs])
     before = {tuple(sorted(p)): f for p, f in zip(pairs0.tolist(), forces0[:, 0])}
+    formed = [tuple(sorted(p)) for p in pairs.tolist() if tuple(sorted(p)) not in before]
+    if formed:
+        raise RuntimeError(f"{len(formed)} contacts formed during loading (spheres {formed[0]} first): the comparison "
+                           "with the linear solver assumes a fixed network; choose a smaller increment")
     change = [abs(f - before[tuple(sorted(p))]) / before[tuple(sorted(p))]
               for p, f, face in zip(pairs.tolist(), forces[:, 0], on_face) if face]
     return {"F0": F0.tolist(), "dF": dF.tolist(), "nu": float(nu), "max_Ft_over_Fn": ratio,
@@ -289,7 +439,7 @@ def run_case(kind, n, rotation, alpha, settings):
 
 
 def rebuild_cache(*, path=CACHE):
-    """Run every case of ``CASES`` and write the results to the cache (JSON).
+    """Run every case of ``CASES`` and write the results to the cache (JSON, atomically).
 
     Skipped as a doctest: it runs all 40 cases in LAMMPS and rewrites the cache file.
 
@@ -302,12 +452,96 @@ def rebuild_cache(*, path=CACHE):
 
         cases = tqdm(cases, desc="LAMMPS runs")
     results = {case_key(*case): run_case(*case) for case in cases}
+    path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(json.dumps(results, indent=1, sort_keys=True) + "\n")
+    _write_atomically(path, json.dumps(results, indent=1, sort_keys=True) + "\n")
     return results
 
 
-def cached(kind, n, rotation, alpha, settings=None):
+def read_cache(path=CACHE):
+    """The cache of the LAMMPS runs, checked against its schema (kept while the file is unchanged; a fresh copy).
+
+    Checked: valid JSON, an object of runs; each key the canonical
+    ``case_key`` of a lattice kind, n >= 1, a rotation, alpha >= 0 and known
+    settings; each result with exactly ``RESULT_FIELDS``, three finite wall
+    forces F0 and dF, finite nu, whole contact counts, finite ratios and
+    energies >= 0. A file that fails raises ``validate.InvalidFile`` naming
+    it and the run.
+
+    >>> len(read_cache())
+    40
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(f"{path} is missing: run {REBUILD}")
+    stat = path.stat()
+    return json.loads(json.dumps(_read_cache(str(path), stat.st_mtime_ns, stat.st_size)))
+
+
+@lru_cache(maxsize=4)
+def _read_cache(path, mtime_ns, size):
+    try:
+        results = json.loads(Path(path).read_text())
+    except (UnicodeDecodeError, ValueError) as error:
+        raise InvalidFile(path, f"it is not valid JSON ({error}): rebuild it with {REBUILD}") from None
+    if not isinstance(results, dict):
+        raise InvalidFile(path, f"it must be an object of runs keyed by case_key, not {type(results).__name__}")
+    for name, result in results.items():
+        problem = _case_problem(name) or _result_problem(result)
+        if problem:
+            raise InvalidFile(path, f"run {name}: {problem}")
+    return results
+
+
+def _real(x, *, low=None):
+    return isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x) and (low is None or x >= low)
+
+
+def _count(x):
+    return isinstance(x, int) and not isinstance(x, bool) and x >= 0
+
+
+def _case_problem(name):
+    """What is wrong with a cache key, or None."""
+    try:
+        case = json.loads(name)
+    except ValueError:
+        return "its key is not the JSON of a case (case_key)"
+    if not isinstance(case, dict) or not {"kind", "n", "rotation", "alpha"} <= set(case):
+        return "its key must name kind, n, rotation and alpha"
+    settings = {k: v for k, v in case.items() if k not in ("kind", "n", "rotation", "alpha")}
+    if case["kind"] not in lattice.KINDS or not (_count(case["n"]) and case["n"] >= 1) \
+            or case["rotation"] not in boundary.ROTATION_CHOICES or not _real(case["alpha"], low=0):
+        return "its key needs a lattice kind, n >= 1, a rotation (free, prohibited) and a finite alpha >= 0"
+    unknown = sorted(set(settings) - set(SETTINGS))
+    if unknown:
+        return f"its key names unknown settings {unknown}"
+    if name != case_key(case["kind"], case["n"], case["rotation"], case["alpha"], settings):
+        return "its key is not in the canonical form of case_key"
+    return None
+
+
+def _result_problem(result):
+    """What is wrong with a run's result, or None."""
+    if not isinstance(result, dict) or set(result) != set(RESULT_FIELDS):
+        have = set(result) if isinstance(result, dict) else set()
+        return f"missing fields {sorted(set(RESULT_FIELDS) - have)}, unknown {sorted(have - set(RESULT_FIELDS))}"
+    for field in ("F0", "dF"):
+        if not (isinstance(result[field], list) and len(result[field]) == 3 and all(map(_real, result[field]))):
+            return f"{field} = {result[field]!r} must be 3 finite wall forces"
+    for field in ("nu", "min_Fn"):
+        if not _real(result[field]):
+            return f"{field} = {result[field]!r} must be a finite number"
+    for field in ("ke", "max_Ft_over_Fn", "max_Fn_change_loaded_faces"):
+        if not _real(result[field], low=0):
+            return f"{field} = {result[field]!r} must be a finite number >= 0"
+    for field in ("contacts", "loaded_face_contacts"):
+        if not _count(result[field]):
+            return f"{field} = {result[field]!r} must be a whole number >= 0"
+    return None
+
+
+def cached(kind, n, rotation, alpha, settings=None, *, path=CACHE):
     """The cached result of one run; rebuild with ``python -m derivations.dem --rebuild-cache``.
 
     >>> result = cached("fcc", 1, "free", 0.5)
@@ -315,20 +549,47 @@ def cached(kind, n, rotation, alpha, settings=None):
     (0.188122, 36)
     """
     key = case_key(kind, n, rotation, alpha, settings or {})
-    results = json.loads(CACHE.read_text())
+    results = read_cache(path)
     if key not in results:
-        raise KeyError(f"no cached DEM run for {key}: rebuild with python -m derivations.dem --rebuild-cache")
+        raise KeyError(f"no cached DEM run for {key}: rebuild with {REBUILD}")
     return results[key]
 
 
-if __name__ == "__main__":
-    import argparse
+def main(argv=None):
+    """``python -m derivations.dem``: with no option it prints its usage and exits with status 2.
 
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0], allow_abbrev=False)
-    parser.add_argument("--rebuild-cache", action="store_true", help=f"run every case in LAMMPS and write {CACHE}")
+    ``--rebuild-cache`` runs every case into ``NEW_CACHE``, beside the committed
+    cache, unless given ``--replace``; ``--write-input FILE`` writes the input
+    of the lone FCC cell.
+
+    >>> main([])  # the usage goes to stderr
+    2
+    """
+    parser = argparse.ArgumentParser(prog="python -m derivations.dem", description=__doc__.splitlines()[0],
+                                     allow_abbrev=False)
+    parser.add_argument("--rebuild-cache", action="store_true",
+                        help=f"run every case in LAMMPS and write {NEW_CACHE.name}")
+    parser.add_argument("--replace", action="store_true",
+                        help=f"with --rebuild-cache: write over the committed {CACHE.name}")
     parser.add_argument("--write-input", metavar="FILE", help="write the LAMMPS input of the lone FCC cell to FILE")
-    args = parser.parse_args()
+    args = parser.parse_args(argv)
+    if args.replace and not args.rebuild_cache:
+        parser.error("--replace needs --rebuild-cache (it says where the rebuild writes)")
+    if not (args.rebuild_cache or args.write_input):
+        parser.print_usage(sys.stderr)
+        print(f"{parser.prog}: nothing to do: give --rebuild-cache or --write-input FILE (see --help)", file=sys.stderr)
+        return 2
+    if args.write_input is not None and not Path(args.write_input).parent.is_dir():
+        parser.error(f"--write-input {args.write_input}: the folder {Path(args.write_input).parent} does not exist")
     if args.rebuild_cache:
-        print(f"{len(rebuild_cache())} runs written to {CACHE}")
+        path = CACHE if args.replace else NEW_CACHE
+        results = rebuild_cache(path=path)
+        print(f"{len(results)} runs written to {path}" + ("" if args.replace else (
+            f", beside the committed {CACHE.name} (unchanged): rerun with --replace to write over it")))
     if args.write_input:
         print(write_input(lattice.cell("fcc"), args.write_input))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -50,7 +50,7 @@ def test_write_input(tmp_path):
 @pytest.mark.parametrize("settings, word", [
     ({"alpha": -0.1}, "alpha"), ({"alpha": float("nan")}, "alpha"), ({"mu": 2e4}, "mu"),
     ({"K_n": 0}, "K_n"), ({"overlap": -1}, "overlap"), ({"increment": 1.0}, "increment"),
-    ({"axis": 3}, "axis"), ({"damping": 1}, "unknown settings"),
+    ({"axis": 3}, "axis"), ({"damping": 1}, "unknown setting .damping."),
 ])
 def test_bad_settings_are_refused(settings, word):
     with pytest.raises(ValueError, match=word):
