@@ -12,6 +12,8 @@ import numpy as np
 import scipy.sparse as sp
 from scipy.sparse.csgraph import connected_components
 
+from . import validate
+
 __all__ = ["clustering", "max_over_rms", "rotation_magnitudes"]
 
 
@@ -31,11 +33,21 @@ def max_over_rms(values):
     >>> round(max_over_rms([1.0, 1.0, 1.0, 3.0]), 12)  # 3 / sqrt(3)
     1.732050807569
     """
-    values = np.asarray(values, float)
+    values = _magnitudes(values, "values")
     rms = math.sqrt(float(np.mean(values**2)))
     if rms == 0:
         raise ValueError("every rotation is zero: the ratio max / rms is undefined (is rotation prohibited?)")
     return float(values.max() / rms)
+
+
+def _magnitudes(values, name):
+    """A non-empty 1-D array of finite values >= 0 (one per sphere), else a ValueError naming it."""
+    values = validate.finite_array(values, name, shape=(None,), fix="one |R theta| per sphere")
+    if not len(values):
+        raise ValueError(f"{name} is empty: give one |R theta| per sphere")
+    if not values.min() >= 0:
+        raise ValueError(f"{name}: sphere {int(np.argmin(values))} has {values.min()!r}; magnitudes are >= 0")
+    return values
 
 
 def clustering(magnitudes, i, j, *, factor=2.0, shuffles=200, seed=0):
@@ -54,7 +66,14 @@ def clustering(magnitudes, i, j, *, factor=2.0, shuffles=200, seed=0):
     >>> c["count"], c["neighbour_fraction"], c["largest_cluster"]
     (2, 1.0, 2)
     """
-    m = np.asarray(magnitudes, float)
+    m = _magnitudes(magnitudes, "magnitudes")
+    i = validate.finite_array(i, "i", shape=(None,)).astype(int)
+    j = validate.finite_array(j, "j", shape=(len(i),), fix="one second sphere per contact").astype(int)
+    if len(i) and not (i.min() >= 0 and j.min() >= 0 and max(i.max(), j.max()) < len(m)):
+        raise ValueError(f"contacts name spheres {min(i.min(), j.min())} to {max(i.max(), j.max())}: "
+                         f"they must be 0 to {len(m) - 1}, one per magnitude")
+    factor = validate.real(factor, "factor", low=0, low_open=True)
+    shuffles = validate.integer(shuffles, "shuffles", low=1)
     rms = math.sqrt(float(np.mean(m**2)))
     fast = m > factor * rms
 

@@ -52,7 +52,7 @@ from .specimens import (CONTACT_TOLERANCE, OVERLAP_TOLERANCE, Specimen, Z_MIN, a
                         pairs_within, rattlers, specimen, specimen_contacts, specimen_wall_masks, to_atoms,
                         wall_masks, wall_planes, wall_reach)
 
-__all__ = ["CONTAINERS", "SPECIMEN_DIR", "NEW_DIR", "INDEX_FILE", "GROWTH_RATE", "CONFIGURATIONS", "GROWTHS",
+__all__ = ["CONTAINERS", "SPECIMEN_DIR", "NEW_DIR", "NEW_INDEX_FILE", "INDEX_FILE", "GROWTH_RATE", "CONFIGURATIONS", "GROWTHS",
            "STORED_ARRAYS", "INDEX_ROW", "read_configuration", "read_index", "check_count", "check_container", "check_growth", "check_tolerance", "Configuration", "generate",
            "save_configuration", "load_configuration", "CONTACT_TOLERANCE", "OVERLAP_TOLERANCE", "Z_MIN",
            "Specimen", "specimen", "pairs_within", "overlaps", "check_no_overlap", "wall_planes", "wall_masks",
@@ -64,6 +64,8 @@ __all__ = ["CONTAINERS", "SPECIMEN_DIR", "NEW_DIR", "INDEX_FILE", "GROWTH_RATE",
 
 #: Where ``--rebuild`` writes its configurations and index unless told ``--replace`` (beside data/specimens/).
 NEW_DIR = SPECIMEN_DIR.with_name("specimens.new")
+#: Where ``--statistics`` writes the index unless told ``--replace`` (beside specimens.json).
+NEW_INDEX_FILE = INDEX_FILE.with_name("specimens.new.json")
 
 
 def stored_specimens(*, index_file=INDEX_FILE):
@@ -152,6 +154,8 @@ def _compared(new, old):
 
     Configurations (npz) are compared by content: the archive's bytes carry the time it was written.
     """
+    if not new.exists():
+        return "but it is missing"
     if not old.exists():
         same = False
     elif new.suffix == ".npz":
@@ -184,7 +188,7 @@ def main(argv=None):
                         help=f"regenerate every stored configuration and the index, into {NEW_DIR}")
     parser.add_argument("--only", nargs="+", metavar="NAME", help="with --rebuild: only these configurations")
     parser.add_argument("--statistics", action="store_true",
-                        help=f"recompute the index of the stored files into {INDEX_FILE.with_suffix('.new.json')}")
+                        help=f"recompute the index of the stored files into {NEW_INDEX_FILE}")
     parser.add_argument("--replace", action="store_true",
                         help=f"with --rebuild or --statistics: write over the committed files in {SPECIMEN_DIR}")
     args = parser.parse_args(argv)
@@ -211,7 +215,7 @@ def main(argv=None):
             index = directory / INDEX_FILE.name
             print(f"wrote {index}" + ("" if args.replace else f", {_compared(index, INDEX_FILE)}"))
     elif args.statistics:
-        index = INDEX_FILE if args.replace else INDEX_FILE.with_suffix(".new.json")
+        index = INDEX_FILE if args.replace else NEW_INDEX_FILE
         write_index(index_file=index)
         print(f"wrote {index}" + ("" if args.replace else f", {_compared(index, INDEX_FILE)}; "
                                   "rerun with --replace to write over it"))
