@@ -21,9 +21,10 @@ periodic cell, and, for a mirror octant, the factors back to the whole array.
 from dataclasses import dataclass, field
 
 import numpy as np
+import sympy
 
 from . import contacts as _contacts
-from . import lattice
+from . import lattice, validate
 
 __all__ = ["AXES", "Boundary", "Octant", "ROTATION_CHOICES", "affine", "check_axis", "check_rotation", "octant",
            "periodic", "prohibit_rotations", "wall_masks", "walls"]
@@ -128,6 +129,21 @@ def wall_masks(atoms):
     return lattice.face_masks(atoms)
 
 
+def _values(values, name, shape, fix):
+    """Wall displacements or a gradient: numbers (finite) or sympy expressions, of the given shape."""
+    try:
+        a = np.array(values, dtype=object)
+    except (TypeError, ValueError):
+        a = None
+    if a is None or a.shape != shape:
+        raise ValueError(f"{name} = {values!r}: {fix}")
+    for index, v in np.ndenumerate(a):
+        if isinstance(v, sympy.Basic) and not v.is_number:
+            continue
+        validate.real(v, f"{name}[{', '.join(map(str, index))}]", fix="numbers must be finite; symbols are allowed")
+    return a.tolist()
+
+
 def walls(atoms, displacement, *, rotation="free", masks=None):
     """Frictionless rigid walls through the centres of the outermost spheres (Section 2.1).
 
@@ -143,8 +159,11 @@ def walls(atoms, displacement, *, rotation="free", masks=None):
     >>> b.axis, int(b.wall_mask[:, 0].sum())
     (0, 5)
     """
-    if len(displacement) != 3:
-        raise ValueError(f"displacement = {displacement!r}: give one wall displacement per axis (3 values)")
+    lattice.check_spheres(atoms)
+    if any(atoms.pbc):
+        raise ValueError(f"walls need a specimen with walls, but these atoms are periodic (pbc = {atoms.pbc.tolist()}): "
+                         "load a periodic cell with boundary.periodic(atoms, strain) instead")
+    displacement = _values(displacement, "displacement", (3,), "give one wall displacement per axis (3 values)")
     masks = wall_masks(atoms) if masks is None else np.asarray(masks, dtype=bool)
     if masks.shape != (len(atoms), 3, 2):
         raise ValueError(f"wall masks have shape {masks.shape}: expected ({len(atoms)}, 3, 2)")
@@ -172,9 +191,11 @@ def affine(atoms, gradient, *, rotation="free"):
     >>> b.prescribed[6 * 2]  # sphere 2 sits at grid (0, 2, 0): u_x = 2
     2
     """
-    H = np.asarray(gradient, dtype=object)
-    if H.shape != (3, 3):
-        raise ValueError(f"gradient has shape {H.shape}: a 3 x 3 displacement gradient is needed")
+    lattice.check_spheres(atoms)
+    if any(atoms.pbc):
+        raise ValueError(f"an affine boundary moves the boundary spheres of a cell or array, but these atoms are periodic "
+                         f"(pbc = {atoms.pbc.tolist()}): use boundary.periodic(atoms, strain)")
+    H = np.asarray(_values(gradient, "gradient", (3, 3), "a 3 x 3 displacement gradient is needed"), dtype=object)
     grid = lattice.grid_coordinates(atoms)
     on_boundary = lattice.face_masks(atoms).any(axis=(1, 2))
     b = Boundary(len(atoms), description="affine translation of the boundary spheres",
@@ -194,11 +215,10 @@ def periodic(atoms, strain, *, rotation="free"):
     >>> sorted(b.prescribed), b.axis
     ([0, 1, 2], 0)
     """
+    lattice.check_spheres(atoms)
     if not all(atoms.pbc):
         raise ValueError("a periodic boundary needs a periodic cell (atoms.pbc all True), e.g. lattice.unit_cell")
-    E = np.asarray(strain, float)
-    if E.shape != (3, 3) or not np.all(np.isfinite(E)):
-        raise ValueError(f"strain has shape {E.shape}: a finite 3 x 3 mean strain is needed")
+    E = validate.finite_array(strain, "strain", shape=(3, 3), fix="a finite 3 x 3 mean strain is needed")
     diagonal = [k for k in range(3) if E[k, k] != 0]
     b = prohibit_rotations(Boundary(len(atoms), description="periodic cell under a mean strain", strain=E,
                                     axis=diagonal[0] if len(diagonal) == 1 else None), rotation)

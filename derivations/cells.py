@@ -6,7 +6,7 @@ the boundary, and solves; the notebooks and the ledger call these.
 """
 import sympy
 
-from . import boundary, contacts, lattice, response, solve
+from . import boundary, contacts, lattice, response, solve, validate
 from .symbols import R, delta11
 
 __all__ = ["ELEMENTS", "contact_between", "cubic_moduli", "face_force_contribution", "face_forces", "shear",
@@ -44,7 +44,14 @@ def shear(kind, *, element="lone", rotation="free", gaps=(), gamma=sympy.Symbol(
     4*K_t*R**2*gamma**2
     """
     _check_element(element)
-    a, b = plane
+    try:
+        a, b = (boundary.check_axis(k) for k in plane)
+    except (TypeError, ValueError):
+        raise ValueError(f"plane = {plane!r}: two different axes (a, b), e.g. (0, 1) for the x-y plane") from None
+    if a == b:
+        raise ValueError(f"plane = {plane!r}: a shear needs two different axes (a, b), e.g. (0, 1)")
+    if not isinstance(gamma, sympy.Basic) or gamma.is_number:
+        validate.real(gamma, "gamma", fix="a finite shear, or a sympy symbol")
     step = lattice.grid_step(kind, R=R)
     H = [[0] * 3 for _ in range(3)]
     if simple:

@@ -53,8 +53,9 @@ def find_contacts(atoms, *, tol=CONTACT_TOLERANCE):
     >>> [len(find_contacts(lattice.cell(kind))) for kind in lattice.KINDS]
     [36, 8, 12]
     """
-    if not 0 < tol < 0.5:
+    if isinstance(tol, bool) or not isinstance(tol, (int, float)) or not 0 < tol < 0.5:
         raise ValueError(f"contact tolerance tol = {tol!r} must satisfy 0 < tol < 0.5")
+    lattice.check_spheres(atoms)
     R = float(atoms.info["R"])
     i, j, d, vec = neighbor_list("ijdD", atoms, 2 * R * (1 + tol))
     if np.any(d < 2 * R * (1 - tol)):
@@ -261,6 +262,7 @@ def check_equal_spheres(atoms, found):
     ...
     ValueError: contact lengths 2 to 2 differ from 2R = 3: equal spheres in contact are assumed
     """
+    lattice.check_spheres(atoms)
     R = float(atoms.info["R"])
     radii = atoms.arrays.get("radii")
     if radii is not None and not np.allclose(radii, radii[0], rtol=1e-12, atol=0):
@@ -294,8 +296,7 @@ def network(atoms, *, element="lone", gaps=(), found=None, weights=None):
     >>> len(net), sorted(set(net.weights.tolist()))
     (36, [0.5, 1.0])
     """
-    if "R" not in atoms.info:
-        raise ValueError("atoms.info has no sphere radius 'R': build the spheres with derivations.lattice")
+    lattice.check_spheres(atoms)
     found = find_contacts(atoms) if found is None else found
     if len(found) == 0:
         raise ValueError("the contact list is empty: no contact carries load, so there is nothing to solve")

@@ -18,11 +18,15 @@ import numpy as np
 import sympy
 from ase.build import bulk
 
-__all__ = ["KINDS", "array", "cell", "check_cells", "check_kind", "check_radius", "exact_positions", "face_masks",
+__all__ = ["KINDS", "MAX_SPHERES", "array", "cell", "check_cells", "check_kind", "check_radius", "check_spheres", "exact_positions", "face_masks",
            "grid_coordinates", "grid_step", "lattice_constant", "lattice_points", "sphere_count",
            "spheres_per_unit_cell", "unit_cell"]
 
 KINDS = ("fcc", "bcc", "sc")
+
+#: The largest array built: a million spheres (6 million dofs; the sparse stiffness alone is some 10 GB,
+#: its factorisation more than this 24 GB machine holds). Larger sizes are refused before any memory is asked for.
+MAX_SPHERES = 1_000_000
 
 #: Unit-cell sphere count and nearest-neighbour distance in units of a.
 _SPHERES_PER_CELL = {"fcc": 4, "bcc": 2, "sc": 1}
@@ -77,6 +81,51 @@ def check_cells(n):
     if isinstance(n, bool) or not isinstance(n, numbers.Integral) or n < 1:
         raise ValueError(f"cells per edge n = {n!r} must be an integer with n >= 1")
     return int(n)
+
+
+def check_spheres(atoms):
+    """Return ``atoms`` if it is a usable set of spheres, else a ValueError saying what is wrong and how to fix it.
+
+    Usable: an ase ``Atoms`` with at least one sphere, finite centres, a
+    positive finite radius ``info["R"]``, per-sphere ``radii`` (if any) finite
+    and positive, and ``info["kind"]`` one of ``KINDS`` or "random" (a random
+    specimen also records its contact tolerance ``info["tol"]``).
+
+    >>> len(check_spheres(cell("sc")))
+    8
+    >>> check_spheres(cell("sc")[[]])
+    Traceback (most recent call last):
+    ...
+    ValueError: the sphere set is empty: there is nothing to solve
+    """
+    from ase import Atoms
+
+    if not isinstance(atoms, Atoms):
+        raise ValueError(f"expected the spheres as ase Atoms (from derivations.lattice or derivations.packing), "
+                         f"got {type(atoms).__name__}")
+    if len(atoms) == 0:
+        raise ValueError("the sphere set is empty: there is nothing to solve")
+    if "R" not in atoms.info:
+        raise ValueError("atoms.info has no sphere radius 'R': build the spheres with derivations.lattice "
+                         "or derivations.packing, or set atoms.info['R']")
+    check_radius(atoms.info["R"])
+    bad = np.argwhere(~np.isfinite(atoms.positions))
+    if bad.size:
+        raise ValueError(f"sphere {int(bad[0][0])} has a centre that is not finite: {atoms.positions[bad[0][0]].tolist()}")
+    radii = atoms.arrays.get("radii")
+    if radii is not None and not (np.all(np.isfinite(radii)) and np.all(radii > 0)):
+        k = int(np.argmax(~(np.isfinite(radii) & (radii > 0))))
+        raise ValueError(f"sphere {k} has radius {radii[k]!r}: radii must be finite and positive")
+    kind = atoms.info.get("kind")
+    if kind not in KINDS + ("random",):
+        raise ValueError(f"atoms.info['kind'] = {kind!r}: one of {', '.join(map(repr, KINDS))} (a lattice) "
+                         "or 'random' (a specimen from derivations.packing)")
+    if kind == "random":
+        tol = atoms.info.get("tol")
+        if isinstance(tol, bool) or not isinstance(tol, numbers.Real) or not 0 < tol < 0.5:
+            raise ValueError(f"a random specimen records its contact tolerance atoms.info['tol'] (0 < tol < 0.5); "
+                             f"got {tol!r}: load it with derivations.packing")
+    return atoms
 
 
 def lattice_constant(kind, *, R=1.0):
@@ -134,6 +183,14 @@ def array(kind, n, *, R=1.0):
     (63, 2, [False, False, False])
     """
     n = check_cells(n)
+    count = sphere_count(kind, n)
+    if not count <= MAX_SPHERES:
+        largest = 1
+        while sphere_count(kind, largest + 1) <= MAX_SPHERES:
+            largest += 1
+        raise ValueError(f"a {kind} array of n = {n} cells per edge has {count:,} spheres, more than the limit "
+                         f"MAX_SPHERES = {MAX_SPHERES:,} (its stiffness would not fit in memory): the largest {kind} "
+                         f"array allowed has n = {largest}")
     a = lattice_constant(kind, R=R)
     big = unit_cell(kind, R=R).repeat((n + 1, n + 1, n + 1))
     tol = 1e-9 * a

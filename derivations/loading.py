@@ -22,7 +22,7 @@ three loads at each alpha (``forces_free``, ``forces_prohibited``).
 """
 import numpy as np
 
-from . import arrays, boundary, packing, solve, stiffness
+from . import arrays, boundary, packing, solve, stiffness, validate
 from . import contacts as _contacts
 
 __all__ = ["ALPHAS", "NO_STRESS", "lateral_poisson_ratios", "lateral_ratios", "measured_ratios", "measured_ratios_at",
@@ -121,8 +121,19 @@ def lateral_ratios(forces, *, axis):
     >>> lateral_ratios((-1.0, -3.0, -9.0), axis=2)
     (0.1, 0.25)
     """
-    F = forces
-    return tuple(F[lat] / (F[lat] + F[axis]) for lat in ((axis + 1) % 3, (axis + 2) % 3))
+    axis = boundary.check_axis(axis)
+    if isinstance(forces, (str, bytes)) or not hasattr(forces, "__len__") or len(forces) != 3:
+        raise ValueError(f"forces = {forces!r}: give the three wall forces (F11, F22, F33)")
+    F = [validate.finite_array(f, f"F{k + 1}{k + 1}") for k, f in enumerate(forces)]
+    F = [f.item() if f.ndim == 0 else f for f in F]
+    out = []
+    for lat in ((axis + 1) % 3, (axis + 2) % 3):
+        total = np.asarray(F[lat] + F[axis])
+        if not np.all(np.abs(total) > 0):
+            raise ValueError(f"the lateral and axial wall forces F{lat + 1}{lat + 1} and F{axis + 1}{axis + 1} sum to zero: "
+                             "their ratio is undefined (does the load stress the specimen?)")
+        out.append(F[lat] / (F[lat] + F[axis]))
+    return tuple(out)
 
 
 def lateral_poisson_ratios(forces):

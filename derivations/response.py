@@ -14,6 +14,7 @@ values are sympy expressions in K_n, K_t, the sparse one's floats at K_n = 1.
 import numpy as np
 import sympy
 
+from . import validate
 from .symbols import K_n, K_t
 
 __all__ = ["Solution", "wall_sum", "boundary_work", "fit_zeta", "nu_eq4star", "poisson_ratio", "rotating_spheres", "tangential_displacements",
@@ -95,11 +96,27 @@ def poisson_ratio(forces, *, axis=None):
                              "Poisson's ratio under lateral confinement needs one moved wall (give axis=)")
         axis = forces.boundary.axis if axis is None else axis
         forces = wall_forces(forces)
-    axis = 0 if axis is None else axis
+    axis = 0 if axis is None else _check_axis(axis)
+    if isinstance(forces, (str, bytes)) or not hasattr(forces, "__len__") or len(forces) != 3:
+        raise ValueError(f"forces = {forces!r}: give a solution or the three wall forces (F11, F22, F33)")
+    symbolic = any(isinstance(f, sympy.Basic) and not f.is_number for f in forces)
+    if not symbolic:
+        forces = [validate.real(f, f"F{k + 1}{k + 1}") for k, f in enumerate(forces)]
     axial, lateral = forces[axis], forces[(axis + 1) % 3]
-    if isinstance(axial, sympy.Basic) or isinstance(lateral, sympy.Basic):
+    if symbolic:
+        if sympy.simplify(axial + lateral) == 0:
+            raise ValueError(f"the axial and lateral wall forces {axial} and {lateral} sum to zero: nu is undefined")
         return sympy.factor(sympy.cancel(lateral / (axial + lateral)))
+    if not abs(axial + lateral) > 0:
+        raise ValueError(f"the axial and lateral wall forces ({axial!r}, {lateral!r}) sum to zero: nu = lateral / "
+                         "(axial + lateral) is undefined (did the load move a wall? is the strain axis right?)")
     return lateral / (axial + lateral)
+
+
+def _check_axis(axis):
+    if isinstance(axis, bool) or not isinstance(axis, (int, np.integer)) or not 0 <= axis <= 2:
+        raise ValueError(f"axis = {axis!r}: the strain axis is 0, 1 or 2")
+    return int(axis)
 
 
 def xi(with_rotation, reference):
@@ -134,8 +151,13 @@ def nu_eq4star(alpha, zeta, kind):
     >>> float(nu_eq4star(0.5, 1.0, "bcc"))
     0.2
     """
-    a = zeta * np.asarray(alpha, float)
-    return (1 - a) / (_c(kind) + a)
+    c = _c(kind)
+    zeta = validate.real(zeta, "zeta", low=0)
+    alpha = validate.finite_array(alpha, "alpha")
+    if not np.all(alpha >= 0):
+        raise ValueError(f"alpha = {float(alpha.min())!r}: alpha = K_t/K_n must be >= 0")
+    a = zeta * alpha
+    return (1 - a) / (c + a)
 
 
 def zeta_eq4star(nu, alpha, kind):
@@ -144,9 +166,13 @@ def zeta_eq4star(nu, alpha, kind):
     >>> float(zeta_eq4star(0.2, 0.5, "bcc"))
     1.0
     """
-    nu, alpha = np.asarray(nu, float), np.asarray(alpha, float)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        return (1 - _c(kind) * nu) / (alpha * (1 + nu))
+    c = _c(kind)
+    nu, alpha = validate.finite_array(nu, "nu"), validate.finite_array(alpha, "alpha")
+    if not np.all(alpha > 0):
+        raise ValueError(f"alpha = {float(alpha.min())!r}: zeta = (1 - c nu) / (alpha (1 + nu)) needs alpha > 0")
+    if not np.all(nu > -1):
+        raise ValueError(f"nu = {float(nu.min())!r}: zeta needs nu > -1")
+    return (1 - c * nu) / (alpha * (1 + nu))
 
 
 def fit_zeta(nu, alpha, kind, *, method="linearised"):

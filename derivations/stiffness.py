@@ -33,6 +33,8 @@ import sympy
 from sympy import QQ
 from sympy.polys.matrices import DomainMatrix
 
+from . import contacts, validate
+
 __all__ = ["Assembly", "assemble", "assemble_exact", "check_alpha", "compatibility_exact", "contact_block", "contact_force",
            "contact_matrix", "cross_matrix", "relative_displacement_operator"]
 
@@ -54,12 +56,26 @@ def contact_matrix(n, K_n, K_t):
     >>> contact_matrix([0.0, 0.0, 1.0], 2.0, 1.0).diagonal().tolist()
     [1.0, 1.0, 2.0]
     """
+    for name, K in (("K_n", K_n), ("K_t", K_t)):
+        if not isinstance(K, sympy.Basic) or K.is_number:
+            validate.real(K, name, low=0, fix="contact stiffnesses are finite and >= 0")
     if isinstance(n, sympy.MatrixBase):
         nn = n * n.T
         return K_n * nn + K_t * (sympy.eye(3) - nn)
-    n = np.asarray(n, dtype=float)
+    n = _unit_normals(n)
     nn = np.einsum("...i,...j->...ij", n, n)
     return K_n * nn + K_t * (np.eye(3) - nn)
+
+
+def _unit_normals(n):
+    n = validate.finite_array(n, "the contact normal n")
+    if n.shape[-1:] != (3,):
+        raise ValueError(f"contact normals have shape {n.shape}: each normal has 3 components")
+    length = np.linalg.norm(n, axis=-1)
+    if not np.all(np.abs(length - 1) <= 1e-9):
+        bad = np.ravel(length)[int(np.argmax(np.ravel(np.abs(length - 1))))]
+        raise ValueError(f"a contact normal has length {bad:.6g}: normals must be unit vectors (divide by the length)")
+    return n
 
 
 def contact_force(n, relative_displacement, K_n, K_t):
@@ -249,12 +265,21 @@ def assemble(network, *, lever=1.0, extra=None):
     >>> asm.A.shape, bool(abs(asm.A - asm.A.T).max() < 1e-15)
     ((54, 54), True)
     """
+    if not isinstance(network, contacts.Network):
+        raise ValueError(f"expected a contacts.Network (from contacts.network(atoms)), got {type(network).__name__}")
     n = network.normals
-    lever = np.broadcast_to(np.asarray(lever, float), (len(n),))
+    try:
+        lever = np.broadcast_to(validate.finite_array(lever, "lever"), (len(n),))
+    except ValueError as error:
+        if "lever" in str(error):
+            raise
+        raise ValueError(f"lever has shape {np.shape(lever)}: give one number or one per contact ({len(n)})") from None
+    if not np.all(lever > 0):
+        raise ValueError(f"lever = {float(lever.min())!r}: the contact point's distance from the centres (in R) must be > 0")
     blocks_A = contact_block(n, 1.0, 0.0, weight=network.weights, lever=lever)
     blocks_B = contact_block(n, 0.0, 1.0, weight=network.weights, lever=lever)
     if extra is not None:
-        extra = np.asarray(extra, float)
+        extra = validate.finite_array(extra, "extra blocks")
         if extra.shape != blocks_A.shape:
             raise ValueError(f"extra blocks have shape {extra.shape}: one 12 x 12 block per contact, {blocks_A.shape}")
         blocks_A = blocks_A + extra

@@ -36,6 +36,11 @@ class InvalidFile(ValueError):
         super().__init__(f"{path}: {problem}")
 
 
+def _show(value):
+    """The value as the caller would write it: numpy scalars without their np.float64(...) wrapper."""
+    return repr(value.item()) if isinstance(value, np.generic) else repr(value)
+
+
 def _fix(fix):
     return f" ({fix})" if fix else ""
 
@@ -64,15 +69,15 @@ def real(value, name, *, low=None, high=None, low_open=False, high_open=False, f
     ValueError: alpha = nan must be a finite number with 0 <= alpha
     """
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, (numbers.Real, np.floating, np.integer)):
-        raise ValueError(f"{name} = {value!r} must be a real number, not {type(value).__name__}{_fix(fix)}")
+        raise ValueError(f"{name} = {_show(value)} must be a real number, not {type(value).__name__}{_fix(fix)}")
     x = float(value)
     rule = _bounds(name, low, high, low_open, high_open)
     if not math.isfinite(x):
-        raise ValueError(f"{name} = {value!r} must be a finite number" + (f" with {rule}" if rule != name else "") + _fix(fix))
+        raise ValueError(f"{name} = {_show(value)} must be a finite number" + (f" with {rule}" if rule != name else "") + _fix(fix))
     inside = ((low is None or (x > low if low_open else x >= low))
               and (high is None or (x < high if high_open else x <= high)))
     if not inside:
-        raise ValueError(f"{name} = {value!r} is out of range: it must be a finite number with {rule}{_fix(fix)}")
+        raise ValueError(f"{name} = {_show(value)} is out of range: it must be a finite number with {rule}{_fix(fix)}")
     return x
 
 
@@ -87,12 +92,12 @@ def integer(value, name, *, low=None, high=None, fix=None):
     ValueError: n = 2.5 must be a whole number
     """
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, (numbers.Real, np.floating, np.integer)):
-        raise ValueError(f"{name} = {value!r} must be a whole number, not {type(value).__name__}{_fix(fix)}")
+        raise ValueError(f"{name} = {_show(value)} must be a whole number, not {type(value).__name__}{_fix(fix)}")
     if not (math.isfinite(float(value)) and float(value) == int(value)):
-        raise ValueError(f"{name} = {value!r} must be a whole number{_fix(fix)}")
+        raise ValueError(f"{name} = {_show(value)} must be a whole number{_fix(fix)}")
     n = int(value)
     if (low is not None and not n >= low) or (high is not None and not n <= high):
-        raise ValueError(f"{name} = {value!r} is out of range: it must be a whole number with "
+        raise ValueError(f"{name} = {_show(value)} is out of range: it must be a whole number with "
                          f"{_bounds(name, low, high, False, False)}{_fix(fix)}")
     return n
 
@@ -112,7 +117,7 @@ def choice(value, name, allowed, *, fix=None):
     except TypeError:  # an unhashable value asked of a set or dict
         ok = False
     if not ok:
-        raise ValueError(f"{name} = {value!r} is not one of {', '.join(repr(a) for a in allowed)}{_fix(fix)}")
+        raise ValueError(f"{name} = {_show(value)} is not one of {', '.join(repr(a) for a in allowed)}{_fix(fix)}")
     return value
 
 
@@ -135,6 +140,10 @@ def finite_array(value, name, *, shape=None, fix=None):
     if shape is not None and (a.ndim != len(shape) or any(s is not None and s != n for s, n in zip(shape, a.shape))):
         want = "(" + ", ".join("any" if s is None else str(s) for s in shape) + ")"
         raise ValueError(f"{name} has shape {a.shape}; it must have shape {want}{_fix(fix)}")
+    if a.ndim == 0:
+        if not np.isfinite(a):
+            raise ValueError(f"{name} = {float(a)} must be finite{_fix(fix)}")
+        return a
     bad = np.argwhere(~np.isfinite(a))
     if bad.size:
         where = tuple(int(i) for i in bad[0])

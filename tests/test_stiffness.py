@@ -85,7 +85,7 @@ def test_assembly_options_are_checked():
     np.testing.assert_allclose(asm.stiffness(0.25).toarray(), (asm.A + 0.25 * asm.B).toarray())
     with pytest.raises(ValueError, match="alpha = K_t/K_n = -1"):
         asm.stiffness(-1)
-    with pytest.raises(ValueError, match="not on a lattice grid"):
+    with pytest.raises(ValueError, match=r"atoms.info\['kind'\] = 'hcp': one of 'fcc', 'bcc', 'sc'"):
         ghost = lattice.unit_cell("fcc")
         ghost.info["kind"] = "hcp"
         contacts.network(ghost, found=contacts.find_contacts(lattice.unit_cell("fcc"))).grid()

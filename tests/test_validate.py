@@ -49,3 +49,10 @@ def test_finite_array_shape_and_the_bad_entry():
 def test_invalid_file_is_a_value_error_naming_the_file(tmp_path):
     error = validate.InvalidFile(tmp_path / "x.npz", "truncated")
     assert isinstance(error, ValueError) and str(error).startswith(str(tmp_path / "x.npz"))
+
+
+def test_a_scalar_nan_is_caught_and_numpy_scalars_print_plainly():
+    with pytest.raises(ValueError, match="alpha = nan must be finite"):
+        validate.finite_array(np.float64("nan"), "alpha")
+    with pytest.raises(ValueError, match=r"^x = -1.0 is out of range"):
+        validate.real(np.float64(-1.0), "x", low=0)

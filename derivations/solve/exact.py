@@ -29,7 +29,8 @@ import sympy
 from sympy import QQ
 from sympy.polys.matrices import DomainMatrix
 
-from .. import response, stiffness
+from .. import boundary as _boundary
+from .. import contacts, response, stiffness
 from ..symbols import K_n, K_t
 from .mechanisms import Mechanisms, exact_mechanisms, exact_null_space
 
@@ -41,16 +42,29 @@ def _sub(M, rows, cols):
 
 
 def _constrained_solve(A, N, rhs):
-    """Solve A x = rhs with N^T x = 0 (the columns of N span A's null space): [A N; N^T 0]."""
+    """Solve A x = rhs with N^T x = 0 (the columns of N span A's null space).
+
+    One dof per null vector (the pivots of N^T's row echelon form) is held at
+    zero, the rest solved (a nonsingular system), and the result projected
+    orthogonal to N: the unique solution with N^T x = 0, without the bordered
+    system [A N; N^T 0], whose elimination over QQ(K_n, K_t) took minutes.
+    """
     k = N.shape[1]
     if k == 0:
         return A.to_field().lu_solve(rhs.to_field())
-    dom = A.domain
-    top = A.hstack(N.convert_to(dom))
-    bottom = N.convert_to(dom).transpose().hstack(DomainMatrix.zeros((k, k), dom))
-    big = top.vstack(bottom).to_field()
-    x = big.lu_solve(rhs.convert_to(dom).vstack(DomainMatrix.zeros((k, rhs.shape[1]), dom)).to_field())
-    return x.extract(list(range(A.shape[0])), list(range(rhs.shape[1])))
+    n, dom = A.shape[0], A.domain
+    _, pivots = N.transpose().to_field().rref()
+    keep = [r for r in range(n) if r not in set(pivots)]
+    cols = list(range(rhs.shape[1]))
+    part = _sub(A, keep, keep).to_field().lu_solve(_sub(rhs.convert_to(dom), keep, cols).to_field())
+    scatter = DomainMatrix({row: {r: QQ(1)} for r, row in enumerate(keep)}, (n, len(keep)), QQ)
+    x = scatter.convert_to(part.domain) * part  # the solved dofs in place, the held ones zero
+    Nf = N.to_field()
+    gram = (Nf.transpose() * Nf).to_field()
+    proj = Nf * gram.inv() * Nf.transpose()  # rational: the projector onto the null space
+    fd = x.domain.unify(proj.domain)
+    x = x.convert_to(fd)
+    return x - proj.convert_to(fd) * x
 
 
 @dataclass
@@ -138,10 +152,19 @@ def solve_exact(network, boundary):
     >>> sol.wall_forces()[0]
     -2*delta11*(K_n + 2*K_t)/3
     """
+    if not isinstance(network, contacts.Network):
+        raise ValueError(f"network: expected a contacts.Network (contacts.network(atoms)), got {type(network).__name__}")
+    if not isinstance(boundary, _boundary.Boundary):
+        raise ValueError(f"boundary: expected a boundary.Boundary (boundary.walls, affine), got {type(boundary).__name__}")
     if boundary.n_spheres != network.n_spheres:
         raise ValueError(f"boundary is for {boundary.n_spheres} spheres, the network has {network.n_spheres}")
     if boundary.strain is not None:
         raise ValueError("the exact solver takes walls or affine boundaries; a periodic strain needs the sparse solver")
+    for k, name in enumerate("xyz"):
+        if not any(6 * sphere + k in boundary.prescribed for sphere in range(network.n_spheres)):
+            raise ValueError(f"the boundary ({boundary.description}) holds no sphere along {name}, so the whole set is "
+                             f"free to translate along {name}: add a wall normal to {name} (boundary.walls), or solve "
+                             "with the sparse solver (solve.Problem), which removes such modes")
     _, s = network.grid()
     P = sorted(boundary.prescribed)
     F = boundary.free

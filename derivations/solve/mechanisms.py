@@ -103,6 +103,8 @@ class Mechanisms:
             (s,) = spheres
             if s in self.spins(contacts):
                 return f"sphere {s} (one contact) spins about its contact normal"
+        if len(spheres) == 1:
+            return f"sphere {next(iter(spheres))} ({' and '.join(kinds)}) moves freely"
         return f"{len(spheres)} spheres ({' and '.join(kinds)}): {sorted(spheres)[:8]}{' ...' if len(spheres) > 8 else ''}"
 
     def summary(self, contacts=None):
@@ -185,6 +187,10 @@ def _subspace_modes(K, shift, tol, scale):
             rank = g > 1e-12 * g.max()
             X = X @ (W[:, rank] / np.sqrt(g[rank]))
             lam, V = np.linalg.eigh(X.T @ (K @ X))  # Rayleigh-Ritz: upper bounds of the smallest eigenvalues
+            if not lam[0] >= -tol * scale:  # an upper bound below zero: K has a negative eigenvalue (NaN fails too)
+                raise ValueError(f"the stiffness probed for mechanisms has an eigenvalue at most {lam[0]:.3g} (largest "
+                                 f"diagonal {scale:.3g}): it is not positive semidefinite, so the equilibrium is "
+                                 "unstable (a buckling mode)")
             zero = lam < tol * scale
             if rank.sum() < k or not zero.all() or k >= n:  # fewer modes than columns: all found
                 break
@@ -232,12 +238,14 @@ def null_space(K, *, tol=MECHANISM_TOLERANCE, keep=None):
             factor.free()
     basis, factor = _subspace_modes(K, 1e-7 * scale, tol, scale)
     if factor is None:
-        raise RuntimeError("PARDISO could not factorise the shifted stiffness K + s I")
+        raise ValueError(f"the stiffness probed for mechanisms, shifted by s = {1e-7 * scale:.3g}, is not positive "
+                         "definite (PARDISO's Cholesky factorisation fails): the stiffness has a negative eigenvalue, "
+                         "so the equilibrium is unstable (a buckling mode)")
     factor.free()
     basis = scipy.linalg.qr(basis, mode="economic")[0] if basis.shape[1] else basis
     if basis.shape[1]:
         residual = np.abs(K @ basis).max()
-        if residual > 1e-6 * scale:
+        if not residual <= 1e-6 * scale:  # NaN fails too
             raise RuntimeError(f"zero-energy modes not resolved: |K v| = {residual:.3g}")
     return basis
 

@@ -221,6 +221,10 @@ class Problem:
     """
 
     def __init__(self, assembly, boundary, *, forces=None):
+        if not isinstance(assembly, stiffness.Assembly):
+            raise ValueError(f"assembly: expected a stiffness.Assembly (stiffness.assemble(network)), got {type(assembly).__name__}")
+        if not isinstance(boundary, _boundary.Boundary):
+            raise ValueError(f"boundary: expected a boundary.Boundary (boundary.walls, periodic, ...), got {type(boundary).__name__}")
         if boundary.n_spheres != assembly.n_spheres:
             raise ValueError(f"boundary is for {boundary.n_spheres} spheres, the assembly has {assembly.n_spheres}")
         self.assembly = assembly
@@ -229,7 +233,18 @@ class Problem:
         prescribed = boundary.prescribed
         size = 6 * assembly.n_spheres
         self.prescribed_dofs = np.array(sorted(prescribed), dtype=np.int64)
-        self.q_prescribed = np.array([float(prescribed[d]) for d in self.prescribed_dofs])
+        if len(self.prescribed_dofs) and not (self.prescribed_dofs[0] >= 0 and self.prescribed_dofs[-1] < size):
+            raise ValueError(f"the boundary prescribes dofs {self.prescribed_dofs[0]} to {self.prescribed_dofs[-1]}; "
+                             f"the assembly has dofs 0 to {size - 1}")
+        try:
+            self.q_prescribed = np.array([float(prescribed[d]) for d in self.prescribed_dofs])
+        except TypeError:
+            raise ValueError("the sparse solver needs numbers for the prescribed displacements, not symbols "
+                             "(solve symbolic boundaries with solve.solve_exact)") from None
+        if not np.all(np.isfinite(self.q_prescribed)):
+            d = int(self.prescribed_dofs[np.argmax(~np.isfinite(self.q_prescribed))])
+            raise ValueError(f"the boundary prescribes {prescribed[d]!r} on dof {d} (sphere {d // 6}): "
+                             "prescribed displacements must be finite")
         is_free = np.ones(size, bool)
         is_free[self.prescribed_dofs] = False
         self.free = np.where(is_free)[0]
@@ -245,6 +260,9 @@ class Problem:
         self.forces = np.zeros(size) if forces is None else np.asarray(forces, float)
         if self.forces.shape != (size,):
             raise ValueError(f"forces have shape {self.forces.shape}: one value per dof, ({size},)")
+        if not np.all(np.isfinite(self.forces)):
+            d = int(np.argmax(~np.isfinite(self.forces)))
+            raise ValueError(f"forces[{d}] (sphere {d // 6}) = {float(self.forces[d])!r}: external forces must be finite")
         self._regimes = {}
         self.krylov_dimension = None
 
@@ -303,8 +321,10 @@ class Problem:
             K_q -= sA + alpha * sB
         residual = (K_q - self.forces)[self.free[reg.active]]
         scale = max(1.0, np.abs(K_q).max())
-        if residual.size and np.abs(residual).max() > 1e-8 * scale:
-            raise RuntimeError(f"equilibrium not reached on the free dofs: residual {np.abs(residual).max():.3g}")
+        worst = float(np.abs(residual).max()) if residual.size else 0.0
+        if not worst <= 1e-8 * scale:  # NaN fails too
+            raise RuntimeError(f"equilibrium not reached on the free dofs at alpha = {alpha:g}: residual {worst:.3g} "
+                               f"(allowed {1e-8 * scale:.3g})")
         reactions = np.zeros_like(q)
         reactions[self.prescribed_dofs] = K_q[self.prescribed_dofs] - self.forces[self.prescribed_dofs]
         return ArraySolution(self, alpha, q, reactions, mech)
@@ -312,6 +332,8 @@ class Problem:
     def sweep(self, alphas, *, method="direct"):
         """nu(alpha) for each alpha: "direct" (one factorisation per alpha) or "krylov" (one factorisation in all)."""
         alphas = [check_alpha(a) for a in alphas]
+        if not alphas:
+            raise ValueError("alphas is empty: give at least one alpha = K_t/K_n >= 0")
         if method not in ("direct", "krylov"):
             raise ValueError(f"method = {method!r}: allowed are 'direct' and 'krylov'")
         try:
@@ -337,9 +359,13 @@ class Problem:
 
     def check_excitation(self, mech, b):
         """ValueError naming the mode if the load b (on the active free dofs) has a component along a mechanism."""
+        if not np.all(np.isfinite(b)):
+            raise ValueError("the load on the free dofs is not finite")
         excitation = mech.basis.T @ b
-        if np.any(np.abs(excitation) > 1e-9 * max(1.0, np.abs(b).max())):
-            m = int(np.argmax(np.abs(excitation)))
+        if not np.all(np.abs(excitation) <= 1e-9 * max(1.0, np.abs(b).max())):
+            # the load's part along the modes, in the modes' local basis (1 on its own pivot), names the mode it drives
+            along = (mech.basis @ excitation)[mech.pivots]
+            m = int(np.argmax(np.abs(along)))
             raise ValueError(f"the load excites a zero-energy mode: {mech.describe(m, contacts=self.assembly.contacts)}")
 
     def free_memory(self):
