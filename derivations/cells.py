@@ -125,6 +125,9 @@ def face_force_contribution(solution, c, axis, *, rotations=None):
     ...  face_force_contribution(solution, contact_between(solution, 4, 5), 0)]
     [-K_n*delta11, 0]
     """
+    axis = boundary.check_axis(axis)
+    m = len(solution.network)
+    c = validate.integer(c, "contact c", low=0, high=m - 1, fix=f"the network has {m} contacts; contact_between(solution, a, b) finds one")
     masks = lattice.face_masks(solution.network.atoms)
     ends = (int(solution.network.contacts.i[c]), int(solution.network.contacts.j[c]))
     total = sum((-solution.force_on(c, s, rotations)[axis] for s in ends if masks[s, axis, 1]), sympy.Integer(0))

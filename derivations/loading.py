@@ -75,7 +75,12 @@ def solve_all(problems, *, alphas=ALPHAS):
     >>> [round(f, 3) for f in solutions[0][0].wall_forces()], failed
     ([-1.159, -1.145, -16.277], None)
     """
+    problems = list(problems)
+    if not problems:
+        raise ValueError("solve_all needs at least one problem (loading.uniaxial_problems)")
     alphas = [stiffness.check_alpha(a) for a in alphas]
+    if not alphas:
+        raise ValueError("alphas is empty: give at least one alpha = K_t/K_n >= 0")
     positive = [a for a in alphas if a > 0]
     failed = None
     try:

@@ -239,6 +239,7 @@ def rotating_spheres(solution, *, tol=1e-10):
     >>> rotating_spheres(cells.uniaxial("sc"))
     []
     """
+    tol = validate.real(tol, "tol", low=0, low_open=True, high=1, high_open=True)
     if not isinstance(solution.reactions, dict):
         size = np.linalg.norm(solution.rotations, axis=1)
         return [int(s) for s in np.where(size > tol * max(np.abs(solution.q).max(), 1e-300))[0]]

@@ -201,3 +201,22 @@ def test_lateral_ratios_axis_and_zero_forces():
         loading.lateral_ratios((-1.0, -1.0, -1.0), axis=4)
     with pytest.raises(ValueError, match="sum to zero"):
         loading.lateral_ratios((0.0, 0.0, 0.0), axis=0)
+
+
+def test_sweeps_and_indices():
+    from derivations.solve import krylov
+
+    problem = sparse.uniaxial_problem(lattice.array("fcc", 2))
+    with pytest.raises(ValueError, match="needs at least one problem"):
+        krylov.krylov_sweep([], [0.5])
+    with pytest.raises(ValueError, match="tol = nan"):
+        krylov.krylov_sweep([problem], [0.5], tol=nan)
+    with pytest.raises(ValueError, match="needs at least one problem"):
+        loading.solve_all([], alphas=[1.0])
+    solution = cells.uniaxial("sc")
+    with pytest.raises(ValueError, match="contact c = 999 is out of range"):
+        cells.face_force_contribution(solution, 999, 0)
+    with pytest.raises(ValueError, match="motion names dofs \\[999\\]"):
+        exact.is_zero_energy(solution.network, {999: 1})
+    with pytest.raises(ValueError, match="tol = -1"):
+        response.rotating_spheres(solution, tol=-1)

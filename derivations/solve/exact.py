@@ -234,6 +234,9 @@ def is_zero_energy(network, motion):
     """
     _, s = network.grid()
     q = [sympy.Integer(0)] * (6 * network.n_spheres)
+    bad = [d for d in motion if isinstance(d, bool) or not isinstance(d, (int, np.integer)) or not 0 <= d < len(q)]
+    if bad:
+        raise ValueError(f"motion names dofs {bad[:5]}: the network's dofs are 0 to {len(q) - 1} (6 per sphere)")
     for dof, value in motion.items():
         q[dof] = sympy.sympify(value) / (s if dof % 6 >= 3 else 1)
     C = stiffness.compatibility_exact(network).to_Matrix()

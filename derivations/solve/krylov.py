@@ -27,6 +27,7 @@ def share_regimes(problems):
     >>> x.regime(1.0) is y.regime(1.0)
     True
     """
+    problems = list(problems)
     for p in problems[1:]:
         p.adopt_regimes(problems[0])
     return problems
@@ -51,6 +52,13 @@ def krylov_sweep(problems, alphas, *, tol=1e-13, max_dim=1000):
     >>> round(s.poisson_ratio(), 12)  # Eq. (6): (1 - alpha) / (2 + alpha)
     0.2
     """
+    problems = list(problems)
+    if not problems:
+        raise ValueError("krylov_sweep needs at least one problem (solve.Problem)")
+    if not (isinstance(tol, float) and 0 < tol < 1):
+        raise ValueError(f"tol = {tol!r}: the relative residual allowed must be a number with 0 < tol < 1")
+    if isinstance(max_dim, bool) or not isinstance(max_dim, int) or max_dim < 1:
+        raise ValueError(f"max_dim = {max_dim!r}: the largest Krylov space must be a whole number >= 1")
     alphas = [check_alpha(a) for a in alphas]
     if not alphas or min(alphas) <= 0:
         raise ValueError("krylov_sweep needs alphas > 0 (alpha = 0 is its own regime: use Problem.solve)")
@@ -92,7 +100,7 @@ def krylov_sweep(problems, alphas, *, tol=1e-13, max_dim=1000):
         if worst < tol or q.shape[1] == 0 or V.shape[1] >= max_dim:
             break
         block = reg.solve_many(B @ q)
-    if worst >= tol:
+    if not worst < tol:  # NaN fails too
         raise RuntimeError(f"the Krylov sweep stalled at a residual {worst:.3g} (dimension {V.shape[1]})")
     for p in problems:
         p.krylov_dimension = V.shape[1]
