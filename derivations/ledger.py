@@ -72,7 +72,7 @@ def expected_type(entry):
     ('a bool (True or False)', 'a whole number (int)')
     """
     if entry.kind == "exact":
-        return "an exact value (a sympy expression or an int, no float)"
+        return "an exact value (a sympy expression or a finite number; a float never agrees)"
     if entry.kind == "number":
         return "a finite real number (int, float or a sympy number)"
     if entry.kind == "count":
@@ -114,11 +114,11 @@ def check_value_type(entry, computed):
             ok = computed.is_number and _is_finite_sympy(computed) and computed.is_real is not False
         else:
             ok = isinstance(computed, (numbers.Real, np.floating, np.integer)) and math.isfinite(float(computed))
-    else:  # exact
+    else:  # exact: a float is compared (and never agrees: an exact claim is reproduced by an exact value only)
         if isinstance(computed, sympy.Basic):
             ok = _is_finite_sympy(computed)
         else:
-            ok = isinstance(computed, (int, np.integer))
+            ok = isinstance(computed, (numbers.Real, np.floating, np.integer)) and math.isfinite(float(computed))
     if not ok:
         stated = f"stated as {entry.stated!r}" if entry.kind == "claim" else f"of kind {entry.kind!r}"
         raise ValueError(f"{entry.id}: computed value {computed!r} ({type(computed).__name__}) is not "

@@ -11,12 +11,13 @@ import math
 
 import numpy as np
 
-from . import packing
+from . import packing, validate
 from .loading import uniaxial_problems
 
 __all__ = ["FRICTION", "contact_increments", "initial_normal_forces", "slip_check", "slip_free_displacement"]
 
-#: The friction coefficient of the slip check (stated by the book; the paper does not give its value).
+#: The friction coefficient of the slip check (stated by the book, the high end of glass beads' 0.1-0.5; the
+#: paper does not give its value). The DEM check of the lone cells (claims.ch08_dem) uses the low end, 0.1.
 FRICTION = 0.5
 
 
@@ -60,8 +61,15 @@ def slip_free_displacement(dn, dt, f0, *, friction=FRICTION):
 
     >>> slip_free_displacement([1.0], [2.0], [1.0], friction=0.5)  # 2 delta <= 0.5 (1 + delta)
     (0.3333333333333333, 1)
+    >>> slip_free_displacement([1.0], [2.0], [1.0], friction=0.0)
+    Traceback (most recent call last):
+    ...
+    ValueError: friction = 0.0 is out of range: it must be a finite number with 0 < friction (a Coulomb friction coefficient, e.g. 0.5)
     """
-    dn, dt, f0 = (np.asarray(v, float) for v in (dn, dt, f0))
+    validate.real(friction, "friction", low=0, low_open=True, fix="a Coulomb friction coefficient, e.g. 0.5")
+    dn, dt, f0 = (validate.finite_array(v, name, shape=(None,)) for v, name in ((dn, "dn"), (dt, "dt"), (f0, "f0")))
+    if not (dn.shape == dt.shape == f0.shape):
+        raise ValueError(f"dn, dt and f0 must have one entry per contact each; got lengths {len(dn)}, {len(dt)}, {len(f0)}")
     critical = dt > friction * dn
     if not critical.any():
         return math.inf, 0
@@ -81,6 +89,7 @@ def slip_check(atoms, *, rotation="free", friction=FRICTION, alpha=1.0):
     >>> f"{check['slip_free_strain']:.2e}", check["touching"]
     ('3.23e-05', 0)
     """
+    validate.real(friction, "friction", low=0, low_open=True, fix="a Coulomb friction coefficient, e.g. 0.5")
     f0 = initial_normal_forces(atoms, packing.atoms_contacts(atoms))
     problem = uniaxial_problems(atoms, rotation=rotation)[2]
     try:

@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 import sympy
 
-from derivations import ledger, paper
+from derivations import ledger, paper, validate
 from derivations.claims import REGISTRY
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -30,21 +30,21 @@ def checked_ids(path):
     outputs = [o for c in cells if c["cell_type"] == "code" for o in c.get("outputs", [])]
     text = "\n".join("".join(o.get("text", "")) + "\n" + "".join(o.get("data", {}).get("text/plain", ""))
                      for o in outputs)
-    return set(re.findall(r"^([A-Za-z0-9-]+): stated .*: (?:reproduced|differs)", text, flags=re.M))
+    return set(re.findall(r"^([A-Za-z0-9-]+): stated .*: (?:reproduced|by construction|differs)", text, flags=re.M))
 
 
 def test_ids_are_well_formed():
     assert all(re.fullmatch(r"[A-Za-z0-9-]+", i) for i in CLAIMS)
 
 
-@pytest.mark.parametrize("claim_id", [i for i, c in CLAIMS.items() if c.status in ("reproduced", "differs")])
+@pytest.mark.parametrize("claim_id", [i for i, c in CLAIMS.items() if c.status in paper.CHECKED_STATUSES])
 def test_reproduced_claim_is_checked_by_its_notebook(claim_id):
     entry = CLAIMS[claim_id]
     assert (ROOT / entry.notebook).exists(), f"{claim_id}: notebook {entry.notebook} does not exist"
     assert claim_id in checked_ids(entry.notebook), f"no ledger.check output for {claim_id} in {entry.notebook}"
 
 
-@pytest.mark.parametrize("claim_id", [i for i, c in CLAIMS.items() if c.status in ("reproduced", "differs")])
+@pytest.mark.parametrize("claim_id", [i for i, c in CLAIMS.items() if c.status in paper.CHECKED_STATUSES])
 def test_reproduced_claim_is_recomputed_by_the_package(claim_id, computed_once, monkeypatch):
     assert claim_id in REGISTRY, f"{claim_id} is {CLAIMS[claim_id].status} but derivations.claims does not compute it"
     monkeypatch.setattr(ledger, "compute", computed_once)
@@ -53,7 +53,7 @@ def test_reproduced_claim_is_recomputed_by_the_package(claim_id, computed_once, 
 
 def test_every_computation_belongs_to_a_reproduced_or_differing_claim():
     assert not set(REGISTRY) - set(CLAIMS), "computations for claims the ledger does not have"
-    idle = [i for i in REGISTRY if CLAIMS[i].status not in ("reproduced", "differs")]
+    idle = [i for i in REGISTRY if CLAIMS[i].status not in paper.CHECKED_STATUSES]
     assert not idle, f"computed but marked pending: {idle}"
 
 
@@ -67,7 +67,7 @@ def test_pending_and_unreproducible_claims_say_why():
     for c in CLAIMS.values():
         if c.status == "pending":
             assert re.match(r"pending \(#\d+\)", c.reason), (c.id, c.reason)
-        if c.status in ("differs", "not reproducible here"):
+        if c.status in ("by construction", "differs", "not reproducible here"):
             assert len(c.reason) > 20, (c.id, c.reason)
 
 
@@ -130,7 +130,7 @@ def test_command_line_prints_table_counts_and_json(capsys, computed_once, monkey
     assert [e["id"] for e in entries] == list(CLAIMS)
     by_id = {e["id"]: e for e in entries}
     assert by_id["count-bcc-27"]["computed"] == "41635" and by_id["count-bcc-27"]["stated"] == "41635"
-    assert all(e["computed"] is not None for e in entries if e["status"] in ("reproduced", "differs"))
+    assert all(e["computed"] is not None for e in entries if e["status"] in paper.CHECKED_STATUSES)
     assert all((e["computed"] is None) == (e["id"] not in REGISTRY) for e in entries)
     assert text == ledger.json_text(values=ledger.computed_values())  # what --json prints is json_text
     assert ledger.main(["--csv"]) == 0
@@ -253,3 +253,244 @@ def test_check_of_a_number_within_and_beyond_its_tolerance():
     assert ledger.check(differs.id, 0.964).status == "differs"
     with pytest.raises(AssertionError, match="now reproduces"):
         ledger.check(differs.id, 0.976)
+
+
+# ---------------------------------------------------------------------------------------------
+# A value of the wrong type for the claim's kind is refused by check, never compared.
+
+@pytest.mark.parametrize("claim_id, bad", [
+    ("appA-eq-a14", 1), ("appA-eq-a14", 1.0), ("appA-eq-a14", "True"), ("appA-eq-a14", None),  # stated True
+    ("s21-fcc-xi-decimal", True), ("s21-fcc-xi-decimal", "0.733"), ("s21-fcc-xi-decimal", float("nan")),
+    ("s21-fcc-xi-decimal", float("inf")), ("s21-fcc-xi-decimal", sympy.nan), ("s21-fcc-xi-decimal", sympy.Symbol("x")),
+    ("count-bcc-cell", 9.0), ("count-bcc-cell", True), ("count-bcc-cell", "9"), ("count-bcc-cell", sympy.Rational(9, 1) / 2),
+    ("eq3-sc-C2", float("nan")), ("eq3-sc-C2", False), ("eq3-sc-C2", "0"), ("eq3-sc-C2", sympy.nan), ("eq3-sc-C2", sympy.zoo),
+    ("s3-xi-limits", True)])  # stated as text
+def test_check_refuses_a_value_of_the_wrong_type(claim_id, bad):
+    with pytest.raises(ValueError, match=rf"^{claim_id}: computed value .* is not "):
+        ledger.check(claim_id, bad)
+
+
+def test_check_accepts_each_kind_in_its_types():
+    import numpy as np
+
+    assert ledger.check("appA-eq-a14", np.bool_(True)).status == "reproduced"
+    assert ledger.check("count-bcc-cell", np.int64(9)).status == "reproduced"
+    assert ledger.check("count-bcc-cell", sympy.Integer(9)).status == "reproduced"
+    assert ledger.check("s21-fcc-xi-decimal", np.float64(0.733)).status == "reproduced"
+    assert ledger.check("s21-fcc-xi-decimal", sympy.Rational(11, 15)).status == "reproduced"
+    assert ledger.check("eq3-sc-C2", 0).status == "reproduced"
+    for inexact in (sympy.Float(0.0), 0.0, np.float64(0.0)):  # a float is compared with an exact claim, and fails
+        with pytest.raises(AssertionError, match="does NOT reproduce"):
+            ledger.check("eq3-sc-C2", inexact)
+    with pytest.raises(ValueError, match="given = .* must be a dict"):
+        ledger.check("eq7-bcc-C1", *ledger.compute("eq7-bcc-C1")[:1], [("xi", 0)])
+
+
+# ---------------------------------------------------------------------------------------------
+# "by construction": compared (it must agree), shown as such, not counted as reproduced.
+
+def test_a_claim_by_construction_is_compared_and_says_it_cannot_fail():
+    entry = CLAIMS["s4-spheres-small"]
+    assert entry.status == "by construction" and "paper's sizes" in entry.reason
+    result = ledger.check(entry.id, 3430)
+    assert result.status == "by construction"
+    assert str(result) == f"s4-spheres-small: stated 3430, computed 3430: by construction ({entry.reason})"
+    assert "{bdg-primary}`by construction`" in result._repr_markdown_() and "*Why:*" in result._repr_markdown_()
+    with pytest.raises(AssertionError, match="does NOT reproduce"):
+        ledger.check(entry.id, 3431)
+
+
+def test_the_counts_keep_by_construction_apart_from_reproduced():
+    counts = ledger.status_counts()
+    assert tuple(counts) == paper.STATUSES and sum(counts.values()) == len(CLAIMS)
+    assert counts["by construction"] == sum(c.status == "by construction" for c in CLAIMS.values()) >= 5
+    by_construction = {i for i, c in CLAIMS.items() if c.status == "by construction"}
+    assert {"s4-spheres-small", "s4-spheres-large", "s4-specimens", "s3-alpha-star"} <= by_construction
+    from derivations import ledger_page
+    assert f"{{bdg-primary}}`{counts['by construction']} by construction`" in ledger_page.summary_markdown()
+
+
+# ---------------------------------------------------------------------------------------------
+# The rewritten checks could fail: each breaks when its physics input does.
+
+def test_eq5_and_eq7_C1_are_compared_at_the_xi_of_another_force(monkeypatch):
+    from derivations.claims import ch02_fcc_rotation as ch02, ch03_bcc_rotation as ch03
+
+    assert ch02.EQ5_READ_OFF["C1"] == ch03.EQ7_READ_OFF["C1"] == "F22"
+    asked = []
+    real = ch02.fcc_xi
+    monkeypatch.setattr(ch02, "fcc_xi", lambda **kw: asked.append(kw["read_off"]) or real(**kw))
+    ch02.eq5_modulus(modulus="C1")
+    assert asked == ["F22"]
+    C1, _ = ch02.eq5_modulus(modulus="C1")
+    with pytest.raises(AssertionError, match="does NOT reproduce"):  # a xi of F22 other than F11's would fail
+        ledger.check("eq5-fcc-C1", C1, {"xi": sympy.Rational(3, 4)})
+    C1_bcc, _ = ch03.bcc_eq7(modulus="C1")
+    with pytest.raises(AssertionError, match="does NOT reproduce"):
+        ledger.check("eq7-bcc-C1", C1_bcc, {"xi": sympy.Rational(1, 2)})
+
+
+def test_eq8_is_compared_at_the_xi_of_the_pure_shear_energy(monkeypatch):
+    from derivations.claims import ch04_sc_shear as ch04
+
+    gaps = ch04.sc_gaps("one gap")
+    C3, given = ch04.sc_eq8(gaps=gaps)
+    assert given == {"xi": ch04.sc_xi(gaps=gaps, route="pure shear")} == {"xi": sympy.Rational(1, 2)}
+    real = ch04.sc_moduli  # break the pure-shear route: its C3 of the gapped cell becomes the ungapped one's
+    monkeypatch.setattr(ch04, "sc_moduli", lambda **kw: real(**{**kw, "gaps": ()}))
+    with pytest.raises(AssertionError, match="does NOT reproduce"):
+        ledger.check("eq8-sc-C3", *ch04.sc_eq8(gaps=gaps))
+
+
+def test_the_bcc_27_claim_fails_for_a_curve_that_only_grows_away():
+    import numpy as np
+    from derivations import arrays, response
+    from derivations.claims import ch06_arrays as ch06
+
+    a = np.linspace(0.1, 2.0, 20)
+    matching = np.where(a <= 1, response.nu_eq4star(a, 1.0, "bcc"), response.nu_eq4star(a, 0.97, "bcc"))
+    assert ch06.matches_then_diverges(a, matching, kind="bcc")
+    assert not ch06.matches_then_diverges(a, response.nu_eq4star(a, 0.98, "bcc"), kind="bcc")  # uniformly off
+    assert not ch06.matches_then_diverges(a, response.nu_eq4star(a, 1.0, "bcc"), kind="bcc")  # never diverges
+    # the old test (closer at small alpha) passed for the 9^3 array too, far from Eq. (6); the new one does not
+    assert ch06.closer_at_small_alpha(kind="bcc", n=9)
+    alphas, nu = arrays.cached("bcc", 9, "free")
+    assert not ch06.matches_then_diverges(alphas, nu, kind="bcc")
+    with pytest.raises(ValueError, match="alpha_split"):
+        ch06.split_zetas(a, matching, kind="bcc", alpha_split=3.0)
+
+
+def test_no_slip_fails_against_a_friction_below_the_largest_force_ratio(monkeypatch):
+    from derivations.claims import ch08_dem as ch08
+
+    assert ch08.SLIP_FREE_MU == 0.1 and ch08.slip_free(kind="fcc")
+    monkeypatch.setattr(ch08, "SLIP_FREE_MU", 0.005)  # below the runs' largest |F_t|/|F_n| (0.007)
+    assert not ch08.slip_free(kind="fcc") and not ch08.slip_free(kind="bcc")
+
+
+# ---------------------------------------------------------------------------------------------
+# Thresholds we chose are stated in the entry; both fits of zeta are quoted as computed.
+
+def test_claims_on_a_threshold_of_ours_state_it_and_pass_it():
+    from derivations.claims import ch06_arrays as ch06, ch08_dem as ch08, ch10_specimens as ch10
+
+    for module in (ch06, ch08, ch10):
+        for claim_id, criterion, threshold, value, margin in module.threshold_margins():
+            entry = CLAIMS[claim_id]
+            assert entry.reason, claim_id
+            if entry.status == "reproduced":
+                assert "criterion" in entry.reason and margin > 0, (claim_id, criterion, margin)
+
+
+@pytest.mark.parametrize("claim_id", ["fig3-fcc-zeta-2", "fig3-fcc-zeta-3", "fig3-fcc-zeta-7", "fig5-bcc-zeta-9",
+                                      "fig5-bcc-zeta-18", "fig5-bcc-zeta-27"])
+def test_each_zeta_entry_quotes_both_fits_as_computed(claim_id):
+    from derivations.claims import ch06_arrays as ch06
+
+    kind, n = ch06.ZETA_CLAIMS[claim_id]
+    both = ch06.array_zetas(kind=kind, n=n)
+    reason = CLAIMS[claim_id].reason
+    assert f"{both['linearised']:.4f} linearised" in reason or f"zeta = {both['linearised']:.4f} by the linearised" in reason
+    assert f"{both['nu']:.4f}" in reason and "verdict" in reason
+
+
+# ---------------------------------------------------------------------------------------------
+# claims.yaml: a truncated or corrupted file is refused on load, naming the file and the entry.
+
+def ledger_text():
+    return paper.CLAIMS_FILE.read_text()
+
+
+def load(tmp_path, text):
+    path = tmp_path / "claims.yaml"
+    path.write_text(text)
+    return paper.claims(path)
+
+
+def test_the_ledger_file_ends_with_its_entry_count():
+    lines = ledger_text().rstrip().splitlines()
+    assert lines[-1] == paper.end_marker(len(CLAIMS))
+
+
+@pytest.mark.parametrize("cut", [0.33, 0.5, 0.99])
+def test_a_truncated_ledger_file_is_refused(tmp_path, cut):
+    text = ledger_text()
+    with pytest.raises(validate.InvalidFile, match=r"claims\.yaml: the last line is not"):
+        load(tmp_path, text[:int(len(text) * cut)])
+
+
+def test_lost_or_added_entries_are_refused(tmp_path):
+    text = ledger_text()
+    first = text.index("- id: count-bcc-cell")
+    second = text.index("- id: count-sc-cell")
+    with pytest.raises(ValueError, match=r"claims\.yaml: holds 180 entries but its last line declares 181"):
+        load(tmp_path, text[:first] + text[second:])
+    with pytest.raises(ValueError, match="does not match|not valid YAML|last line"):
+        load(tmp_path, "")
+
+
+@pytest.mark.parametrize("anchor, old, new, message", [
+    ("count-bcc-cell", "- id: count-bcc-cell\n", "- id: 12\n", "id must be text"),
+    ("count-bcc-cell", "- id: count-bcc-cell\n", "- id: count-fcc-cell\n", "appears twice"),
+    ("count-bcc-cell", "  stated: 9\n", "  stated: nine\n", "a count's stated value must be a whole number"),
+    ("count-bcc-cell", "  stated: 9\n", "  stated: 9.5\n", "a count's stated value must be a whole number"),
+    ("count-bcc-cell", "  stated: 9\n", "  stated: true\n", "a count's stated value must be a whole number"),
+    ("eq1-fcc-C1", "  stated: (K_n + K_t)/(sqrt(2)*R)\n", "  stated: (K_n + K_t)/(sqrt(2)*R\n", "does not parse"),
+    ("s21-fcc-xi-decimal", "  stated: 0.733\n", "  stated: .nan\n", "must be a finite number"),
+    ("s21-fcc-xi-decimal", "  tolerance: 0.0005\n", "  tolerance: -0.0005\n", "tolerance must be a finite number >= 0"),
+    ("s21-fcc-xi-decimal", "  tolerance: 0.0005\n", "  tolerance: .nan\n", "tolerance must be a finite number >= 0"),
+    ("s21-fcc-xi-decimal", "  tolerance: 0.0005\n", "  tolerance: 0\n", "a number needs a positive tolerance"),
+    ("count-bcc-cell", "  status: reproduced\n", "  status: reproducd\n", "status 'reproducd' is not one of"),
+    ("count-bcc-cell", "  kind: count\n", "  kind: integer\n", "kind 'integer' is not one of"),
+    ("count-bcc-cell", "  notebook: notebooks/01-cubic-cells-without-rotation.ipynb\n", "  notebook: 12\n",
+     "notebook must be non-empty text"),
+    ("count-bcc-cell", "  reason: ''\n", "  reason: 3\n", "reason must be text"),
+    ("count-bcc-cell", "  where: ", "  whre: ", "has keys"),
+    ("appA-eq-a14", "  stated: true\n", "  stated: 1\n", "a claim's stated value must be true, false or non-empty text"),
+])
+def test_a_corrupted_field_is_refused_naming_the_file_and_the_entry(tmp_path, anchor, old, new, message):
+    text = ledger_text()
+    block = text.index(f"- id: {anchor}\n")
+    at = text.index(old, block)
+    broken = text[:at] + new + text[at + len(old):]
+    with pytest.raises(validate.InvalidFile, match=rf"claims\.yaml: .*{re.escape(message)}"):
+        load(tmp_path, broken)
+
+
+def test_a_claim_by_construction_needs_a_reason(tmp_path):
+    text = ledger_text()
+    at = text.index("- id: count-sc-cell")
+    broken = text[:at] + text[at:].replace("  status: reproduced\n", "  status: by construction\n", 1)
+    with pytest.raises(ValueError, match=r"'count-sc-cell'\) is 'by construction' and needs a reason"):
+        load(tmp_path, broken)
+
+
+def test_the_command_line_reports_a_corrupted_ledger_and_exits_non_zero(capsys, monkeypatch):
+    def broken():
+        raise validate.InvalidFile(paper.CLAIMS_FILE, "the last line is not '# end of the ledger: N entries'")
+
+    monkeypatch.setattr(ledger, "claims", broken)
+    assert ledger.main([]) == 1
+    assert "claims.yaml: the last line is not" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("argv", [["--js"], ["--json", "extra"], ["--cs"], ["--json", "--csv"], ["--stats"]])
+def test_the_command_line_refuses_misuse(argv, capsys):
+    with pytest.raises(SystemExit) as exit_:
+        ledger.main(argv)
+    assert exit_.value.code == 2 and "usage:" in capsys.readouterr().err
+
+
+def test_json_and_csv_refuse_values_that_lack_claims_and_accept_a_subset():
+    with pytest.raises(ValueError, match=r"values lacks \d+ of the claims asked for"):
+        ledger.json_text(values={"count-bcc-cell": (9, None)})
+    with pytest.raises(ValueError, match="values lacks"):
+        ledger.csv_table(values={"count-bcc-cell": (9, None)})
+    with pytest.raises(ValueError, match="the ledger does not have"):
+        ledger.json_text(values={"eq99-nothing": (9, None)}, ids=["count-bcc-cell"])
+    with pytest.raises(ValueError, match="must be a pair"):
+        ledger.json_text(values={"count-bcc-cell": 9}, ids=["count-bcc-cell"])
+    with pytest.raises(ValueError, match="statuses"):
+        ledger.csv_table(statuses="differs")
+    rows = json.loads(ledger.json_text(values={"count-bcc-cell": (9, None)}, ids=["count-bcc-cell", "s3-suiker-voigt"]))
+    assert [(r["id"], r["computed"]) for r in rows] == [("count-bcc-cell", "9"), ("s3-suiker-voigt", None)]

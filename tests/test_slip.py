@@ -27,3 +27,17 @@ def test_a_jammed_specimen_slips_at_once_and_a_compressed_one_holds_to_a_small_s
     assert jammed["touching_slip"] > 0 and jammed["slip_free_strain"] == 0
     compressed = slip.slip_check(loading.specimen_atoms("box-3430-s1", 0.02))
     assert compressed["touching"] == 0 and 1e-6 < compressed["slip_free_strain"] < 1e-3
+
+
+@pytest.mark.parametrize("friction", [0.0, -0.5, float("nan"), float("inf"), True, "0.5"])
+def test_a_friction_coefficient_that_is_not_positive_and_finite_is_refused(friction):
+    with pytest.raises(ValueError, match="friction = "):
+        slip.slip_free_displacement([1.0], [2.0], [1.0], friction=friction)
+    assert slip.slip_free_displacement([1.0], [2.0], [1.0], friction=1e-9)[1] == 1  # a tiny positive one is accepted
+
+
+def test_contact_increments_of_unequal_length_or_nan_are_refused():
+    with pytest.raises(ValueError, match="one entry per contact"):
+        slip.slip_free_displacement([1.0, 2.0], [2.0], [1.0])
+    with pytest.raises(ValueError, match="dt"):
+        slip.slip_free_displacement([1.0], [float("nan")], [1.0])

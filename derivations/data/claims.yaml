@@ -680,7 +680,7 @@
   stated: true
   tolerance: 0
   status: reproduced
-  reason: ''
+  reason: 'criterion: the zeta fitted to the FCC 2x2x2 array (linearised fit, the verdicts'') exceeds the paper''s own material-element value 4/5 (no threshold of ours); the margin is computed in chapter 6'
   notebook: notebooks/06-arrays.ipynb
 
 - id: s21-fcc-norot-dem
