@@ -173,24 +173,22 @@ def check_settings(atoms, **settings):
     ij = tree.query_pairs(2 * R + s["overlap"], output_type="ndarray")
     d = np.linalg.norm(atoms.positions[ij[:, 1]] - atoms.positions[ij[:, 0]], axis=1) if len(ij) else np.zeros(0)
     contact = d <= 2 * R * (1 + tol)
+    _check_at_rest(atoms, ij[contact], d[contact], R, s)
     if (~contact).any():
         k = int(np.argmin(np.where(contact, np.inf, d)))
         raise ValueError(f"overlap = {s['overlap']!r} brings {int((~contact).sum())} pairs into contact that are not "
                          f"contacts of the sphere set (the nearest, spheres {int(ij[k, 0])} and {int(ij[k, 1])}, at a gap "
                          f"of {d[k] - 2 * R:.6g}): choose overlap < {d[k] - 2 * R:.6g}")
-    _check_at_rest(atoms, ij[contact], d[contact], R, s)
     widest = float(d[contact].max()) if contact.any() else 2 * R
-    smallest = 2 * R + s["overlap"] - widest  # the smallest pre-compression of a contact
+    smallest = min(s["overlap"], 2 * R + s["overlap"] - widest)  # the smallest pre-compression of a contact
     if not smallest > 0:
         raise ValueError(f"overlap = {s['overlap']!r} leaves contacts of the sphere set open (the widest at centre "
                          f"distance {widest:.9g} > 2R + overlap): choose overlap > {widest - 2 * R:.6g}")
     if not s["increment"] < smallest:
         raise ValueError(f"increment = {s['increment']!r} must be smaller than the overlap {s['overlap']!r}"
-                         + (f" less the widest contact gap, {smallest:.6g}" if smallest < s["overlap"] else "")
+                         + (f" less the widest contact gap, {smallest:.6g}" if smallest < s["overlap"] * (1 - 1e-9) else "")
                          + ", or contacts open")
     dt = 2 * math.pi / math.sqrt(s["K_n"]) / s["steps_per_period"]  # T / steps with the mass 1
-    validate.real(dt, "the time step T / steps_per_period", low=0, low_open=True,
-                  fix="choose K_n and steps_per_period so that it is a finite positive number")
     validate.real(s["increment"] / (s["load_steps"] * dt), "the loading velocity increment / (load_steps dt)",
                   low=0, low_open=True, fix="choose fewer load_steps or a larger increment")
     return s

@@ -46,7 +46,7 @@ def _magnitudes(values, name):
     if not len(values):
         raise ValueError(f"{name} is empty: give one |R theta| per sphere")
     if not values.min() >= 0:
-        raise ValueError(f"{name}: sphere {int(np.argmin(values))} has {values.min()!r}; magnitudes are >= 0")
+        raise ValueError(f"{name}: sphere {int(np.argmin(values))} has {float(values.min())!r}; magnitudes are >= 0")
     return values
 
 
