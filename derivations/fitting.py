@@ -78,13 +78,13 @@ def _check_alphas(alphas, *, positive):
 def _check_data(alphas, nu, *, positive):
     """alphas (n,) and nu (n,) or (rows, n), finite, with at least one alpha > 0 to fit the one parameter."""
     a = _check_alphas(alphas, positive=positive)
+    if not np.any(a > 0):
+        raise ValueError(f"alphas = {a.tolist()} has no alpha > 0: one parameter needs at least one point, and at "
+                         "alpha = 0 every curve is independent of it")
     values = validate.finite_array(nu, "nu")
     if not (values.ndim in (1, 2) and values.shape[-1] == len(a) and values.size):
         raise ValueError(f"nu has shape {values.shape}; it must be ({len(a)},) or (rows, {len(a)}): one value, or one "
                          f"row of values, per alpha of alphas (len {len(a)})")
-    if not np.any(a > 0):
-        raise ValueError(f"alphas = {a.tolist()} has no alpha > 0: one parameter needs at least one point, and at "
-                         "alpha = 0 every curve is independent of it")
     return a, values
 
 
