@@ -97,7 +97,7 @@ def cached(kind, n, rotation, *, path=CACHE_FILE):
     >>> len(alphas), float(alphas[10]), round(float(nu[10]), 6)
     (21, 1.0, 0.019612)
     """
-    entries = read_cache(path)["sweeps"]
+    entries = read_cache(path=path)["sweeps"]
     k = key(kind, n, rotation)
     if k not in entries:
         raise KeyError(f"no cached sweep {k!r}: run python -m derivations.arrays --rebuild-cache")
@@ -105,7 +105,7 @@ def cached(kind, n, rotation, *, path=CACHE_FILE):
     return np.array(e["alphas"]), np.array(e["nu"])
 
 
-def read_cache(path=CACHE_FILE):
+def read_cache(*, path=CACHE_FILE):
     """The cache file of the sweeps, checked against its schema (kept while the file is unchanged).
 
     Checked: valid JSON; the keys version (``VERSION``), command, sweeps;

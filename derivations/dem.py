@@ -456,7 +456,7 @@ def rebuild_cache(*, path=CACHE):
     return results
 
 
-def read_cache(path=CACHE):
+def read_cache(*, path=CACHE):
     """The cache of the LAMMPS runs, checked against its schema (kept while the file is unchanged; a fresh copy).
 
     Checked: valid JSON, an object of runs; each key the canonical
@@ -547,7 +547,7 @@ def cached(kind, n, rotation, alpha, settings=None, *, path=CACHE):
     (0.188122, 36)
     """
     key = case_key(kind, n, rotation, alpha, settings or {})
-    results = read_cache(path)
+    results = read_cache(path=path)
     if key not in results:
         raise KeyError(f"no cached DEM run for {key}: rebuild with {REBUILD}")
     return results[key]

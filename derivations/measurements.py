@@ -257,7 +257,7 @@ def _read_rotations(path):
     return stored
 
 
-def read_cache(path=CACHE_FILE):
+def read_cache(*, path=CACHE_FILE):
     """A measurement cache file, read and checked against its schema (a fresh dict; ``cached`` keeps one).
 
     Checked: valid JSON, an object {"alphas": [...], "specimens": {key: row}},

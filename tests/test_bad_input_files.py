@@ -235,13 +235,13 @@ def test_a_valid_measurement_cache_is_accepted(tmp_path, one_row):
 
 def test_a_missing_or_broken_measurement_cache_is_named(tmp_path):
     with pytest.raises(FileNotFoundError, match="none.json is missing: run python -m derivations.measurements"):
-        measurements.read_cache(tmp_path / "none.json")
+        measurements.read_cache(path=tmp_path / "none.json")
     (tmp_path / "m.json").write_text('{"alphas": [0.0, 0.1], "specimens": {')
     with pytest.raises(InvalidFile, match="m.json: it is not valid JSON"):
-        measurements.read_cache(tmp_path / "m.json")
+        measurements.read_cache(path=tmp_path / "m.json")
     (tmp_path / "m.json").write_text('{"alphas": [0.0], "rows": {}}')
     with pytest.raises(InvalidFile, match="keys alphas, specimens; it has \\['alphas', 'rows'\\]"):
-        measurements.read_cache(tmp_path / "m.json")
+        measurements.read_cache(path=tmp_path / "m.json")
 
 
 def corrupt(row, field, value):
@@ -270,14 +270,14 @@ def corrupt(row, field, value):
 def test_a_bad_measurement_row_is_named(tmp_path, one_row, field, value, problem):
     path = cache_with(tmp_path / "m.json", corrupt(one_row, field, value))
     with pytest.raises(InvalidFile, match=f"m.json: specimen '[^']+': {problem}"):
-        measurements.read_cache(path)
+        measurements.read_cache(path=path)
 
 
 def test_a_row_under_another_key_is_named(tmp_path, one_row):
     path = tmp_path / "m.json"
     path.write_text(json.dumps({"alphas": one_row["alphas"], "specimens": {"box-3430-s1-g0.05": one_row}}))
     with pytest.raises(InvalidFile, match="stored under 'box-3430-s1-g0.05', but its name and g give"):
-        measurements.read_cache(path)
+        measurements.read_cache(path=path)
 
 
 def test_a_rebuild_into_a_broken_cache_is_refused_before_measuring(tmp_path, monkeypatch):
@@ -343,7 +343,7 @@ def test_the_arrays_cache_accepts_a_copy_and_refuses_bad_json(tmp_path, arrays_d
     assert len(arrays.cached("fcc", 1, "free", path=path)[1]) == 21
     path.write_text(arrays.CACHE_FILE.read_text()[:-200])
     with pytest.raises(InvalidFile, match="arrays.json: it is not valid JSON"):
-        arrays.read_cache(path)
+        arrays.read_cache(path=path)
 
 
 @pytest.mark.parametrize("change, problem", [

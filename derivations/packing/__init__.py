@@ -75,7 +75,7 @@ def stored_specimens(*, index_file=INDEX_FILE):
     >>> len(rows), rows[0]["name"]
     (56, 'box-3430-s1-g0')
     """
-    return read_index(index_file)["specimens"]
+    return read_index(index_file=index_file)["specimens"]
 
 
 def write_index(*, index_file=INDEX_FILE, directory=SPECIMEN_DIR):

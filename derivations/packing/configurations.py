@@ -336,7 +336,7 @@ def load_configuration(name, directory=SPECIMEN_DIR):
     return read_configuration(path, name=name)
 
 
-def read_index(index_file=INDEX_FILE):
+def read_index(*, index_file=INDEX_FILE):
     """The index specimens.json as a dict (protocol, growths, specimens), checked against its schema.
 
     Checked: valid JSON; the keys protocol, growths, specimens; the growths
