@@ -93,7 +93,7 @@ def integer(value, name, *, low=None, high=None, fix=None):
     """
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, (numbers.Real, np.floating, np.integer)):
         raise ValueError(f"{name} = {_show(value)} must be a whole number, not {type(value).__name__}{_fix(fix)}")
-    if not (math.isfinite(float(value)) and float(value) == int(value)):
+    if not isinstance(value, (numbers.Integral, np.integer)) and not (math.isfinite(float(value)) and float(value) == int(value)):
         raise ValueError(f"{name} = {_show(value)} must be a whole number{_fix(fix)}")
     n = int(value)
     if (low is not None and not n >= low) or (high is not None and not n <= high):

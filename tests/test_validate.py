@@ -56,3 +56,8 @@ def test_a_scalar_nan_is_caught_and_numpy_scalars_print_plainly():
         validate.finite_array(np.float64("nan"), "alpha")
     with pytest.raises(ValueError, match=r"^x = -1.0 is out of range"):
         validate.real(np.float64(-1.0), "x", low=0)
+
+
+def test_a_huge_whole_number_is_out_of_range_not_fractional():
+    with pytest.raises(ValueError, match="is out of range: it must be a whole number with n <= 10"):
+        validate.integer(10**300, "n", high=10)
