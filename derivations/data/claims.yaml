@@ -770,7 +770,7 @@
   stated: true
   tolerance: 0
   status: reproduced
-  reason: ''
+  reason: 'criterion (ours): nu - 1/2 falls strictly with the overlap (delta0/D from 1e-2 to 1e-6), is 0 to 1e-12 at no overlap, and its ratio to delta0/D settles (the last two ratios within 1e-3 of each other: a linear approach to 1/2); the numbers are shown in chapter 7'
   notebook: notebooks/07-bcc-precompression.ipynb
 
 - id: fig3-fcc-zeta-2
