@@ -5,7 +5,7 @@ import json
 import numpy as np
 import pytest
 
-from derivations import ledger, loading, measurements as M
+from derivations import ledger, loading, paper, measurements as M
 from derivations.claims import ch10_specimens as ch10
 
 
@@ -110,6 +110,6 @@ def test_correlation_of_constant_values_is_refused():
 
 @pytest.mark.parametrize("claim_id", [c for c, e in ledger.claims().items()
                                       if e.notebook.endswith("10-section4-random-specimens.ipynb")
-                                      and e.status in ("reproduced", "differs")])
+                                      and e.status in paper.CHECKED_STATUSES])
 def test_section4_claims_recompute(claim_id):
     ledger.verify(claim_id)

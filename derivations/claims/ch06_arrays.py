@@ -1,6 +1,6 @@
 """Chapter 6, the paper's arrays (Figs. 3 and 5, Sections 2.1-2.2, Appendix A): the array claims, from the cached sweeps.
 
-The sweeps come from ``derivations.arrays`` (rebuild: ``python -m derivations.arrays --rebuild-cache``).
+The sweeps come from ``derivations.arrays`` (rebuild: ``python -m derivations.arrays --rebuild-cache``, into ``arrays.new.json`` unless ``--replace``).
 zeta is the least-squares fit of Eq. (4)* or (6)* over the 20 alphas in (0, 2], linearised
 (1 - c nu = zeta alpha (1 + nu)): the fit every verdict uses; ``array_zetas`` gives it beside the
 least-squares fit in nu (``response.fit_zeta``'s two methods), which weighs the points differently.

@@ -1,7 +1,7 @@
 """Chapter 8, DEM with LAMMPS (Sections 2.1, 2.2, Appendix A): the DEM claims, from the LAMMPS cache and the package.
 
 The LAMMPS runs are read from ``derivations/data/cache/dem.json`` (rebuild:
-``python -m derivations.dem --rebuild-cache``), never rerun here.
+``python -m derivations.dem --rebuild-cache``, into ``dem.new.json`` unless ``--replace``), never rerun here.
 """
 from functools import lru_cache
 

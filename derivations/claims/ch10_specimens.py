@@ -1,7 +1,7 @@
 """What computes the Section 4 and 5 claims that our own random specimens test (chapter 10), from the measurement cache.
 
 The measurements are read from ``derivations/data/cache/measurements.json``
-(rebuild: ``python -m derivations.measurements --rebuild-cache``), never rerun
+(rebuild: ``python -m derivations.measurements --rebuild-cache``, beside the cache unless ``--replace``), never rerun
 here. Each criterion takes the measurements (``rows``) it is tested on: "the
 six specimens" are ``measurements.six()`` (``SIX`` at ``FIG9_GROWTH``), the
 relations across specimens (Fig. 12, Eq. 20) use every box specimen measured
