@@ -46,7 +46,7 @@ def hertz_mindlin_alpha_at(*, nu_s):
     >>> hertz_mindlin_alpha_at(nu_s=NU_S_GLASS)
     8/9
     """
-    return literature.hertz_mindlin_alpha().subs(literature.nu_s, nu_s)
+    return literature.hertz_mindlin_alpha(nu_s=nu_s)
 
 
 def figure_predictions(*, xi, alpha, relations=FIGURE_RELATIONS):
