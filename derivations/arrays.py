@@ -17,14 +17,13 @@ when read (``validate.InvalidFile`` names the file and the entry). Rebuild
 import argparse
 import json
 import math
-import os
 import sys
 from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
 
-from . import contacts, lattice, response, solve, stiffness
+from . import contacts, lattice, response, solve, stiffness, validate
 from .validate import InvalidFile
 
 __all__ = ["ALPHAS", "ARRAYS", "CACHE_FILE", "NEW_CACHE_FILE", "ROTATIONS", "VERSION", "affine_moments",
@@ -81,12 +80,7 @@ def rebuild_cache(*, path=CACHE_FILE, progress=None):
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     text = json.dumps({"version": VERSION, "command": REBUILD, "sweeps": entries}, indent=0) + "\n"
-    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
-    try:
-        tmp.write_text(text)
-        os.replace(tmp, path)
-    finally:
-        tmp.unlink(missing_ok=True)
+    validate.write_atomically(path, text)
     return entries
 
 

@@ -41,7 +41,6 @@ import ctypes
 import difflib
 import json
 import math
-import os
 import sys
 from functools import lru_cache
 from pathlib import Path
@@ -86,18 +85,8 @@ LATTICE_CONTACT_TOLERANCE = 1e-6
 
 def _check_spheres(atoms):
     """The sphere set the writer accepts: equal spheres with finite centres and walls (a lattice or a box specimen)."""
-    from ase import Atoms
-
-    if not isinstance(atoms, Atoms):
-        raise ValueError(f"expected the spheres as ase Atoms (from derivations.lattice or derivations.packing), "
-                         f"got {type(atoms).__name__}")
-    if len(atoms) == 0:
-        raise ValueError("the sphere set is empty: there is nothing to load")
-    if "R" not in atoms.info:
-        raise ValueError("atoms.info has no sphere radius 'R': build the spheres with derivations.lattice or "
-                         "derivations.packing")
-    R = validate.real(atoms.info["R"], "atoms.info['R']", low=0, low_open=True)
-    validate.finite_array(atoms.positions, "the sphere centres", shape=(None, 3))
+    lattice.check_spheres(atoms)
+    R = float(atoms.info["R"])
     radii = atoms.arrays.get("radii")
     if radii is not None:
         radii = validate.finite_array(radii, "atoms.arrays['radii']", shape=(len(atoms),))
@@ -295,19 +284,8 @@ def write_input(atoms, path, *, rotation="free", **settings):
     path = Path(path)
     if not path.parent.is_dir():
         raise FileNotFoundError(f"{path}: the folder {path.parent} does not exist")
-    _write_atomically(path, text)
+    validate.write_atomically(path, text)
     return path
-
-
-def _write_atomically(path, text):
-    """Write ``text`` to a temporary file beside ``path`` and rename it over ``path``."""
-    path = Path(path)
-    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
-    try:
-        tmp.write_text(text)
-        os.replace(tmp, path)
-    finally:
-        tmp.unlink(missing_ok=True)
 
 
 def _load_lammps():
@@ -452,7 +430,7 @@ def rebuild_cache(*, path=CACHE):
     results = {case_key(*case): run_case(*case) for case in cases}
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    _write_atomically(path, json.dumps(results, indent=1, sort_keys=True) + "\n")
+    validate.write_atomically(path, json.dumps(results, indent=1, sort_keys=True) + "\n")
     return results
 
 

@@ -10,7 +10,6 @@ own, the counts with :func:`summary_markdown`, and offers the ledger as CSV and 
 """
 import os
 import re
-import tempfile
 from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
@@ -18,6 +17,7 @@ from pathlib import Path
 from .ledger import (ROOT, STATUSES, chapter_title, claim, claims, compute, computed_values, csv_table, json_text,
                      status_counts)
 from .ledger_display import Check, badge, claim_target, escape_markdown, latex_value
+from . import validate
 from .show import table_cell
 
 __all__ = ["GROUPS", "ClaimGroup", "claim_group", "claim_groups", "chapter_reference", "claim_markdown",
@@ -179,20 +179,8 @@ def write_downloads(folder, *, values=None, stem="ledger"):
         values = computed_values()
     paths = folder / f"{stem}.csv", folder / f"{stem}.json"
     for path, text in zip(paths, (csv_table(values=values), json_text(values=values))):
-        _write_atomically(path, text)
+        validate.write_atomically(path, text)
     return paths
-
-
-def _write_atomically(path, text):
-    """Write ``text`` to a temporary file beside ``path``, then move it into place (no half-written file)."""
-    handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(handle, "w") as out:
-            out.write(text)
-        os.replace(temporary, path)
-    except BaseException:
-        Path(temporary).unlink(missing_ok=True)
-        raise
 
 
 def _values_markdown(entry, computed):

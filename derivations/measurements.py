@@ -20,7 +20,6 @@ Every cache file is checked against its schema when read
 import argparse
 import json
 import math
-import os
 import sys
 import time
 import zipfile
@@ -31,7 +30,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import fitting, packing
+from . import fitting, packing, validate
 from .validate import InvalidFile
 from .loading import (ALPHAS, measured_ratios, measured_ratios_at, solve_all, specimen_atoms, sweep_wall_forces,
                       uniaxial_problems)
@@ -137,13 +136,6 @@ def _locked(path):
             fcntl.flock(lock, fcntl.LOCK_UN)
 
 
-def _replace(path, write):
-    """Write through a temporary file and rename it over ``path`` (atomic: a reader never sees half a file)."""
-    tmp = Path(f"{path}.tmp{os.getpid()}")
-    write(tmp)
-    os.replace(tmp, path)
-
-
 def rebuild_cache(*, only=None, path=CACHE_FILE, rotations_path=ROTATIONS_FILE, progress=None, resume=False):
     """Measure every specimen (or the named configurations') and write the cache (merging with what is there).
 
@@ -178,7 +170,7 @@ def rebuild_cache(*, only=None, path=CACHE_FILE, rotations_path=ROTATIONS_FILE, 
                 store_rotations(name, g, magnitudes, path=rotations_path)
             data = _read_cache(path) if path.exists() else data  # merge with what another run wrote
             data["specimens"][key(name, g)] = row
-            _replace(path, lambda tmp: tmp.write_text(json.dumps(data, indent=0) + "\n"))
+            validate.write_atomically(path, json.dumps(data, indent=0) + "\n")
         print(f"{key(name, g)}: {data['specimens'][key(name, g)]['seconds_free']} s free", file=sys.stderr)
     return data
 
@@ -201,11 +193,7 @@ def store_rotations(name, g, magnitudes, *, path=ROTATIONS_FILE):
     stored = _read_rotations(path) if path.exists() else {}
     stored[key(name, g)] = magnitudes
 
-    def write(tmp):
-        with open(tmp, "wb") as out:
-            np.savez_compressed(out, **stored)
-
-    _replace(path, write)
+    validate.write_atomically(path, lambda out: np.savez_compressed(out, **stored))
 
 
 def stored_rotations(name, g, *, path=ROTATIONS_FILE):

@@ -16,11 +16,13 @@ ValueError: nu = 0.7 is out of range: it must be a finite number with -1 <= nu <
 """
 import math
 import numbers
+import os
+import tempfile
 from pathlib import Path
 
 import numpy as np
 
-__all__ = ["InvalidFile", "choice", "finite_array", "integer", "real"]
+__all__ = ["InvalidFile", "choice", "finite_array", "integer", "real", "write_atomically"]
 
 
 class InvalidFile(ValueError):
@@ -150,3 +152,29 @@ def finite_array(value, name, *, shape=None, fix=None):
         where = where[0] if len(where) == 1 else where
         raise ValueError(f"{name} must be finite: entry {where} is {a[tuple(bad[0])]}{_fix(fix)}")
     return a
+
+
+def write_atomically(path, data):
+    """Write ``data`` (str, bytes, or a function writing to a binary file) to ``path`` all at once.
+
+    It goes to a temporary file beside ``path``, which is then renamed over
+    it: a reader never sees half a file, and a failed write leaves the old one.
+
+    >>> import tempfile
+    >>> target = Path(tempfile.mkdtemp()) / "x.json"
+    >>> write_atomically(target, "{}\\n") == target, target.read_text()
+    (True, '{}\\n')
+    """
+    path = Path(path)
+    handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(handle, "wb") as out:
+            if callable(data):
+                data(out)
+            else:
+                out.write(data.encode() if isinstance(data, str) else data)
+        os.replace(temporary, path)
+    except BaseException:
+        Path(temporary).unlink(missing_ok=True)
+        raise
+    return path

@@ -583,7 +583,7 @@ def test_bad_sphere_sets_are_refused():
         dem.lammps_input(lattice.cell("fcc")[[]])
     atoms = lattice.cell("fcc")
     atoms.positions[2, 0] = np.nan
-    with pytest.raises(ValueError, match="sphere centres must be finite: entry \\(2, 0\\) is nan"):
+    with pytest.raises(ValueError, match="sphere 2 has a centre that is not finite"):
         dem.lammps_input(atoms)
     with pytest.raises(ValueError, match="expected the spheres as ase Atoms"):
         dem.lammps_input(np.zeros((3, 3)))

@@ -35,12 +35,13 @@ the result equals the committed one; add ``--replace`` to write over them.
 """
 import argparse
 import json
-import os
 import sys
 import time
 from pathlib import Path
 
 import numpy as np
+
+from .. import validate
 
 from .configurations import (CONFIGURATIONS, CONTAINERS, Configuration, GROWTHS, GROWTH_RATE, INDEX_FILE, INDEX_ROW,
                              SPECIMEN_DIR, STORED_ARRAYS, check_container, check_count, check_growth,
@@ -100,12 +101,7 @@ def write_index(*, index_file=INDEX_FILE, directory=SPECIMEN_DIR):
     text = json.dumps({"protocol": protocol, "growths": list(GROWTHS), "specimens": rows}, indent=1) + "\n"
     index_file = Path(index_file)
     index_file.parent.mkdir(parents=True, exist_ok=True)
-    tmp = index_file.with_name(f".{index_file.name}.tmp{os.getpid()}")
-    try:
-        tmp.write_text(text)
-        os.replace(tmp, index_file)
-    finally:
-        tmp.unlink(missing_ok=True)
+    validate.write_atomically(index_file, text)
     return rows
 
 

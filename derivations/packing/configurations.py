@@ -6,7 +6,6 @@
 import json
 import math
 import numbers
-import os
 import zipfile
 import zlib
 from dataclasses import dataclass
@@ -15,6 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .. import validate
 from ..validate import InvalidFile
 
 
@@ -188,7 +188,7 @@ def save_configuration(config, *, directory=SPECIMEN_DIR):
     directory = Path(directory)
     directory.mkdir(parents=True, exist_ok=True)
     path = directory / f"{config.name}.npz"
-    _atomic_write(path, lambda out: np.savez_compressed(
+    validate.write_atomically(path, lambda out: np.savez_compressed(
         out, spheropack_version=version("spheropack"), positions=config.positions.astype(np.float64), n=config.n, container=config.container,
         seed=config.seed, L=config.L, R0=config.R0, growth_rate=config.growth_rate, status=config.status,
         protocol=f"spheropack.pack(n, Box([1, 1, 1], periodic={config.periodic}), density='max', seed=seed, "
@@ -196,19 +196,6 @@ def save_configuration(config, *, directory=SPECIMEN_DIR):
                  "contacts at centre distance <= 2R(1 + tol) (see specimens.json)",
     ))
     return path
-
-
-def _atomic_write(path, write):
-    """Call ``write(file)`` on a temporary file beside ``path``, then rename it over ``path`` (a reader never sees
-    half a file; a failed write leaves the old one)."""
-    path = Path(path)
-    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
-    try:
-        with open(tmp, "wb") as out:
-            write(out)
-        os.replace(tmp, path)
-    finally:
-        tmp.unlink(missing_ok=True)
 
 
 def read_configuration(path, *, name=None):
