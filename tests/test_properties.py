@@ -191,3 +191,68 @@ def test_the_mirror_property_can_fail():
 
     np.testing.assert_allclose(_forces(_mirror_x(atoms), gaps, 0.5), _forces(atoms, gaps, 0.5), rtol=1e-9)
     assert not np.allclose(rough_high_wall(_mirror_x(atoms)), rough_high_wall(atoms), rtol=1e-6)
+
+
+# ---------------------------------------------------------------- formulas and files
+@SETTINGS
+@given(kind=kinds, scheme=st.sampled_from(["voigt", "reuss", "self-consistent"]),
+       alpha_star=st.one_of(floats, st.floats(0.0, 50.0)))
+def test_homogenized_nu_is_a_poisson_ratio_or_refused(kind, scheme, alpha_star):
+    from derivations import homogenize
+
+    try:
+        nu = homogenize.poisson_ratio(kind, scheme, alpha_star)
+    except ValueError as error:
+        assert not (math.isfinite(alpha_star) and alpha_star >= 0) or "alpha" in str(error), error
+        return
+    assert math.isfinite(alpha_star) and alpha_star >= 0
+    assert -1 < nu <= 0.5
+
+
+@SETTINGS
+@given(nu_s=floats)
+def test_hertz_mindlin_alpha_is_in_its_range_or_refused(nu_s):
+    from derivations import literature
+
+    if -1 <= nu_s <= 0.5:
+        alpha = float(literature.hertz_mindlin_alpha(nu_s=nu_s))
+        assert 2 / 3 - 1e-12 <= alpha <= 4 / 3 + 1e-12  # 2(1 - nu)/(2 - nu) falls from 4/3 (nu = -1) to 2/3 (nu = 1/2)
+    else:
+        with pytest.raises(ValueError, match="nu_s"):
+            literature.hertz_mindlin_alpha(nu_s=nu_s)
+
+
+@SETTINGS
+@given(points=st.lists(st.tuples(floats, floats), max_size=6))
+def test_a_line_fit_is_finite_or_refused(points):
+    from derivations import fitting
+
+    x, y = [p[0] for p in points], [p[1] for p in points]
+    try:
+        line = fitting.line_fit(x, y)
+    except ValueError:
+        return
+    assert all(math.isfinite(v) for v in line) and line.r2 <= 1 + 1e-12
+
+
+@SETTINGS
+@given(cut=st.floats(0.0, 0.999), flip=st.integers(0, 10**6))
+def test_a_damaged_specimen_file_is_refused_naming_the_file(tmp_path_factory, cut, flip):
+    """A stored specimen truncated anywhere, or with one byte changed, reads back as it was or is refused naming it."""
+    from derivations import packing
+
+    source = packing.configurations.SPECIMEN_DIR / "box-3430-s1.npz"
+    data = bytearray(source.read_bytes())
+    damaged = tmp_path_factory.mktemp("damaged") / "box-3430-s1.npz"
+    if flip % 2:
+        data[flip % len(data)] ^= 0xFF
+    else:
+        data = data[: int(cut * len(data))]
+    damaged.write_bytes(bytes(data))
+    try:
+        config = packing.configurations.read_configuration(damaged)
+    except validate.InvalidFile as error:
+        assert error.path == damaged
+        return
+    original = packing.configurations.read_configuration(source)
+    assert config.n == original.n and np.array_equal(config.positions, original.positions)
