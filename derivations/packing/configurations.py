@@ -229,6 +229,10 @@ def read_configuration(path, *, name=None):
     name = path.stem if name is None else name
     if path.stat().st_size == 0:
         raise InvalidFile(path, f"it is empty (0 bytes), not a stored configuration: regenerate it with {REBUILD}")
+    with open(path, "rb") as head:
+        magic = head.read(6)
+    if not (magic.startswith(b"PK\x03\x04") or magic == b"\x93NUMPY"):  # an npz is a zip file; a lone array, .npy
+        raise InvalidFile(path, f"it is not an npz archive (a zip file): regenerate it with {REBUILD}")
     try:
         archive = np.load(path, allow_pickle=False)
     except (OSError, ValueError, EOFError, zipfile.BadZipFile) as error:
