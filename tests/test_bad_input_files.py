@@ -544,7 +544,7 @@ def test_the_dem_settings_edge_values_are_accepted():
 
 
 def test_a_dem_run_with_a_bad_setting_stops_before_lammps_starts(monkeypatch):
-    monkeypatch.setattr(dem, "_load_lammps", lambda: pytest.fail("LAMMPS started"))
+    monkeypatch.setattr(dem.runs, "_load_lammps", lambda: pytest.fail("LAMMPS started"))
     with pytest.raises(ValueError, match="relax_steps = -6000"):
         dem.run(lattice.cell("fcc"), relax_steps=-6000)
 

@@ -20,7 +20,7 @@ MODULES = sorted(m.name for m in pkgutil.walk_packages(derivations.__path__, "de
 POSITIONAL_OPTIONS = {("derivations.ledger", "main"), ("derivations.arrays", "main"), ("derivations.dem", "main"),
                       ("derivations.measurements", "main"), ("derivations.packing", "main"),
                       ("derivations.ledger", "check"), ("derivations.ledger", "agrees"),
-                      ("derivations.ledger_display", "badge"), ("derivations.dem", "cached")}
+                      ("derivations.ledger_display", "badge"), ("derivations.dem.runs", "cached")}
 
 
 def public_functions():
