@@ -16,7 +16,6 @@ when read (``validate.InvalidFile`` names the file and the entry). Rebuild
 """
 import argparse
 import json
-import math
 import sys
 from functools import lru_cache
 from pathlib import Path
@@ -146,13 +145,13 @@ def _read_cache(path, mtime_ns, size):
             problem = f"rotation = {e['rotation']!r} is not one of {', '.join(ROTATIONS)}"
         elif not (isinstance(e["spheres"], int) and not isinstance(e["spheres"], bool) and e["spheres"] >= 1):
             problem = f"spheres = {e['spheres']!r} must be a whole number >= 1"
-        elif not (isinstance(e["alphas"], list) and e["alphas"] and all(_real(a) and a >= 0 for a in e["alphas"])):
+        elif not (isinstance(e["alphas"], list) and e["alphas"] and all(validate.is_real(a) and a >= 0 for a in e["alphas"])):
             problem = "alphas must be a non-empty list of finite numbers >= 0"
         elif not (isinstance(e["nu"], list) and len(e["nu"]) == len(e["alphas"])):
             problem = f"it has {len(e['nu']) if isinstance(e['nu'], list) else 'no list of'} nu for " \
                       f"{len(e['alphas'])} alphas"
-        elif not all(_real(x) for x in e["nu"]):
-            k = next(k for k, x in enumerate(e["nu"]) if not _real(x))
+        elif not all(validate.is_real(x) for x in e["nu"]):
+            k = next(k for k, x in enumerate(e["nu"]) if not validate.is_real(x))
             problem = f"nu at alpha = {e['alphas'][k]} is {e['nu'][k]!r}, not a finite number"
         elif name != key(e["kind"], e["n"], e["rotation"], alphas=e["alphas"]):
             problem = f"it is stored under the key of other inputs than its own ({key(e['kind'], e['n'], e['rotation'], alphas=e['alphas'])!r})"
@@ -160,9 +159,6 @@ def _read_cache(path, mtime_ns, size):
             raise InvalidFile(path, f"sweep {name!r}: {problem}")
     return data
 
-
-def _real(x):
-    return isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x)
 
 
 def eq_no_rotation(alpha, kind):

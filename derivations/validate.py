@@ -22,7 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["InvalidFile", "choice", "finite_array", "integer", "real", "write_atomically"]
+__all__ = ["InvalidFile", "choice", "finite_array", "integer", "is_count", "is_real", "real", "write_atomically"]
 
 
 class InvalidFile(ValueError):
@@ -152,6 +152,27 @@ def finite_array(value, name, *, shape=None, fix=None):
         where = where[0] if len(where) == 1 else where
         raise ValueError(f"{name} must be finite: entry {where} is {a[tuple(bad[0])]}{_fix(fix)}")
     return a
+
+
+def is_real(value, *, low=None):
+    """Whether a value read from a file (JSON) is a finite number (not a bool), at least ``low`` if given.
+
+    The test of a file's schema: ``real`` for arguments, ``is_real`` for entries of a file whose error names the file.
+
+    >>> is_real(0.5), is_real(float("nan")), is_real(True), is_real(-1, low=0)
+    (True, False, False, False)
+    """
+    return (isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
+            and (low is None or value >= low))
+
+
+def is_count(value):
+    """Whether a value read from a file (JSON) is a whole number >= 0 (an int, not a bool).
+
+    >>> is_count(3), is_count(3.0), is_count(False)
+    (True, False, False)
+    """
+    return isinstance(value, int) and not isinstance(value, bool) and value >= 0
 
 
 def write_atomically(path, data):

@@ -6,7 +6,6 @@ its schema on load, ``validate.InvalidFile`` naming the file), ``cached`` one re
 """
 import ctypes
 import json
-import math
 import sys
 from functools import lru_cache
 from pathlib import Path
@@ -210,12 +209,6 @@ def _read_cache(path, mtime_ns, size):
     return results
 
 
-def _real(x, *, low=None):
-    return isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x) and (low is None or x >= low)
-
-
-def _count(x):
-    return isinstance(x, int) and not isinstance(x, bool) and x >= 0
 
 
 def _case_problem(name):
@@ -227,8 +220,8 @@ def _case_problem(name):
     if not isinstance(case, dict) or not {"kind", "n", "rotation", "alpha"} <= set(case):
         return "its key must name kind, n, rotation and alpha"
     settings = {k: v for k, v in case.items() if k not in ("kind", "n", "rotation", "alpha")}
-    if case["kind"] not in lattice.KINDS or not (_count(case["n"]) and case["n"] >= 1) \
-            or case["rotation"] not in boundary.ROTATION_CHOICES or not _real(case["alpha"], low=0):
+    if case["kind"] not in lattice.KINDS or not (validate.is_count(case["n"]) and case["n"] >= 1) \
+            or case["rotation"] not in boundary.ROTATION_CHOICES or not validate.is_real(case["alpha"], low=0):
         return "its key needs a lattice kind, n >= 1, a rotation (free, prohibited) and a finite alpha >= 0"
     unknown = sorted(set(settings) - set(SETTINGS))
     if unknown:
@@ -244,16 +237,16 @@ def _result_problem(result):
         have = set(result) if isinstance(result, dict) else set()
         return f"missing fields {sorted(set(RESULT_FIELDS) - have)}, unknown {sorted(have - set(RESULT_FIELDS))}"
     for field in ("F0", "dF"):
-        if not (isinstance(result[field], list) and len(result[field]) == 3 and all(map(_real, result[field]))):
+        if not (isinstance(result[field], list) and len(result[field]) == 3 and all(map(validate.is_real, result[field]))):
             return f"{field} = {result[field]!r} must be 3 finite wall forces"
     for field in ("nu", "min_Fn"):
-        if not _real(result[field]):
+        if not validate.is_real(result[field]):
             return f"{field} = {result[field]!r} must be a finite number"
     for field in ("ke", "max_Ft_over_Fn", "max_Fn_change_loaded_faces"):
-        if not _real(result[field], low=0):
+        if not validate.is_real(result[field], low=0):
             return f"{field} = {result[field]!r} must be a finite number >= 0"
     for field in ("contacts", "loaded_face_contacts"):
-        if not _count(result[field]):
+        if not validate.is_count(result[field]):
             return f"{field} = {result[field]!r} must be a whole number >= 0"
     return None
 

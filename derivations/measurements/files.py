@@ -5,7 +5,6 @@ Every file is checked when read (``validate.InvalidFile`` names it and what
 is wrong); ``cached``, ``measured``, ``six`` and ``box_rows`` read them back.
 """
 import json
-import math
 import zipfile
 import zlib
 from functools import lru_cache
@@ -170,7 +169,7 @@ def _read_cache(path):
         have = sorted(data) if isinstance(data, dict) else type(data).__name__
         raise InvalidFile(path, f"it must be an object with the keys alphas, specimens; it has {have}")
     alphas = data["alphas"]
-    if not (isinstance(alphas, list) and alphas and all(_real(a) and a >= 0 for a in alphas)):
+    if not (isinstance(alphas, list) and alphas and all(validate.is_real(a) and a >= 0 for a in alphas)):
         raise InvalidFile(path, f"alphas = {alphas!r} must be a non-empty list of finite numbers >= 0")
     if not isinstance(data["specimens"], dict):
         raise InvalidFile(path, f"specimens must be an object of rows, not {type(data['specimens']).__name__}")
@@ -181,12 +180,6 @@ def _read_cache(path):
     return data
 
 
-def _real(x):
-    return isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x)
-
-
-def _count(x):
-    return isinstance(x, int) and not isinstance(x, bool) and x >= 0
 
 
 def _row_problem(name, row, alphas):
@@ -197,19 +190,19 @@ def _row_problem(name, row, alphas):
                f"unknown {sorted(have - set(ROW_FIELDS))}"
     if row["name"] not in packing.CONFIGURATIONS:
         return f"name = {row['name']!r} is not a stored configuration ({', '.join(packing.CONFIGURATIONS)})"
-    if not (_real(row["g"]) and row["g"] in packing.GROWTHS):
+    if not (validate.is_real(row["g"]) and row["g"] in packing.GROWTHS):
         return f"g = {row['g']!r} is not one of the growths {list(packing.GROWTHS)}"
     if name != key(row["name"], row["g"]):
         return f"it is stored under {name!r}, but its name and g give {key(row['name'], row['g'])!r}"
     if row["alphas"] != alphas:
         return "its alphas differ from the file's"
     for field in ("spheres", "contacts", "mechanisms_free", "mechanisms_prohibited"):
-        if not _count(row[field]):
+        if not validate.is_count(row[field]):
             return f"{field} = {row[field]!r} must be a whole number >= 0"
     if not row["spheres"] >= 1:
         return "spheres = 0: a measured specimen has spheres"
     for field in ("seconds_free", "seconds_prohibited"):
-        if not (_real(row[field]) and row[field] >= 0):
+        if not (validate.is_real(row[field]) and row[field] >= 0):
             return f"{field} = {row[field]!r} must be a finite number >= 0"
     for rotation in ("free", "prohibited"):
         failed, forces = row[f"alpha0_failure_{rotation}"], row[f"forces_{rotation}"]
@@ -222,10 +215,10 @@ def _row_problem(name, row, alphas):
             for a, F in zip(alphas, load):
                 if F is None and failed is not None and a == 0:
                     continue
-                if not (isinstance(F, list) and len(F) == 3 and all(_real(x) for x in F)):
+                if not (isinstance(F, list) and len(F) == 3 and all(validate.is_real(x) for x in F)):
                     return f"forces_{rotation}, load {k}, alpha = {a}: {F!r} must be 3 finite wall forces"
     ratios = row["omega_ratio"]
-    if not (isinstance(ratios, list) and len(ratios) == 3 and all(_real(x) and x >= 1 - 1e-9 for x in ratios)):
+    if not (isinstance(ratios, list) and len(ratios) == 3 and all(validate.is_real(x) and x >= 1 - 1e-9 for x in ratios)):
         return f"omega_ratio = {ratios!r} must be 3 finite ratios max / rms >= 1"
     clusters = row["clusters"]
     if not (isinstance(clusters, dict) and set(clusters) == set(CLUSTER_FACTORS)):
@@ -234,7 +227,7 @@ def _row_problem(name, row, alphas):
         if not (isinstance(c, dict) and set(c) == set(CLUSTER_FIELDS)):
             return f"clusters[{factor!r}] must have the fields {', '.join(CLUSTER_FIELDS)}"
         for field, kind in CLUSTER_FIELDS.items():
-            ok = _count(c[field]) if kind == "count" else _real(c[field]) and 0 <= c[field] <= 1
+            ok = validate.is_count(c[field]) if kind == "count" else validate.is_real(c[field]) and 0 <= c[field] <= 1
             if not ok:
                 return f"clusters[{factor!r}][{field!r}] = {c[field]!r} must be a " + \
                     ("whole number >= 0" if kind == "count" else "fraction in [0, 1]")
