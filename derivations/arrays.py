@@ -119,13 +119,7 @@ def read_cache(*, path=CACHE_FILE):
 
 @lru_cache(maxsize=4)
 def _read_cache(path, mtime_ns, size):
-    try:
-        data = json.loads(Path(path).read_text())
-    except (UnicodeDecodeError, ValueError) as error:
-        raise InvalidFile(path, f"it is not valid JSON ({error}): rebuild it with {REBUILD}") from None
-    if not isinstance(data, dict) or set(data) != {"version", "command", "sweeps"}:
-        have = sorted(data) if isinstance(data, dict) else type(data).__name__
-        raise InvalidFile(path, f"it must be an object with the keys command, sweeps, version; it has {have}")
+    data = validate.read_json(path, keys=("version", "command", "sweeps"), fix=f"rebuild it with {REBUILD}")
     if data["version"] != VERSION:
         raise InvalidFile(path, f"version = {data['version']!r}, this package reads version {VERSION}: "
                                 f"rebuild it with {REBUILD}")

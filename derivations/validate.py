@@ -14,6 +14,7 @@ Traceback (most recent call last):
 ...
 ValueError: nu = 0.7 is out of range: it must be a finite number with -1 <= nu < 0.5
 """
+import json
 import math
 import numbers
 import os
@@ -22,7 +23,8 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["InvalidFile", "choice", "finite_array", "integer", "is_count", "is_real", "real", "write_atomically"]
+__all__ = ["InvalidFile", "choice", "finite_array", "integer", "is_count", "is_real", "read_json", "real",
+           "write_atomically"]
 
 
 class InvalidFile(ValueError):
@@ -152,6 +154,34 @@ def finite_array(value, name, *, shape=None, fix=None):
         where = where[0] if len(where) == 1 else where
         raise ValueError(f"{name} must be finite: entry {where} is {a[tuple(bad[0])]}{_fix(fix)}")
     return a
+
+
+def read_json(path, *, keys=None, fix=None):
+    """A JSON file's object, or ``InvalidFile`` naming the file: not JSON, not an object, or (``keys``) other keys.
+
+    ``fix``: how to mend the file (e.g. the rebuild command), added to the message.
+
+    >>> import tempfile
+    >>> target = Path(tempfile.mkdtemp()) / "cache.json"
+    >>> _ = target.write_text('{"sweeps": {}}')
+    >>> read_json(target, keys=("sweeps",))
+    {'sweeps': {}}
+    >>> read_json(target, keys=("version", "sweeps"))  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    derivations.validate.InvalidFile: ...cache.json: it must be an object with the keys sweeps, version; it has ['sweeps']
+    """
+    path = Path(path)
+    hint = f": {fix}" if fix else ""
+    try:
+        data = json.loads(path.read_text())
+    except (UnicodeDecodeError, ValueError) as error:
+        raise InvalidFile(path, f"it is not valid JSON ({error}){hint}") from None
+    if not isinstance(data, dict):
+        raise InvalidFile(path, f"it must be a JSON object, not {type(data).__name__}{hint}")
+    if keys is not None and set(data) != set(keys):
+        raise InvalidFile(path, f"it must be an object with the keys {', '.join(sorted(keys))}; it has {sorted(data)}")
+    return data
 
 
 def is_real(value, *, low=None):

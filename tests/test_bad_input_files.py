@@ -283,7 +283,7 @@ def test_a_row_under_another_key_is_named(tmp_path, one_row):
 def test_a_rebuild_into_a_broken_cache_is_refused_before_measuring(tmp_path, monkeypatch):
     monkeypatch.setattr(measurements, "measure", lambda *a, **k: pytest.fail("measured"))
     (tmp_path / "m.json").write_text("[]")
-    with pytest.raises(InvalidFile, match="m.json: it must be an object"):
+    with pytest.raises(InvalidFile, match="m.json: it must be a JSON object, not list"):
         measurements.rebuild_cache(path=tmp_path / "m.json", rotations_path=tmp_path / "r.npz")
 
 

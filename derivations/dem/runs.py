@@ -196,12 +196,7 @@ def read_cache(*, path=CACHE):
 
 @lru_cache(maxsize=4)
 def _read_cache(path, mtime_ns, size):
-    try:
-        results = json.loads(Path(path).read_text())
-    except (UnicodeDecodeError, ValueError) as error:
-        raise InvalidFile(path, f"it is not valid JSON ({error}): rebuild it with {REBUILD}") from None
-    if not isinstance(results, dict):
-        raise InvalidFile(path, f"it must be an object of runs keyed by case_key, not {type(results).__name__}")
+    results = validate.read_json(path, fix=f"an object of runs keyed by case_key: rebuild it with {REBUILD}")
     for name, result in results.items():
         problem = _case_problem(name) or _result_problem(result)
         if problem:

@@ -4,7 +4,6 @@
 Every file is checked when read (``validate.InvalidFile`` names it and what
 is wrong); ``cached``, ``measured``, ``six`` and ``box_rows`` read them back.
 """
-import json
 import zipfile
 import zlib
 from functools import lru_cache
@@ -161,13 +160,7 @@ def _read_cache(path):
     path = Path(path)
     if not path.is_file():
         raise FileNotFoundError(f"{path} is missing: run {REBUILD}")
-    try:
-        data = json.loads(path.read_text())
-    except (UnicodeDecodeError, ValueError) as error:
-        raise InvalidFile(path, f"it is not valid JSON ({error}): rebuild it with {REBUILD}") from None
-    if not isinstance(data, dict) or set(data) != {"alphas", "specimens"}:
-        have = sorted(data) if isinstance(data, dict) else type(data).__name__
-        raise InvalidFile(path, f"it must be an object with the keys alphas, specimens; it has {have}")
+    data = validate.read_json(path, keys=("alphas", "specimens"), fix=f"rebuild it with {REBUILD}")
     alphas = data["alphas"]
     if not (isinstance(alphas, list) and alphas and all(validate.is_real(a) and a >= 0 for a in alphas)):
         raise InvalidFile(path, f"alphas = {alphas!r} must be a non-empty list of finite numbers >= 0")

@@ -3,7 +3,6 @@
 >>> CONFIGURATIONS["box-3430-s1"]
 (3430, 'box', 1)
 """
-import json
 import math
 import numbers
 import zipfile
@@ -352,13 +351,7 @@ def read_index(*, index_file=INDEX_FILE):
 
 @lru_cache(maxsize=8)
 def _read_index(path, mtime_ns, size):
-    try:
-        index = json.loads(Path(path).read_text())
-    except (UnicodeDecodeError, ValueError) as error:
-        raise InvalidFile(path, f"it is not valid JSON ({error})") from None
-    if not isinstance(index, dict) or set(index) != {"protocol", "growths", "specimens"}:
-        keys = sorted(index) if isinstance(index, dict) else type(index).__name__
-        raise InvalidFile(path, f"it must be an object with the keys growths, protocol, specimens; it has {keys}")
+    index = validate.read_json(path, keys=("protocol", "growths", "specimens"))
     if index["growths"] != list(GROWTHS):
         raise InvalidFile(path, f"growths = {index['growths']!r}, the package's are {list(GROWTHS)}: recompute it "
                                 "with python -m derivations.packing --statistics")
