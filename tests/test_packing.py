@@ -199,3 +199,90 @@ def test_stored_specimens_match_their_recorded_statistics():
                 assert now[key] == pytest.approx(value, rel=1e-9), (row["name"], key)
             else:
                 assert now[key] == value, (row["name"], key)
+
+
+# ------------------------------------------------------------------ bad input (issue 13)
+
+STACK = 1.0 + 2.0 * np.indices((2, 2, 2)).reshape(3, 8).T
+
+
+def stack(**changes):
+    fields = dict(name="c", n=8, container="box", seed=0, L=4.0, positions=STACK.copy())
+    fields.update(changes)
+    return packing.Configuration(**fields)
+
+
+@pytest.mark.parametrize("changes, named", [
+    (dict(L=-4.0), "box edge L = -4.0"), (dict(container="x"), "container 'x'"), (dict(n=9), r"shape \(9, 3\)"),
+    (dict(positions=np.full((8, 3), np.nan)), "positions must be finite"), (dict(name="../x"), "'../x'"),
+    (dict(seed=-1), "seed = -1"), (dict(status="???"), "status = '\\?\\?\\?'"),
+])
+def test_a_configuration_checks_its_fields(changes, named):
+    with pytest.raises(ValueError, match=named):
+        stack(**changes)
+
+
+def test_a_specimen_checks_its_configuration_and_growth():
+    assert packing.Specimen(stack(), 0.0).R == 1.0  # the valid edge g = 0
+    with pytest.raises(ValueError, match="config = 'x'"):
+        packing.Specimen("x", 0.02)
+    with pytest.raises(ValueError, match="g = 0.9"):
+        packing.Specimen(stack(), 0.9)
+
+
+@pytest.mark.parametrize("call, named", [
+    (lambda: packing.contact_density_D3(-1, 10, 1), "n_contacts = -1"),
+    (lambda: packing.contact_density_D3(10, 10, -1), "radius R = -1"),
+    (lambda: packing.contact_density_D3(10, float("nan"), 1), "volume = nan"),
+    (lambda: packing.contact_density_D3(10, 0, 1), "volume = 0"),
+    (lambda: packing.fabric([[2.0, 0, 0]]), "length 2"),
+    (lambda: packing.fabric([[np.nan, 0, 0]]), "normals must be finite"),
+    (lambda: packing.fabric(np.ones((3, 2))), r"shape \(3, 2\)"),
+    (lambda: packing.overlaps(STACK, 4.0, False, 0), "radius R = 0"),
+    (lambda: packing.overlaps(STACK, -1, False, 1.0), "box edge L = -1"),
+    (lambda: packing.overlaps(STACK, 4.0, "yes", 1.0), "periodic = 'yes'"),
+    (lambda: packing.overlaps(np.full((8, 3), np.nan), 4.0, False, 1.0), "positions must be finite"),
+    (lambda: packing.pairs_within(STACK, 4, False, -1), "cutoff = -1"),
+    (lambda: packing.pairs_within(STACK, 4, False, float("nan")), "cutoff = nan"),
+    (lambda: packing.pairs_within(STACK, 4, True, 3.0), "cutoff = 3.0 must be below half"),
+    (lambda: packing.pairs_within(STACK[:, :2], 4, False, 2.0), r"shape \(8, 2\)"),
+    (lambda: packing.wall_masks(STACK, [[1, 3]] * 3, -1), "reach = -1"),
+    (lambda: packing.wall_masks(STACK, [[1, 3]] * 3, float("nan")), "reach = nan"),
+    (lambda: packing.rattlers(3, [0], [1], wall_contacts=[1]), r"wall_contacts has shape \(1,\)"),
+    (lambda: packing.rattlers(3, [0], [5]), "j\\[0\\] = 5"),
+    (lambda: packing.rattlers(3, [0, 1], [1]), "one length"),
+    (lambda: packing.rattlers(-1, [0], [1]), "n = -1"),
+    (lambda: packing.clusters(3, [0], [1], [True]), r"shape \(n,\) = \(3,\)"),
+    (lambda: packing.clusters(3, [0], [9], np.ones(3, bool)), "j\\[0\\] = 9"),
+    (lambda: packing.check_no_overlap(stack(), tol=-1), "tol = -1"),
+    (lambda: packing.check_no_overlap("x"), "not str"),
+    (lambda: packing.characterise("x"), "not str"), (lambda: packing.to_atoms("x"), "not str"),
+    (lambda: packing.wall_reach("x"), "not str"),
+    (lambda: packing.save_configuration("x"), "not str"),
+    (lambda: packing.generate(10, seed=1.5), "seed = 1.5"), (lambda: packing.generate(10, seed=-1), "seed = -1"),
+    (lambda: packing.generate(10**9), "n = 1000000000"),
+    (lambda: packing.load_configuration("../specimens/box-3430-s1"), "'../specimens/box-3430-s1'"),
+    (lambda: packing.read_configuration(None), "path = None"), (lambda: packing.read_configuration(123), "path = 123"),
+    (lambda: packing.stored_specimens(index_file=None), "index_file = None"),
+    (lambda: packing.write_index(index_file="/nonexistent/i.json"), "'/nonexistent' does not exist"),
+    (lambda: packing.rebuild(names="box-3430-s1"), "names = 'box-3430-s1'"),
+])
+def test_bad_arguments_are_refused_by_name(call, named):
+    with pytest.raises(ValueError, match=named):
+        call()
+
+
+def test_lattice_atoms_are_not_a_random_specimen():
+    from derivations import lattice
+
+    cell = lattice.cell("fcc")
+    for call in (packing.atoms_contacts, packing.atoms_wall_masks, packing.boundary_spheres):
+        with pytest.raises(ValueError, match="random specimen.*not 'fcc'|random specimen"):
+            call(cell)
+
+
+def test_valid_edges_still_pass():
+    assert packing.contact_density_D3(0, 8.0, 1.0) == 0.0
+    assert len(packing.pairs_within(STACK, 4.0, True, 1.99)[0]) == 0
+    assert packing.rattlers(0, [], []).shape == (0,)
+    assert packing.generate(8, seed=0).n == 8

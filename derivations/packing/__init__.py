@@ -35,6 +35,7 @@ the result equals the committed one; add ``--replace`` to write over them.
 """
 import argparse
 import json
+import os
 import sys
 import time
 from pathlib import Path
@@ -90,6 +91,14 @@ def write_index(*, index_file=INDEX_FILE, directory=SPECIMEN_DIR):
     ...     len(write_index(index_file=Path(folder) / "specimens.json"))
     56
     """
+    if not isinstance(index_file, (str, os.PathLike)) or str(index_file) == "":
+        raise ValueError(f"index_file = {index_file!r} must be a file path (str or pathlib.Path)")
+    index_file = Path(index_file)
+    if not index_file.parent.is_dir():
+        raise ValueError(f"index_file = {str(index_file)!r}: its folder {str(index_file.parent)!r} does not exist "
+                         "(create it first, or give a path in an existing folder)")
+    if index_file.is_dir():
+        raise ValueError(f"index_file = {str(index_file)!r} is a directory: give a file path")
     rows = []
     for name in _progress(list(CONFIGURATIONS), "statistics"):
         load_configuration.cache_clear()
@@ -99,8 +108,6 @@ def write_index(*, index_file=INDEX_FILE, directory=SPECIMEN_DIR):
     protocol = ("radii scaled by 1 + g about fixed centres; contact: centre distance <= 2R(1 + tol); rattlers "
                 f"(< {Z_MIN} sphere + wall contacts, repeated) and spheres outside the largest cluster removed")
     text = json.dumps({"protocol": protocol, "growths": list(GROWTHS), "specimens": rows}, indent=1) + "\n"
-    index_file = Path(index_file)
-    index_file.parent.mkdir(parents=True, exist_ok=True)
     validate.write_atomically(index_file, text)
     return rows
 
@@ -129,6 +136,9 @@ def rebuild(*, names=None, directory=SPECIMEN_DIR):
     ...
     ValueError: unknown configurations ['box-1-s9']: stored are box-3430-s1, box-3430-s2, box-3430-s3, periodic-3430-s1, box-29660-s1, box-29660-s2, box-29660-s3
     """
+    if names is not None and (isinstance(names, str) or not all(isinstance(x, str) for x in names)):
+        raise ValueError(f"names = {names!r} must be a list of configuration names (e.g. ['box-3430-s1']), "
+                         "not a single string")
     unknown = sorted(set(names or ()) - set(CONFIGURATIONS))
     if unknown:
         raise ValueError(f"unknown configurations {unknown}: stored are {', '.join(CONFIGURATIONS)}")

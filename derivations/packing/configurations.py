@@ -5,6 +5,7 @@
 """
 import math
 import numbers
+import os
 import zipfile
 import zlib
 from dataclasses import dataclass
@@ -14,13 +15,14 @@ from pathlib import Path
 import numpy as np
 
 from .. import validate
+from ..lattice import MAX_SPHERES
 from ..validate import InvalidFile
 
 
 __all__ = ["CONTAINERS", "SPECIMEN_DIR", "INDEX_FILE", "GROWTH_RATE", "CONFIGURATIONS", "GROWTHS",
            "STORED_ARRAYS", "INDEX_ROW", "check_count", "check_container", "check_growth", "check_tolerance",
            "Configuration", "generate", "save_configuration", "read_configuration", "load_configuration",
-           "read_index"]
+           "read_index", "STATUSES"]
 
 CONTAINERS = ("box", "periodic")
 
@@ -69,15 +71,34 @@ WALL_TOLERANCE = 1e-6
 
 REBUILD = "python -m derivations.packing --rebuild"
 
+#: The statuses spheropack reports for a finished packing (why it stopped); "" for a configuration built by hand.
+STATUSES = ("jammed", "pressure", "stall", "collisions", "timeout", "target", "box_limit", "interrupted")
+
+
+
+def _check_path(path, what):
+    """A str or os.PathLike as a Path, else a ValueError naming it."""
+    if not isinstance(path, (str, os.PathLike)) or str(path) == "":
+        raise ValueError(f"{what} = {path!r} must be a file path (str or pathlib.Path)")
+    return Path(path)
+
+
+def _check_name(name):
+    """A configuration name: a non-empty string with no path separator, else a ValueError naming it."""
+    if not isinstance(name, str) or not name or "/" in name or "\\" in name or name.startswith("."):
+        raise ValueError(f"configuration name {name!r} must be a non-empty string without path separators or a "
+                         f"leading dot (e.g. one of {', '.join(CONFIGURATIONS)})")
+    return name
+
 
 def check_count(n):
-    """Return n if it is a whole number of spheres, n >= 1.
+    """Return n if it is a whole number of spheres, 1 <= n <= MAX_SPHERES.
 
     >>> check_count(8)
     8
     """
-    if isinstance(n, bool) or not isinstance(n, numbers.Integral) or n < 1:
-        raise ValueError(f"sphere count n = {n!r} must be an integer with n >= 1")
+    if isinstance(n, bool) or not isinstance(n, numbers.Integral) or not 1 <= n <= MAX_SPHERES:
+        raise ValueError(f"sphere count n = {n!r} must be an integer with 1 <= n <= {MAX_SPHERES}")
     return int(n)
 
 
@@ -135,6 +156,22 @@ class Configuration:
     growth_rate: float = GROWTH_RATE
     status: str = ""
 
+    def __post_init__(self):
+        _check_name(self.name)
+        check_count(self.n)
+        check_container(self.container)
+        validate.integer(self.seed, "seed", low=0)
+        validate.real(self.L, "box edge L", low=0, low_open=True)
+        validate.real(self.R0, "radius R0", low=0, low_open=True)
+        validate.real(self.growth_rate, "growth rate Gamma", low=0, low_open=True)
+        if self.status != "" and self.status not in STATUSES:
+            raise ValueError(f"status = {self.status!r} is not one of spheropack's statuses "
+                             f"{', '.join(map(repr, STATUSES))} (or '' for a configuration built by hand)")
+        if not isinstance(self.positions, np.ndarray):
+            raise ValueError(f"positions must be a numpy array of shape (n, 3), not {type(self.positions).__name__}")
+        validate.finite_array(self.positions, "positions", shape=(self.n, 3),
+                              fix=f"one centre per sphere: n = {self.n}")
+
     @property
     def periodic(self):
         """True for the periodic cube, False for the box with hard walls."""
@@ -157,8 +194,10 @@ def generate(n, *, container="box", seed=1, growth_rate=GROWTH_RATE, name=None):
 
     n = check_count(n)
     check_container(container)
-    if not growth_rate > 0:
-        raise ValueError(f"growth rate Gamma = {growth_rate!r} must be positive")
+    seed = validate.integer(seed, "seed", low=0, high=2**31 - 1)
+    growth_rate = validate.real(growth_rate, "growth rate Gamma", low=0, low_open=True)
+    if name is not None:
+        _check_name(name)
     box = spheropack.Box([1.0, 1.0, 1.0], periodic=(container == "periodic"))
     p = spheropack.pack(n, container=box, density="max", seed=int(seed), growth_rate=growth_rate, strict=True)
     r = float(p.radii[0])
@@ -184,7 +223,9 @@ def save_configuration(config, *, directory=SPECIMEN_DIR):
     """
     from importlib.metadata import version
 
-    directory = Path(directory)
+    if not isinstance(config, Configuration):
+        raise ValueError(f"save_configuration takes a packing.Configuration, not {type(config).__name__}")
+    directory = _check_path(directory, "directory")
     directory.mkdir(parents=True, exist_ok=True)
     path = directory / f"{config.name}.npz"
     validate.write_atomically(path, lambda out: np.savez_compressed(
@@ -222,7 +263,9 @@ def read_configuration(path, *, name=None):
     ...
     derivations.validate.InvalidFile: .../empty.npz: it is empty (0 bytes), not a stored configuration: ...
     """
-    path = Path(path)
+    path = _check_path(path, "path")
+    if name is not None:
+        _check_name(name)
     if not path.is_file():
         raise FileNotFoundError(f"{path}: no such configuration file")
     name = path.stem if name is None else name
@@ -261,6 +304,10 @@ def read_configuration(path, *, name=None):
     R0 = _stored_scalar(path, data, "R0", "real", low=0)
     growth_rate = _stored_scalar(path, data, "growth_rate", "real", low=0)
     status = _stored_scalar(path, data, "status", "str")
+    if status != "" and status not in STATUSES:
+        raise InvalidFile(path, f"status = {status!r} is not one of spheropack's statuses {', '.join(map(repr, STATUSES))} "
+                                "(nor '', a configuration built by hand): "
+                                f"regenerate it with {REBUILD}")
     positions = data["positions"]
     if positions.dtype.kind not in "fiu" or positions.shape != (n, 3):
         raise InvalidFile(path, f"positions has shape {positions.shape} and dtype {positions.dtype}; "
@@ -320,7 +367,8 @@ def load_configuration(name, directory=SPECIMEN_DIR):
     >>> config.n, config.container, round(config.L, 6)
     (3430, 'box', 28.639082)
     """
-    path = Path(directory) / f"{name}.npz"
+    _check_name(name)
+    path = _check_path(directory, "directory") / f"{name}.npz"
     if not path.exists():
         raise ValueError(f"no stored configuration {name!r} in {directory}: known are {sorted(CONFIGURATIONS)}")
     return read_configuration(path, name=name)
@@ -341,7 +389,7 @@ def read_index(*, index_file=INDEX_FILE):
     >>> len(index["specimens"]), index["growths"][-1]
     (56, 0.12)
     """
-    path = Path(index_file)
+    path = _check_path(index_file, "index_file")
     if not path.is_file():
         raise FileNotFoundError(f"{path}: no such index file (recompute it with python -m derivations.packing --statistics)")
     stat = path.stat()
@@ -377,6 +425,9 @@ def _read_index(path, mtime_ns, size):
         if name not in CONFIGURATIONS or row["g"] not in GROWTHS:
             raise InvalidFile(path, f"{where}: configuration {name!r} at g = {row['g']!r} is not one of the stored "
                                     f"configurations ({', '.join(CONFIGURATIONS)}) at a growth of {list(GROWTHS)}")
+        for field in ("phi_jammed", "phi_grown"):
+            if not 0 < row[field] < 1:
+                raise InvalidFile(path, f"{where}: {field} = {row[field]!r} must be a packing fraction, 0 < {field} < 1")
         if (row["n"], row["container"], row["seed"]) != CONFIGURATIONS[name]:
             raise InvalidFile(path, f"{where}: n = {row['n']}, {row['container']}, seed {row['seed']}, but {name} has "
                                     f"{CONFIGURATIONS[name][0]} spheres ({CONFIGURATIONS[name][1]}, seed "

@@ -12,6 +12,7 @@ from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
 
+from .. import validate
 from ..contacts import Contacts
 from .configurations import Configuration, check_growth, check_tolerance, load_configuration
 
@@ -46,6 +47,13 @@ class Specimen:
     g: float
     tol: float = CONTACT_TOLERANCE
 
+    def __post_init__(self):
+        if not isinstance(self.config, Configuration):
+            raise ValueError(f"Specimen config = {self.config!r} must be a packing.Configuration "
+                             "(e.g. load_configuration('box-3430-s1'))")
+        check_growth(self.g)
+        check_tolerance(self.tol)
+
     @property
     def name(self):
         return f"{self.config.name}-g{self.g:g}"
@@ -65,6 +73,30 @@ def specimen(name, g, *, tol=CONTACT_TOLERANCE):
     return Specimen(load_configuration(name), check_growth(g), check_tolerance(tol))
 
 
+def _check_spec(spec, what):
+    if not isinstance(spec, Specimen):
+        raise ValueError(f"{what} takes a packing.Specimen (e.g. specimen('box-3430-s1', 0.02)), "
+                         f"not {type(spec).__name__}")
+    return spec
+
+
+def _check_config(config, what):
+    if not isinstance(config, Configuration):
+        raise ValueError(f"{what} takes a packing.Configuration (e.g. load_configuration('box-3430-s1')), "
+                         f"not {type(config).__name__}")
+    return config
+
+
+def _check_random_atoms(atoms, what):
+    from ase import Atoms
+
+    if not isinstance(atoms, Atoms) or atoms.info.get("kind") != "random":
+        kind = atoms.info.get("kind") if isinstance(atoms, Atoms) else type(atoms).__name__
+        raise ValueError(f"{what} takes the atoms of a random specimen (packing.to_atoms, info kind='random'), "
+                         f"not {kind!r}: for a lattice cell use lattice.face_masks and contacts.find_contacts")
+    return atoms
+
+
 def pairs_within(positions, L, periodic, cutoff):
     """Pairs (i < j) with centre distance <= cutoff and the branch vectors i -> j (minimum image if periodic).
 
@@ -73,7 +105,14 @@ def pairs_within(positions, L, periodic, cutoff):
     >>> len(i), (int(i[0]), int(j[0])), branch[0].tolist()
     (12, (0, 1), [0.0, 0.0, 2.0])
     """
-    positions = np.asarray(positions, dtype=float)
+    positions = validate.finite_array(positions, "positions", shape=(None, 3))
+    L = validate.real(L, "box edge L", low=0, low_open=True)
+    if not isinstance(periodic, (bool, np.bool_)):
+        raise ValueError(f"periodic = {periodic!r} must be True or False")
+    cutoff = validate.real(cutoff, "cutoff", low=0, low_open=True)
+    if periodic and not cutoff < L / 2:
+        raise ValueError(f"cutoff = {cutoff!r} must be below half the periodic cell, L/2 = {L / 2:g}: the minimum "
+                         "image would miss pairs")
     tree = cKDTree(positions, boxsize=L if periodic else None)
     ij = tree.query_pairs(cutoff, output_type="ndarray")
     if len(ij) == 0:
@@ -93,6 +132,8 @@ def overlaps(positions, L, periodic, R, *, tol=OVERLAP_TOLERANCE):
     >>> len(overlaps(cubic.positions, 4.0, False, 1.0)[0]), len(overlaps(cubic.positions, 4.0, False, 1.01)[0])
     (0, 12)
     """
+    R = validate.real(R, "radius R", low=0, low_open=True)
+    tol = check_tolerance(tol)
     i, j, b = pairs_within(positions, L, periodic, 2 * R * (1 - tol))
     d = np.linalg.norm(b, axis=1)
     keep = d < 2 * R * (1 - tol)
@@ -106,6 +147,8 @@ def check_no_overlap(config, *, tol=OVERLAP_TOLERANCE):
     >>> check_no_overlap(cubic).name
     'sc-8'
     """
+    _check_config(config, "check_no_overlap")
+    tol = check_tolerance(tol)
     i, j, d = overlaps(config.positions, config.L, config.periodic, config.R0, tol=tol)
     if len(d):
         k = int(np.argmin(d))
@@ -121,7 +164,7 @@ def wall_planes(config):
     >>> wall_planes(cubic).tolist()
     [[1.0, 3.0], [1.0, 3.0], [1.0, 3.0]]
     """
-    if config.periodic:
+    if _check_config(config, "wall_planes").periodic:
         raise ValueError(f"{config.name} is periodic: it has no walls")
     return np.array([[config.R0, config.L - config.R0]] * 3)
 
@@ -134,8 +177,9 @@ def wall_masks(positions, planes, reach):
     >>> masks.shape, int(masks.sum())  # every sphere of the stack is on three walls
     ((8, 3, 2), 24)
     """
-    positions = np.asarray(positions, dtype=float)
-    planes = np.asarray(planes, dtype=float)
+    positions = validate.finite_array(positions, "positions", shape=(None, 3))
+    planes = validate.finite_array(planes, "wall planes", shape=(3, 2))
+    reach = validate.real(reach, "reach", low=0)
     if planes.shape != (3, 2) or np.any(planes[:, 0] >= planes[:, 1]):
         raise ValueError(f"wall planes {planes.tolist()!r} must be 3 (low, high) pairs with low < high")
     low = positions - planes[:, 0] <= reach
@@ -150,6 +194,7 @@ def wall_reach(spec):
     >>> round(wall_reach(Specimen(cubic, 0.01)), 6)
     0.010001
     """
+    _check_spec(spec, "wall_reach")
     return spec.R * (1 + spec.tol) - spec.config.R0
 
 
@@ -160,7 +205,7 @@ def specimen_wall_masks(spec):
     >>> specimen_wall_masks(Specimen(cubic, 0.0)).sum(axis=(1, 2)).tolist()
     [3, 3, 3, 3, 3, 3, 3, 3]
     """
-    if spec.config.periodic:
+    if _check_spec(spec, "specimen_wall_masks").config.periodic:
         return np.zeros((spec.config.n, 3, 2), dtype=bool)
     return wall_masks(spec.config.positions, wall_planes(spec.config), wall_reach(spec))
 
@@ -172,7 +217,7 @@ def specimen_contacts(spec):
     >>> len(specimen_contacts(Specimen(cubic, 0.0)))  # the 12 edges of the stack
     12
     """
-    c = spec.config
+    c = _check_spec(spec, "specimen_contacts").config
     i, j, b = pairs_within(c.positions, c.L, c.periodic, 2 * spec.R * (1 + spec.tol))
     return Contacts(i=i, j=j, branch=b)
 
@@ -190,8 +235,14 @@ def rattlers(n, i, j, *, wall_contacts=None, z_min=Z_MIN):
     """
     if isinstance(z_min, bool) or not isinstance(z_min, numbers.Integral) or z_min < 1:
         raise ValueError(f"z_min = {z_min!r} must be an integer >= 1")
-    i, j = np.asarray(i, int), np.asarray(j, int)
-    walls = np.zeros(n, int) if wall_contacts is None else np.asarray(wall_contacts, int)
+    n, i, j = _check_graph(n, i, j)
+    if wall_contacts is None:
+        walls = np.zeros(n, int)
+    else:
+        walls = validate.finite_array(wall_contacts, "wall_contacts", shape=(n,), fix="one count per sphere")
+        if not np.all((walls >= 0) & (walls == np.round(walls))):
+            raise ValueError(f"wall_contacts must be whole numbers >= 0; got {walls.tolist()[:5]}")
+        walls = walls.astype(int)
     out = np.zeros(n, dtype=bool)
     while True:
         live = ~(out[i] | out[j])
@@ -209,6 +260,10 @@ def clusters(n, i, j, members):
     >>> labels.tolist(), sizes.tolist()
     ([0, 0, 0, 1, 1], [3, 2])
     """
+    n, i, j = _check_graph(n, i, j)
+    members = np.asarray(members)
+    if members.dtype != bool or members.shape != (n,):
+        raise ValueError(f"members must be a boolean mask of shape (n,) = ({n},); got {members.dtype} {members.shape}")
     keep = members[i] & members[j]
     graph = coo_matrix((np.ones(keep.sum()), (i[keep], j[keep])), shape=(n, n))
     _, labels = connected_components(graph, directed=False)
@@ -219,6 +274,24 @@ def clusters(n, i, j, members):
     return np.array([relabel.get(x, -1) for x in labels]), sizes[order]
 
 
+def _check_graph(n, i, j):
+    """n >= 0 and the contact pairs i, j as int arrays of one length with entries in [0, n)."""
+    n = validate.integer(n, "sphere count n", low=0)
+    pairs = []
+    for name, v in (("i", i), ("j", j)):
+        a = np.asarray(v)
+        if a.ndim != 1 or (a.size and a.dtype.kind not in "iu"):
+            raise ValueError(f"contact indices {name} must be a 1-D array of integers; got {a.dtype} {a.shape}")
+        a = a.astype(int)
+        bad = np.flatnonzero((a < 0) | (a >= n))
+        if bad.size:
+            raise ValueError(f"contact index {name}[{bad[0]}] = {a[bad[0]]} is out of range: 0 <= {name} < n = {n}")
+        pairs.append(a)
+    if len(pairs[0]) != len(pairs[1]):
+        raise ValueError(f"contact indices i and j must have one length; got {len(pairs[0])} and {len(pairs[1])}")
+    return n, pairs[0], pairs[1]
+
+
 def mechanical_network(spec):
     """The spheres of the mechanical network (non-rattlers of the largest cluster) and its contacts (mask).
 
@@ -227,7 +300,7 @@ def mechanical_network(spec):
     >>> int(network.sum()), int(kept.sum()), int(rattler.sum())
     (8, 12, 0)
     """
-    c = specimen_contacts(spec)
+    c = specimen_contacts(_check_spec(spec, "mechanical_network"))
     walls = specimen_wall_masks(spec).sum(axis=(1, 2))
     rattler = rattlers(spec.config.n, c.i, c.j, wall_contacts=walls)
     labels, _ = clusters(spec.config.n, c.i, c.j, ~rattler)
@@ -241,9 +314,14 @@ def fabric(normals):
     >>> fabric(np.eye(3)).round(6).tolist()
     [[0.333333, 0.0, 0.0], [0.0, 0.333333, 0.0], [0.0, 0.0, 0.333333]]
     """
-    n = np.asarray(normals, dtype=float)
+    n = validate.finite_array(normals, "contact normals", shape=(None, 3))
     if len(n) == 0:
         raise ValueError("the fabric of no contacts is undefined")
+    length = np.linalg.norm(n, axis=1)
+    bad = np.flatnonzero(~(np.abs(length - 1) <= 1e-9))
+    if bad.size:
+        raise ValueError(f"contact normal {bad[0]} = {n[bad[0]].tolist()} has length {length[bad[0]]:.12g}: "
+                         "normals must be unit vectors")
     return n.T @ n / len(n)
 
 
@@ -263,6 +341,9 @@ def contact_density_D3(n_contacts, volume, R):
     >>> contact_density_D3(12, 8.0, 1.0)  # 12 contacts in a volume of 8 with D = 2
     12.0
     """
+    n_contacts = validate.real(n_contacts, "n_contacts", low=0)
+    volume = validate.real(volume, "volume", low=0, low_open=True)
+    R = validate.real(R, "radius R", low=0, low_open=True)
     return n_contacts / volume * (2 * R) ** 3
 
 
@@ -273,7 +354,7 @@ def characterise(spec):
     >>> row["n"], row["rattlers"], row["network_spheres"], round(row["z_network"], 6)
     (3430, 292, 3138, 5.24283)
     """
-    cfg = spec.config
+    cfg = _check_spec(spec, "characterise").config
     check_no_overlap(cfg)
     network, net_contacts, c, rattler = mechanical_network(spec)
     masks = specimen_wall_masks(spec)
@@ -319,7 +400,7 @@ def to_atoms(spec):
     """
     from ase import Atoms
 
-    cfg = spec.config
+    cfg = _check_spec(spec, "to_atoms").config
     network, _, _, _ = mechanical_network(spec)
     kept = np.where(network)[0]
     atoms = Atoms("X" * len(kept), positions=cfg.positions[kept], cell=[cfg.L] * 3, pbc=cfg.periodic)
@@ -338,6 +419,7 @@ def atoms_wall_masks(atoms):
     >>> atoms_wall_masks(to_atoms(Specimen(cubic, 0.0))).shape
     (8, 3, 2)
     """
+    _check_random_atoms(atoms, "atoms_wall_masks")
     if "wall_masks" not in atoms.info:
         raise ValueError(f"atoms {atoms.info.get('name', '')!r} carry no wall masks (a periodic specimen has no walls)")
     masks = np.asarray(atoms.info["wall_masks"], dtype=bool)
@@ -353,6 +435,7 @@ def atoms_contacts(atoms):
     >>> len(atoms_contacts(to_atoms(Specimen(cubic, 0.0))))
     12
     """
+    _check_random_atoms(atoms, "atoms_contacts")
     R, tol = float(atoms.info["R"]), float(atoms.info["tol"])
     i, j, b = pairs_within(atoms.positions, atoms.cell[0, 0], bool(atoms.pbc.all()), 2 * R * (1 + tol))
     return Contacts(i=i, j=j, branch=b)
