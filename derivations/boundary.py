@@ -96,12 +96,14 @@ def prohibit_rotations(boundary, rotation):
     >>> sorted(b.prescribed)
     [9, 10, 11]
     """
+    if not isinstance(boundary, Boundary):
+        raise ValueError(f"boundary: expected a boundary.Boundary, got {type(boundary).__name__}")
     if isinstance(rotation, str):
         spheres = range(boundary.n_spheres) if check_rotation(rotation) == "prohibited" else ()
     else:
         try:
-            spheres = sorted(set(int(s) for s in rotation))
-        except (TypeError, ValueError):
+            spheres = sorted(set(validate.integer(s, "a sphere index in rotation") for s in rotation))
+        except TypeError:
             raise ValueError(f"rotation = {rotation!r}: allowed are 'free', 'prohibited' or a collection of sphere indices") from None
         bad = [s for s in spheres if not 0 <= s < boundary.n_spheres]
         if bad:
@@ -164,6 +166,9 @@ def walls(atoms, displacement, *, rotation="free", masks=None):
         raise ValueError(f"walls need a specimen with walls, but these atoms are periodic (pbc = {atoms.pbc.tolist()}): "
                          "load a periodic cell with boundary.periodic(atoms, strain) instead")
     displacement = _values(displacement, "displacement", (3,), "give one wall displacement per axis (3 values)")
+    if masks is not None and np.asarray(masks).dtype != bool:
+        raise ValueError(f"masks must be booleans (N, 3, 2): sphere s on the low (0) or high (1) wall of axis k; "
+                         f"got dtype {np.asarray(masks).dtype}")
     masks = wall_masks(atoms) if masks is None else np.asarray(masks, dtype=bool)
     if masks.shape != (len(atoms), 3, 2):
         raise ValueError(f"wall masks have shape {masks.shape}: expected ({len(atoms)}, 3, 2)")
@@ -264,6 +269,11 @@ def octant(atoms, *, axis="x", rotation="free"):
     if np.any(mid % 2) or np.any(grid.min(axis=0) != 0) or len(set(mid.tolist())) != 1:
         raise ValueError("octant needs a cube array from derivations.lattice.array (mid-planes on the grid)")
     mid = mid // 2
+    for k in range(3):
+        if not np.any(grid[:, k] == mid[k]):
+            raise ValueError(f"no sphere lies on the mid-plane normal to {'xyz'[k]}, so contacts cross it and the mirror "
+                             f"octant does not hold (an SC array needs an even n): solve the whole array "
+                             "(solve.uniaxial_problem)")
     keep = np.where(np.all(grid <= mid, axis=1))[0]
     sub = atoms[keep]
     sub.info.update(atoms.info)

@@ -78,6 +78,7 @@ def cubic_moduli(kind, *, element="lone", rotation="free", gaps=(), axis=0):
     >>> cubic_moduli("sc")
     {'C1': 2*K_n/R, 'C2': 0, 'C3': K_t/R}
     """
+    axis = boundary.check_axis(axis)
     a = lattice.lattice_constant(kind, R=R)
     F = face_forces(kind, element=element, rotation=rotation, gaps=gaps, axis=axis)
     F11, F22 = F[axis], F[(axis + 1) % 3]

@@ -60,7 +60,7 @@ def check_radius(R):
     ValueError: sphere radius R = -0.5 must be a finite number with R > 0
     """
     if isinstance(R, sympy.Basic):
-        if R.is_positive:
+        if R.is_positive and (not R.is_number or R.is_finite):
             return R
         raise ValueError(f"sphere radius R = {R} must be positive (R > 0)")
     if isinstance(R, bool) or not isinstance(R, numbers.Real) or not math.isfinite(R) or R <= 0:
@@ -169,9 +169,10 @@ def unit_cell(kind, *, R=1.0):
     >>> len(atoms), atoms.pbc.tolist()
     (4, [True, True, True])
     """
+    R = _number_radius(R)
     a = lattice_constant(kind, R=R)
     atoms = bulk("X", kind, a=a, cubic=True)
-    atoms.info.update(kind=kind, R=check_radius(R), n=None)
+    atoms.info.update(kind=kind, R=R, n=None)
     return atoms
 
 
@@ -182,15 +183,8 @@ def array(kind, n, *, R=1.0):
     >>> len(atoms), atoms.info["n"], atoms.pbc.tolist()
     (63, 2, [False, False, False])
     """
-    n = check_cells(n)
-    count = sphere_count(kind, n)
-    if not count <= MAX_SPHERES:
-        largest = 1
-        while sphere_count(kind, largest + 1) <= MAX_SPHERES:
-            largest += 1
-        raise ValueError(f"a {kind} array of n = {n} cells per edge has {count:,} spheres, more than the limit "
-                         f"MAX_SPHERES = {MAX_SPHERES:,} (its stiffness would not fit in memory): the largest {kind} "
-                         f"array allowed has n = {largest}")
+    n = _check_size(kind, n)
+    R = _number_radius(R)
     a = lattice_constant(kind, R=R)
     big = unit_cell(kind, R=R).repeat((n + 1, n + 1, n + 1))
     tol = 1e-9 * a
@@ -200,8 +194,33 @@ def array(kind, n, *, R=1.0):
     atoms.set_pbc(False)
     order = np.lexsort(np.round(atoms.positions / (a / 2)).astype(int).T[::-1])
     atoms = atoms[order]
-    atoms.info.update(kind=kind, R=check_radius(R), n=n)
+    atoms.info.update(kind=kind, R=R, n=n)
     return atoms
+
+
+def _number_radius(R):
+    """The radius of spheres built as ase Atoms: a float (a sympy number converts; a symbol is for the exact formulas)."""
+    R = check_radius(R)
+    if isinstance(R, sympy.Basic):
+        if not R.is_number:
+            raise ValueError(f"R = {R}: spheres built as ase Atoms need a number for the radius (a symbol serves the "
+                             "exact formulas: lattice_constant, grid_step, exact_positions)")
+        return float(R)
+    return R
+
+
+def _check_size(kind, n):
+    """n if the n x n x n array of this kind has at most MAX_SPHERES spheres, else a ValueError naming the largest n."""
+    n = check_cells(n)
+    count = sphere_count(kind, n)
+    if not count <= MAX_SPHERES:
+        largest = 1
+        while sphere_count(kind, largest + 1) <= MAX_SPHERES:
+            largest += 1
+        raise ValueError(f"a {kind} array of n = {n} cells per edge has {count:,} spheres, more than the limit "
+                         f"MAX_SPHERES = {MAX_SPHERES:,} (its stiffness would not fit in memory): the largest {kind} "
+                         f"array allowed has n = {largest}")
+    return n
 
 
 def cell(kind, *, R=1.0):
@@ -239,7 +258,7 @@ def lattice_points(kind, n):
     ((9, 3), [2, 2, 2])
     """
     check_kind(kind)
-    n = check_cells(n)
+    n = _check_size(kind, n)
     g = np.arange(2 * n + 1)
     pts = np.array(np.meshgrid(g, g, g, indexing="ij")).reshape(3, -1).T
     if kind == "fcc":
@@ -258,6 +277,7 @@ def grid_coordinates(atoms):
     >>> grid_coordinates(cell("sc"))[:3].tolist()
     [[0, 0, 0], [0, 0, 2], [0, 2, 0]]
     """
+    check_spheres(atoms)
     step = grid_step(atoms.info["kind"], R=float(atoms.info["R"]))
     scaled = atoms.positions / step
     grid = np.rint(scaled).astype(int)

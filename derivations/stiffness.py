@@ -90,7 +90,10 @@ def contact_force(n, relative_displacement, K_n, K_t):
     D = contact_matrix(n, K_n, K_t)
     if isinstance(D, sympy.MatrixBase):
         return D * relative_displacement
-    return np.einsum("...ij,...j->...i", D, np.asarray(relative_displacement, dtype=float))
+    delta = validate.finite_array(relative_displacement, "relative_displacement")
+    if delta.shape != D.shape[:-1]:
+        raise ValueError(f"relative_displacement has shape {delta.shape}: one 3-vector per normal, {D.shape[:-1]}")
+    return np.einsum("...ij,...j->...i", D, delta)
 
 
 def cross_matrix(n):
@@ -101,7 +104,9 @@ def cross_matrix(n):
     """
     if isinstance(n, sympy.MatrixBase):
         return sympy.Matrix([[0, -n[2], n[1]], [n[2], 0, -n[0]], [-n[1], n[0], 0]])
-    n = np.asarray(n, dtype=float)
+    n = validate.finite_array(n, "n")
+    if n.shape[-1:] != (3,):
+        raise ValueError(f"n has shape {n.shape}: a vector (or vectors) of 3 components")
     out = np.zeros(n.shape[:-1] + (3, 3))
     out[..., 0, 1], out[..., 0, 2] = -n[..., 2], n[..., 1]
     out[..., 1, 0], out[..., 1, 2] = n[..., 2], -n[..., 0]
@@ -125,9 +130,12 @@ def relative_displacement_operator(n, *, lever=1):
     if isinstance(n, sympy.MatrixBase):
         I, X = sympy.eye(3), lever * cross_matrix(n)
         return sympy.Matrix.hstack(-I, X, I, X)
-    n = np.asarray(n, dtype=float)
+    n = _unit_normals(n)
+    lever = validate.finite_array(lever, "lever")
+    if not np.all(lever > 0):
+        raise ValueError(f"lever = {float(np.min(lever))!r}: the contact point's distance from the centres (in R) must be > 0")
     I = np.broadcast_to(np.eye(3), n.shape[:-1] + (3, 3))
-    X = np.asarray(lever, dtype=float)[..., None, None] * cross_matrix(n)
+    X = lever[..., None, None] * cross_matrix(n)
     return np.concatenate([-I, X, I, X], axis=-1)
 
 
@@ -143,7 +151,10 @@ def contact_block(n, K_n, K_t, *, weight=1, lever=1):
     D = contact_matrix(n, K_n, K_t)
     if isinstance(B, sympy.MatrixBase):
         return weight * B.T * D * B
-    return np.asarray(weight, dtype=float)[..., None, None] * np.einsum("...ki,...kl,...lj->...ij", B, D, B)
+    weight = validate.finite_array(weight, "weight")
+    if not np.all(weight > 0):
+        raise ValueError(f"weight = {float(np.min(weight))!r}: a contact's weight must be > 0")
+    return weight[..., None, None] * np.einsum("...ki,...kl,...lj->...ij", B, D, B)
 
 
 # ---------------------------------------------------------------- the exact backend

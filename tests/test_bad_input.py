@@ -220,3 +220,17 @@ def test_sweeps_and_indices():
         exact.is_zero_energy(solution.network, {999: 1})
     with pytest.raises(ValueError, match="tol = -1"):
         response.rotating_spheres(solution, tol=-1)
+
+
+@pytest.mark.parametrize("sphere, dof", [(9, 0), (9, 3), (0, 3), (4, 3)])
+def test_the_mode_named_is_one_the_load_works_on(sphere, dof):
+    """Many modes (the BCC 2^3 array's): the mode named moves the loaded sphere, the one the load does work on."""
+    atoms = lattice.array("bcc", 2)
+    f = np.zeros(6 * len(atoms))
+    f[6 * sphere + dof] = 1.0
+    problem = sparse.uniaxial_problem(atoms, forces=f)
+    with pytest.raises(ValueError, match="excites a zero-energy mode") as refused:
+        problem.solve(1.0)
+    mech = problem.regime(1.0).mechanisms
+    named = [k for k in range(mech.count) if mech.describe(k, contacts=problem.assembly.contacts) in str(refused.value)]
+    assert named and all(sphere in mech.spheres(k) for k in named), str(refused.value)

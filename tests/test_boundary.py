@@ -87,7 +87,9 @@ def test_rotation_and_axis_choices():
     with pytest.raises(ValueError, match="one wall displacement per axis"):
         boundary.walls(lattice.cell("sc"), [1.0, 0.0])
     with pytest.raises(ValueError, match="wall masks have shape"):
-        boundary.walls(lattice.cell("sc"), [1.0, 0.0, 0.0], masks=np.zeros((2, 3, 2)))
+        boundary.walls(lattice.cell("sc"), [1.0, 0.0, 0.0], masks=np.zeros((2, 3, 2), bool))
+    with pytest.raises(ValueError, match="masks must be booleans"):
+        boundary.walls(lattice.cell("sc"), [1.0, 0.0, 0.0], masks=7 * np.ones((8, 3, 2), int))
     with pytest.raises(ValueError, match="3 x 3 displacement gradient"):
         boundary.affine(lattice.cell("sc"), np.zeros(3))
 

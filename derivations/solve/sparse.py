@@ -363,9 +363,10 @@ class Problem:
             raise ValueError("the load on the free dofs is not finite")
         excitation = mech.basis.T @ b
         if not np.all(np.abs(excitation) <= 1e-9 * max(1.0, np.abs(b).max())):
-            # the load's part along the modes, in the modes' local basis (1 on its own pivot), names the mode it drives
-            along = (mech.basis @ excitation)[mech.pivots]
-            m = int(np.argmax(np.abs(along)))
+            # the mode named is the one the load does most work on, among the local modes (each 1 on its own pivot,
+            # 0 on the others'): a column of one basis is never described with another basis's column
+            work = mech.local.T @ b
+            m = int(np.argmax(np.abs(work)))
             raise ValueError(f"the load excites a zero-energy mode: {mech.describe(m, contacts=self.assembly.contacts)}")
 
     def free_memory(self):
