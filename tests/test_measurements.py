@@ -113,3 +113,35 @@ def test_correlation_of_constant_values_is_refused():
                                       and e.status in paper.CHECKED_STATUSES])
 def test_section4_claims_recompute(claim_id):
     ledger.verify(claim_id)
+
+
+# ------------------------------------------------------------------ bad input (issue 13)
+
+
+@pytest.mark.parametrize("call, named", [
+    (lambda: M.key("box-3430-s1", -1), "g = -1"), (lambda: M.key(None, 0.02), "configuration = None"),
+    (lambda: M.cached("box-3430-s1", "0.02"), "g = '0.02'"), (lambda: M.cached("box-3430-s1", float("nan")), "g = nan"),
+    (lambda: M.six(g=float("nan")), "g = nan"), (lambda: M.six(g=0.03), "g = 0.03"),
+    (lambda: M.statistics("nope", 0.02), "configuration = 'nope'"),
+    (lambda: M.summary({}), "lacks the fields"), (lambda: M.summary("x"), "not str"),
+    (lambda: M.store_rotations("nope", 0.02, [1.0], path="/nonexistent/r.npz"), "configuration = 'nope'"),
+    (lambda: M.store_rotations("box-3430-s1", 0.02, [1.0, 2.0], path="/nonexistent/r.npz"), "hold 2 values.*3403"),
+    (lambda: M.measure("box-3430-s1", 0.02, alphas=[]), "must include alpha = 1"),
+    (lambda: M.measure("box-3430-s1", 0.02, alphas=[0.5]), "must include alpha = 1"),
+    (lambda: M.measure("box-3430-s1", 0.02, alphas=[-1, 1]), "alpha = -1"),
+    (lambda: M.measure("box-3430-s1", 0.02, alphas=[float("nan"), 1]), "alpha = nan"),
+    (lambda: M.rebuild_cache(only="box-3430-s1"), "only = 'box-3430-s1'"),
+    (lambda: M.rebuild_cache(path="/nonexistent/m.json"), "'/nonexistent' does not exist"),
+])
+def test_bad_arguments_are_refused_by_name(call, named):
+    with pytest.raises(ValueError, match=named):
+        call()
+
+
+def test_stored_rotations_of_the_wrong_length_are_refused(tmp_path):
+    path = tmp_path / "rot.npz"
+    np.savez_compressed(path, **{"box-3430-s1-g0.02": np.ones(10, np.float32)})
+    with pytest.raises(ValueError, match="10 rotations.*3403"):
+        M.stored_rotations("box-3430-s1", 0.02, path=path)
+    M.store_rotations("box-3430-s1", 0.02, np.ones(3403), path=path)  # the valid count is accepted
+    assert M.stored_rotations("box-3430-s1", 0.02, path=path).shape == (3403,)

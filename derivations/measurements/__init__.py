@@ -19,6 +19,7 @@ Every cache file is checked against its schema when read
 """
 import argparse
 import json
+import os
 import sys
 import time
 from contextlib import contextmanager
@@ -52,6 +53,12 @@ def measure(name, g, *, alphas=ALPHAS):
     >>> measure("box-3430-s1", 0.02, alphas=(0.5, 1.0))["spheres"]  # doctest: +SKIP
     3299
     """
+    key(name, g)  # a stored configuration and a valid growth
+    if isinstance(alphas, str) or not hasattr(alphas, "__len__"):
+        raise ValueError(f"alphas = {alphas!r} must be a list of stiffness ratios including alpha = 1")
+    alphas = [validate.real(a, "alpha", low=0) for a in alphas]
+    if 1.0 not in alphas:
+        raise ValueError(f"alphas = {alphas!r} must include alpha = 1 (the rotations are measured there)")
     atoms = specimen_atoms(name, g)
     contacts = packing.atoms_contacts(atoms)
     row = {"name": name, "g": g, "spheres": len(atoms), "contacts": len(contacts), "alphas": list(alphas)}
@@ -86,6 +93,18 @@ def _locked(path):
             fcntl.flock(lock, fcntl.LOCK_UN)
 
 
+def _check_target(path, what):
+    """A file path to write, in an existing folder (not a folder itself), else a ValueError naming it."""
+    if not isinstance(path, (str, os.PathLike)) or str(path) == "":
+        raise ValueError(f"{what} = {path!r} must be a file path (str or pathlib.Path)")
+    path = Path(path)
+    if path.is_dir():
+        raise ValueError(f"{what} = {str(path)!r} is a directory: give a file path")
+    if not path.parent.is_dir():
+        raise ValueError(f"{what} = {str(path)!r}: its folder {str(path.parent)!r} does not exist (create it first)")
+    return path
+
+
 def rebuild_cache(*, only=None, path=CACHE_FILE, rotations_path=ROTATIONS_FILE, progress=None, resume=False):
     """Measure every specimen (or the named configurations') and write the cache (merging with what is there).
 
@@ -99,10 +118,14 @@ def rebuild_cache(*, only=None, path=CACHE_FILE, rotations_path=ROTATIONS_FILE, 
     ...
     ValueError: unknown configurations ['box-1-s9']: stored are box-3430-s1, box-3430-s2, ..., box-29660-s3
     """
-    path = Path(path)
+    if only is not None and (isinstance(only, str) or not all(isinstance(x, str) for x in only)):
+        raise ValueError(f"only = {only!r} must be a list of configuration names (e.g. ['box-3430-s1']), "
+                         "not a single string")
     unknown = sorted(set(only or ()) - set(packing.CONFIGURATIONS))
     if unknown:
         raise ValueError(f"unknown configurations {unknown}: stored are {', '.join(packing.CONFIGURATIONS)}")
+    path = _check_target(path, "path")
+    rotations_path = _check_target(rotations_path, "rotations_path")
     data = read_cache(path=path) if path.exists() else {"alphas": list(ALPHAS), "specimens": {}}
     if data["alphas"] != list(ALPHAS):
         raise InvalidFile(path, f"it was measured at alphas {data['alphas']}, not the package's ALPHAS: "
@@ -117,7 +140,7 @@ def rebuild_cache(*, only=None, path=CACHE_FILE, rotations_path=ROTATIONS_FILE, 
         magnitudes = row.pop("_magnitudes")
         with _locked(path):
             if g == FIG9_GROWTH:
-                store_rotations(name, g, magnitudes, path=rotations_path)
+                store_rotations(name, g, magnitudes, path=rotations_path, spheres=row["spheres"])
             data = read_cache(path=path) if path.exists() else data  # merge with what another run wrote
             data["specimens"][key(name, g)] = row
             validate.write_atomically(path, json.dumps(data, indent=0) + "\n")
@@ -135,6 +158,13 @@ def summary(row):
     >>> s["best"], round(s["fit_15"], 3), round(s["nu_1_mean"], 4)
     ('10', 0.781, 0.0662)
     """
+    if not isinstance(row, dict):
+        raise ValueError(f"summary takes a measurement row (a dict, e.g. cached('box-3430-s1', 0.02)), "
+                         f"not {type(row).__name__}")
+    missing = [f for f in ROW_FIELDS if f not in row]
+    if missing:
+        raise ValueError(f"summary: the measurement row lacks the fields {missing} (a row has {', '.join(ROW_FIELDS)})")
+    key(row["name"], row["g"])  # a stored configuration at a valid growth
     try:
         stored = cached(row["name"], row["g"])
     except KeyError:

@@ -59,32 +59,53 @@ def specimens_to_measure():
 
 
 def key(name, g):
-    """The cache's name of configuration ``name`` at radius growth g.
+    """The cache's name of configuration ``name`` (one of ``packing.CONFIGURATIONS``) at radius growth g.
 
     >>> key("box-3430-s1", 0.02)
     'box-3430-s1-g0.02'
     """
-    return f"{name}-g{g:g}"
+    validate.choice(name, "configuration", tuple(packing.CONFIGURATIONS))
+    return f"{name}-g{packing.check_growth(g):g}"
 
 
 # ------------------------------------------------------------------ the cache files
 
 
-def store_rotations(name, g, magnitudes, *, path=ROTATIONS_FILE):
+def _measured_spheres(path, name_g):
+    """The sphere count the measurement cache beside ``path`` (or the committed one) records for ``name_g``, or None."""
+    cache = Path(path).with_name(Path(path).name.replace("rotations", "measurements").replace(".npz", ".json"))
+    if cache == Path(path) or not cache.exists():
+        cache = CACHE_FILE
+    if not cache.exists():
+        return None
+    rows = (_cache(CACHE_FILE) if cache == CACHE_FILE else _read_cache(cache))["specimens"]
+    return rows[name_g]["spheres"] if name_g in rows else None
+
+
+def store_rotations(name, g, magnitudes, *, path=ROTATIONS_FILE, spheres=None):
     """Add one specimen's |R theta| (z load, alpha = 1, rotation free; float32) to the npz of Fig. 9.
 
     The file is checked before it is added to and written atomically.
 
+    One value per sphere: ``spheres`` if given (the rebuild passes the count
+    it measured), else the count the measurement cache records for the
+    specimen (the one beside ``path``, or the committed one).
+
     >>> import tempfile
     >>> path = Path(tempfile.mkdtemp()) / "rotations.npz"
-    >>> store_rotations("box-3430-s1", 0.02, [1.0, 2.5], path=path)
-    >>> stored_rotations("box-3430-s1", 0.02, path=path)
-    array([1. , 2.5])
+    >>> store_rotations("box-3430-s1", 0.02, np.full(3403, 2.5), path=path)
+    >>> stored_rotations("box-3430-s1", 0.02, path=path)[:2]
+    array([2.5, 2.5])
     """
+    name_g = key(name, g)
     path = Path(path)
     magnitudes = np.asarray(magnitudes, np.float32)
     if magnitudes.ndim != 1 or not (np.all(np.isfinite(magnitudes)) and np.all(magnitudes >= 0)):
-        raise ValueError(f"the rotations of {key(name, g)} must be one finite |R theta| >= 0 per sphere")
+        raise ValueError(f"the rotations of {name_g} must be one finite |R theta| >= 0 per sphere")
+    want = _measured_spheres(path, name_g) if spheres is None else validate.integer(spheres, "spheres", low=1)
+    if want is not None and len(magnitudes) != want:
+        raise ValueError(f"the rotations of {name_g} hold {len(magnitudes)} values; the specimen has {want} spheres "
+                         "(one |R theta| per sphere)")
     stored = _read_rotations(path) if path.exists() else {}
     stored[key(name, g)] = magnitudes
 
@@ -97,21 +118,21 @@ def stored_rotations(name, g, *, path=ROTATIONS_FILE):
     The file is checked on load: an npz archive of 1-D arrays of finite
     values >= 0 named by ``key``; where the measurement cache written with
     it (measurements.json beside rotations.npz, measurements.new.json beside
-    rotations.new.npz) holds the specimen, one value per sphere of it.
+    rotations.new.npz; else the committed one) holds the specimen, one value
+    per sphere of it.
 
     >>> stored_rotations("box-3430-s1", 0.02).shape
     (3403,)
     """
+    name_g = key(name, g)
     stored = _read_rotations(path)
-    if key(name, g) not in stored:
+    if name_g not in stored:
         raise KeyError(f"no stored rotations for {key(name, g)!r} in {Path(path).name}: stored are {sorted(stored)}")
-    values = stored[key(name, g)].astype(float)
-    cache = Path(path).with_name(Path(path).name.replace("rotations", "measurements").replace(".npz", ".json"))
-    if cache != Path(path) and cache.exists():
-        rows = _read_cache(cache)["specimens"]
-        if key(name, g) in rows and rows[key(name, g)]["spheres"] != len(values):
-            raise InvalidFile(path, f"{key(name, g)} has {len(values)} rotations, but {cache.name} measured "
-                                    f"{rows[key(name, g)]['spheres']} spheres: rebuild both with {REBUILD}")
+    values = stored[name_g].astype(float)
+    want = _measured_spheres(path, name_g)
+    if want is not None and want != len(values):
+        raise InvalidFile(path, f"{name_g} has {len(values)} rotations, but the measurement cache records {want} "
+                                f"spheres: rebuild both with {REBUILD}")
     return values
 
 
@@ -240,9 +261,10 @@ def cached(name, g, *, path=CACHE_FILE):
     >>> row["spheres"], row["contacts"], len(row["alphas"])
     (3403, 10875, 21)
     """
+    name_g = key(name, g)
     rows = _cache(path)["specimens"]
-    if key(name, g) not in rows:
-        raise KeyError(f"specimen {key(name, g)!r} is not in {Path(path).name}: measured are {sorted(rows)}")
+    if name_g not in rows:
+        raise KeyError(f"specimen {name_g!r} is not in {Path(path).name}: measured are {sorted(rows)}")
     return rows[key(name, g)]
 
 
@@ -262,10 +284,11 @@ def statistics(name, g):
     >>> round(statistics("box-3430-s1", 0.02)["beta_D3"], 3)
     4.884
     """
+    key(name, g)
     for row in packing.stored_specimens():
         if row["configuration"] == name and row["g"] == g:
             return row
-    raise KeyError(f"no statistics for {name} at g = {g}")
+    raise ValueError(f"no statistics for {name} at g = {g!r}: the index holds the growths {list(packing.GROWTHS)}")
 
 
 def six(*, g=FIG9_GROWTH):
@@ -274,6 +297,8 @@ def six(*, g=FIG9_GROWTH):
     >>> [row["spheres"] for row in six()]
     [3403, 3401, 3393, 29482, 29463, 29487]
     """
+    if not (validate.is_real(g) and g in LARGE_GROWTHS):
+        raise ValueError(f"g = {g!r}: the six specimens were measured at the growths {list(LARGE_GROWTHS)}")
     return [cached(name, g) for name in SIX]
 
 
