@@ -221,7 +221,7 @@ def one_row():
 
 
 def cache_with(path, row, **top):
-    data = {"alphas": list(row["alphas"]), "specimens": {measurements.key(row["name"], row["g"]): row}}
+    data = {"alphas": list(row["alphas"]), "specimens": {f"{row['name']}-g{row['g']:g}": row}}
     data.update(top)
     path.write_text(json.dumps(data))
     return path
@@ -298,11 +298,13 @@ def test_bad_rotation_files_are_named(tmp_path, one_row):
     with pytest.raises(InvalidFile, match="sphere 1 has"):  # nothing is added to a broken file
         measurements.store_rotations("box-3430-s1", 0.02, [1.0, 2.0], path=path)
     path.unlink()
-    measurements.store_rotations("box-3430-s1", 0.02, [1.0, 2.0], path=path)
-    assert measurements.stored_rotations("box-3430-s1", 0.02, path=path).tolist() == [1.0, 2.0]
-    cache_with(tmp_path / "measurements.json", one_row)  # the cache beside it measured 3403 spheres
+    with pytest.raises(ValueError, match="hold 2 values; the specimen has 3403 spheres in measurements.json"):
+        measurements.store_rotations("box-3430-s1", 0.02, [1.0, 2.0], path=path)  # the committed cache: 3403
+    measurements.store_rotations("box-3430-s1", 0.02, [1.0, 2.0], path=path, spheres=2)  # as the rebuild stores
     with pytest.raises(InvalidFile, match="has 2 rotations, but measurements.json measured 3403 spheres"):
         measurements.stored_rotations("box-3430-s1", 0.02, path=path)
+    cache_with(tmp_path / "measurements.json", {**one_row, "spheres": 2})  # the cache beside it is the reference
+    assert measurements.stored_rotations("box-3430-s1", 0.02, path=path).tolist() == [1.0, 2.0]
     with pytest.raises(ValueError, match="one finite"):
         measurements.store_rotations("box-3430-s1", 0.02, [1.0, -2.0], path=path)
 

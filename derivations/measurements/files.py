@@ -72,14 +72,15 @@ def key(name, g):
 
 
 def _measured_spheres(path, name_g):
-    """The sphere count the measurement cache beside ``path`` (or the committed one) records for ``name_g``, or None."""
+    """The sphere count (or None) the measurement cache beside ``path`` (or the committed one) records for ``name_g``,
+    and that cache's path."""
     cache = Path(path).with_name(Path(path).name.replace("rotations", "measurements").replace(".npz", ".json"))
     if cache == Path(path) or not cache.exists():
         cache = CACHE_FILE
     if not cache.exists():
-        return None
+        return None, cache
     rows = (_cache(CACHE_FILE) if cache == CACHE_FILE else _read_cache(cache))["specimens"]
-    return rows[name_g]["spheres"] if name_g in rows else None
+    return (rows[name_g]["spheres"] if name_g in rows else None), cache
 
 
 def store_rotations(name, g, magnitudes, *, path=ROTATIONS_FILE, spheres=None):
@@ -102,11 +103,14 @@ def store_rotations(name, g, magnitudes, *, path=ROTATIONS_FILE, spheres=None):
     magnitudes = np.asarray(magnitudes, np.float32)
     if magnitudes.ndim != 1 or not (np.all(np.isfinite(magnitudes)) and np.all(magnitudes >= 0)):
         raise ValueError(f"the rotations of {name_g} must be one finite |R theta| >= 0 per sphere")
-    want = _measured_spheres(path, name_g) if spheres is None else validate.integer(spheres, "spheres", low=1)
+    stored = _read_rotations(path) if path.exists() else {}
+    if spheres is None:
+        want, cache = _measured_spheres(path, name_g)
+    else:
+        want, cache = validate.integer(spheres, "spheres", low=1), "the measurement"
     if want is not None and len(magnitudes) != want:
         raise ValueError(f"the rotations of {name_g} hold {len(magnitudes)} values; the specimen has {want} spheres "
-                         "(one |R theta| per sphere)")
-    stored = _read_rotations(path) if path.exists() else {}
+                         f"in {Path(cache).name} (one |R theta| per sphere)")
     stored[key(name, g)] = magnitudes
 
     validate.write_atomically(path, lambda out: np.savez_compressed(out, **stored))
@@ -129,9 +133,9 @@ def stored_rotations(name, g, *, path=ROTATIONS_FILE):
     if name_g not in stored:
         raise KeyError(f"no stored rotations for {key(name, g)!r} in {Path(path).name}: stored are {sorted(stored)}")
     values = stored[name_g].astype(float)
-    want = _measured_spheres(path, name_g)
+    want, cache = _measured_spheres(path, name_g)
     if want is not None and want != len(values):
-        raise InvalidFile(path, f"{name_g} has {len(values)} rotations, but the measurement cache records {want} "
+        raise InvalidFile(path, f"{name_g} has {len(values)} rotations, but {cache.name} measured {want} "
                                 f"spheres: rebuild both with {REBUILD}")
     return values
 
