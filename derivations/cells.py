@@ -141,7 +141,11 @@ def tetrahedron(solution, *, corner=(2, 2, 2)):
     >>> tetrahedron(uniaxial("fcc", rotation="prohibited"))
     {1: 11, 2: 8, 3: 7, 4: 13}
     """
+    if solution.network.atoms.info.get("kind") != "fcc" or len(solution.network.atoms) != 14:
+        raise ValueError("tetrahedron: Appendix A's tetrahedron is of the lone FCC cell (cells.uniaxial('fcc'))")
     grid = {tuple(g): s for s, g in enumerate(lattice.grid_coordinates(solution.network.atoms).tolist())}
+    if not (isinstance(corner, tuple) and len(corner) == 3):
+        raise ValueError(f"corner = {corner!r}: a corner of the loaded face x = a, in grid steps, e.g. (2, 2, 2)")
     x, y, z = corner
     if corner not in grid or x != 2:
         raise ValueError(f"corner {corner}: a corner of the loaded face x = a, in grid steps, is needed, e.g. (2, 2, 2)")

@@ -9,7 +9,7 @@ import numpy as np
 import sympy
 from ase.neighborlist import neighbor_list
 
-from . import lattice
+from . import lattice, validate
 
 __all__ = ["CONTACT_TOLERANCE", "Contacts", "Network", "beta_D3", "check_equal_spheres", "contact_density",
            "branch_grid", "coordination", "exact_normals", "face_weights", "find_contacts", "network"]
@@ -315,7 +315,12 @@ def network(atoms, *, element="lone", gaps=(), found=None, weights=None):
     if gaps:
         index = {frozenset((int(i), int(j))): c for c, (i, j) in enumerate(zip(found.i, found.j))}
         for gap in gaps:
-            key = frozenset(int(s) for s in gap)
+            try:
+                key = frozenset(validate.integer(s, "a sphere of a gap") for s in gap)
+            except TypeError:
+                key = None
+            if key is None or len(tuple(gap)) != 2:
+                raise ValueError(f"gaps = {gaps!r}: give pairs of sphere indices (i, j), e.g. [(0, 4)]")
             if key not in index:
                 raise ValueError(f"gap {tuple(gap)}: spheres {tuple(gap)} are not in contact, so no contact can be removed")
             keep[index[key]] = False

@@ -196,9 +196,12 @@ def line_fit(x, y):
     for values, name, why in ((x, "x", "the slope is undefined"), (y, "y", "r2 = 1 - SS_res/SS_tot is 0/0")):
         if np.ptp(values) == 0:
             raise ValueError(f"{name} is constant ({name} = {float(values[0])!r} at every point): {why}")
+    # fitted on x / 2^ex and y / 2^ey (exact scalings by powers of two: the same bits for ordinary data), so that
+    # the sums of squares neither overflow nor underflow for data of any magnitude
+    ex, ey = int(np.frexp(np.abs(x).max())[1]), int(np.frexp(np.abs(y).max())[1])
     with np.errstate(all="ignore"):
-        res = scipy.stats.linregress(x, y)
-    line = Line(float(res.slope), float(res.intercept), float(res.rvalue**2))
+        res = scipy.stats.linregress(np.ldexp(x, -ex), np.ldexp(y, -ey))
+        line = Line(float(np.ldexp(res.slope, ey - ex)), float(np.ldexp(res.intercept, ey)), float(res.rvalue**2))
     if not all(np.isfinite(line)):  # the sums of squares overflowed (or underflowed to 0/0)
         raise ValueError(f"the least-squares line of these data is not finite ({line}): |x| up to "
                          f"{float(np.abs(x).max()):.3g}, |y| up to {float(np.abs(y).max()):.3g}; rescale them")

@@ -75,9 +75,11 @@ def solve_all(problems, *, alphas=ALPHAS):
     >>> [round(f, 3) for f in solutions[0][0].wall_forces()], failed
     ([-1.159, -1.145, -16.277], None)
     """
-    problems = list(problems)
+    problems = solve.share_regimes(problems)
     if not problems:
         raise ValueError("solve_all needs at least one problem (loading.uniaxial_problems)")
+    if isinstance(alphas, (str, bytes)) or not hasattr(alphas, "__iter__"):
+        raise ValueError(f"alphas = {alphas!r}: give a sequence of alphas, e.g. [0.5, 1.0]")
     alphas = [stiffness.check_alpha(a) for a in alphas]
     if not alphas:
         raise ValueError("alphas is empty: give at least one alpha = K_t/K_n >= 0")

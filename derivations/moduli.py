@@ -221,4 +221,6 @@ def in_alpha(expr):
         expr = sympy.sympify(expr, strict=True)
     except sympy.SympifyError:
         raise ValueError(f"expr = {expr!r} must be a sympy expression in K_n and K_t (a string is not parsed)") from None
+    if not isinstance(expr, sympy.Basic) or expr.has(sympy.nan, sympy.zoo, sympy.oo, -sympy.oo):
+        raise ValueError(f"expr = {expr!r} must be a finite sympy expression in K_n and K_t")
     return sympy.factor(sympy.simplify(expr.subs(K_t, alpha * K_n)))

@@ -18,7 +18,7 @@ import numbers
 
 import numpy as np
 
-from . import boundary, contacts, lattice, response, solve, stiffness
+from . import boundary, contacts, lattice, response, solve, stiffness, validate
 
 __all__ = ["LEVERS", "check_overlap", "geometric_blocks", "poisson_ratio", "prestressed_assembly",
            "prestressed_stiffness", "tangent_eigenvalues", "uniaxial_response"]
@@ -34,6 +34,7 @@ def check_overlap(overlap, *, R=1.0):
     >>> check_overlap(0.02)
     0.02
     """
+    R = lattice.check_radius(R)
     if isinstance(overlap, bool) or not isinstance(overlap, numbers.Real) or not math.isfinite(overlap) \
             or not 0 <= overlap < 2 * R:
         raise ValueError(f"initial overlap delta0 = {overlap!r} must be a finite number with 0 <= delta0 < 2R = {2 * R}")
@@ -49,7 +50,10 @@ def geometric_blocks(normals, preload_over_length):
     >>> float(geometric_blocks(np.array([[1.0, 0.0, 0.0]]), 0.5)[0, 1, 1])  # u_iy against u_iy
     -0.5
     """
-    n = np.asarray(normals, float)
+    n = validate.finite_array(normals, "normals", shape=(None, 3))
+    if not np.all(np.abs(np.linalg.norm(n, axis=1) - 1) <= 1e-9):
+        raise ValueError("normals must be unit vectors (divide each by its length)")
+    preload_over_length = validate.finite_array(preload_over_length, "preload_over_length")
     T = np.eye(3) - np.einsum("ci,cj->cij", n, n)
     Bu = np.concatenate([-np.eye(3), np.zeros((3, 3)), np.eye(3), np.zeros((3, 3))], axis=1)
     return -np.asarray(preload_over_length, float)[..., None, None] * np.einsum("ki,ckl,lj->cij", Bu, T, Bu)
@@ -67,6 +71,7 @@ def prestressed_assembly(atoms, overlap, *, lever="midpoint"):
     >>> float(abs(asm.A - prestressed_assembly(lattice.cell("bcc"), 0.0, lever="radius").A).max())
     0.0
     """
+    lattice.check_spheres(atoms)
     R = float(atoms.info["R"])
     overlap = check_overlap(overlap, R=R)
     if lever not in LEVERS:
@@ -85,6 +90,8 @@ def prestressed_stiffness(atoms, overlap, *, K_n=1.0, K_t=1.0, lever="midpoint")
     >>> K.shape, bool(np.allclose(K, K.T)), round(float(x[:, 0].max()), 6)  # the cell edge a (L / 2R)
     ((54, 54), True, 2.286307)
     """
+    K_n = validate.real(K_n, "K_n", low=0, low_open=True)
+    K_t = validate.real(K_t, "K_t", low=0)
     asm = prestressed_assembly(atoms, overlap, lever=lever)
     R = float(atoms.info["R"])
     K = (K_n * asm.A + K_t * asm.B).toarray()

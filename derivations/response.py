@@ -55,11 +55,16 @@ def wall_sum(values, boundary):
     >>> wall_sum(np.ones(48), b)
     (4.0, 4.0, 4.0)
     """
+    if not hasattr(boundary, "wall_mask") or boundary.wall_mask is None:
+        raise ValueError(f"boundary: expected a boundary.Boundary with walls (boundary.walls, octant), got {boundary!r}"[:200])
     if isinstance(values, dict):
         return tuple(sympy.factor(boundary.factor * sum((values[6 * int(s) + k] for s in np.where(boundary.wall_mask[:, k])[0]),
                                                         sympy.Integer(0)))
                      for k in range(3))
-    r = np.asarray(values, float).reshape(-1, 6)
+    r = validate.finite_array(values, "values")
+    if r.shape != (6 * boundary.n_spheres,):
+        raise ValueError(f"values has shape {r.shape}: one value per dof of the boundary's spheres, ({6 * boundary.n_spheres},)")
+    r = r.reshape(-1, 6)
     return tuple(boundary.factor * float(r[boundary.wall_mask[:, k], k].sum()) for k in range(3))
 
 
@@ -75,6 +80,7 @@ def wall_forces(solution):
     >>> wall_forces(cells.uniaxial("sc"))
     (-4*K_n*delta11, 0, 0)
     """
+    _check_solution(solution)
     if solution.boundary.strain is not None:
         sigma = solution.stress()
         return tuple(float(sigma[k, k]) for k in range(3))
@@ -111,6 +117,11 @@ def poisson_ratio(forces, *, axis=None):
         raise ValueError(f"the axial and lateral wall forces ({axial!r}, {lateral!r}) sum to zero: nu = lateral / "
                          "(axial + lateral) is undefined (did the load move a wall? is the strain axis right?)")
     return lateral / (axial + lateral)
+
+
+def _check_solution(solution):
+    if not isinstance(solution, Solution):
+        raise ValueError(f"expected a solution (solve.solve_exact, Problem.solve), got {type(solution).__name__}")
 
 
 def _check_axis(axis):
@@ -225,6 +236,7 @@ def boundary_work(solution):
     >>> boundary_work(cells.uniaxial("sc"))  # 1/2 (4 K_n delta11) delta11
     2*K_n*delta11**2
     """
+    _check_solution(solution)
     if isinstance(solution.reactions, dict):
         return sympy.factor(sympy.Rational(1, 2) * sum(solution.q[d] * r for d, r in solution.reactions.items()))
     if solution.boundary.strain is not None:
@@ -239,6 +251,7 @@ def rotating_spheres(solution, *, tol=1e-10):
     >>> rotating_spheres(cells.uniaxial("sc"))
     []
     """
+    _check_solution(solution)
     tol = validate.real(tol, "tol", low=0, low_open=True, high=1, high_open=True)
     if not isinstance(solution.reactions, dict):
         size = np.linalg.norm(solution.rotations, axis=1)
@@ -254,6 +267,7 @@ def tangential_displacements(solution):
     >>> all(v == sympy.zeros(3, 1) for v in tangential_displacements(cells.uniaxial("sc")))
     True
     """
+    _check_solution(solution)
     if not isinstance(solution.reactions, dict):
         return solution.tangential_displacements()
     return [solution.tangential_displacement(c) for c in range(len(solution.network.contacts))]

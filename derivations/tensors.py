@@ -26,7 +26,7 @@ import sympy
 
 from . import validate
 
-__all__ = ["MANDEL_PAIRS", "check_matrix", "check_number", "cubic_eigenvalues", "cubic_normal_projector", "cubic_projectors", "cubic_shear_projector",
+__all__ = ["MAX_DEGREE", "MANDEL_PAIRS", "check_matrix", "check_number", "cubic_eigenvalues", "cubic_normal_projector", "cubic_projectors", "cubic_shear_projector",
            "cubic_stiffness", "deviatoric_projector", "double_contraction", "from_cubic_eigenvalues",
            "hydrostatic_projector", "identity_mandel", "isotropic_part", "isotropic_stiffness", "polarization_tensor",
            "sphere_average", "sphere_moment", "symmetrized", "to_mandel", "unit_vector_symbols"]
@@ -305,13 +305,19 @@ def _double_factorial(m):
     return sympy.factorial2(m) if m > 0 else sympy.Integer(1)
 
 
+#: The largest power of one component in ``sphere_moment`` (the book's averages need 8 at most).
+MAX_DEGREE = 200
+
+
 def sphere_moment(a, b, c):
     """<n1^a n2^b n3^c> over the unit sphere (uniform measure, total 1), exactly.
 
     >>> sphere_moment(2, 0, 0), sphere_moment(2, 2, 0), sphere_moment(4, 0, 0), sphere_moment(1, 1, 0)
     (1/3, 1/15, 1/5, 0)
     """
-    a, b, c = (validate.integer(p, name, low=0) for p, name in ((a, "a"), (b, "b"), (c, "c")))
+    a, b, c = (validate.integer(p, name, low=0, high=MAX_DEGREE,
+                                fix="the moments of a contact law are of low degree; a larger one costs huge integers")
+               for p, name in ((a, "a"), (b, "b"), (c, "c")))
     return _sphere_moment(a, b, c)
 
 

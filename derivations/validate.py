@@ -74,8 +74,12 @@ def real(value, name, *, low=None, high=None, low_open=False, high_open=False, f
     """
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, (numbers.Real, np.floating, np.integer)):
         raise ValueError(f"{name} = {_show(value)} must be a real number, not {type(value).__name__}{_fix(fix)}")
-    x = float(value)
     rule = _bounds(name, low, high, low_open, high_open)
+    try:
+        x = float(value)
+    except OverflowError:  # an int beyond the floats
+        raise ValueError(f"{name} = {str(value)[:12]}... ({len(str(value))} digits) is too large: it must be a finite number"
+                         + (f" with {rule}" if rule != name else "") + _fix(fix)) from None
     if not math.isfinite(x):
         raise ValueError(f"{name} = {_show(value)} must be a finite number" + (f" with {rule}" if rule != name else "") + _fix(fix))
     inside = ((low is None or (x > low if low_open else x >= low))

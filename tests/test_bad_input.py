@@ -234,3 +234,43 @@ def test_the_mode_named_is_one_the_load_works_on(sphere, dof):
     mech = problem.regime(1.0).mechanisms
     named = [k for k in range(mech.count) if mech.describe(k, contacts=problem.assembly.contacts) in str(refused.value)]
     assert named and all(sphere in mech.spheres(k) for k in named), str(refused.value)
+
+
+# ---------------------------------------------------------------- found by the adversarial review
+def test_review_findings_in_the_stages_are_refused_with_their_names():
+    import sympy
+
+    from derivations import fitting, moduli, solve, tensors, validate
+
+    problem = sparse.uniaxial_problem(lattice.cell("sc"))
+    cases = [
+        (lambda: lattice.face_masks(lattice.cell("sc")[[]]), "the sphere set is empty"),
+        (lambda: lattice.lattice_points("bcc", 10**5), "more than the limit MAX_SPHERES"),
+        (lambda: lattice.cell("sc", R=sympy.Symbol("R", positive=True)), "need a number for the radius"),
+        (lambda: sparse.octant_problem(lattice.cell("sc")), "no sphere lies on the mid-plane normal to x"),
+        (lambda: boundary.walls(lattice.cell("sc"), [-1, 0, 0], rotation=[0.5]), "must be a whole number"),
+        (lambda: stiffness.cross_matrix([1.0, 2.0]), "a vector \\(or vectors\\) of 3 components"),
+        (lambda: stiffness.contact_block([1.0, 0, 0], 1, 1, weight=nan), "weight = nan must be finite"),
+        (lambda: stiffness.relative_displacement_operator([1.0, 0, 0], lever=nan), "lever = nan must be finite"),
+        (lambda: contacts.network(lattice.cell("sc"), gaps="ab"), "a sphere of a gap = 'a'"),
+        (lambda: cells.tetrahedron(cells.uniaxial("bcc")), "the lone FCC cell"),
+        (lambda: problem.sweep(0.5), "alphas = 0.5: give a sequence of alphas"),
+        (lambda: solve.krylov_sweep(["x"], [0.5]), "expected solve.Problem objects"),
+        (lambda: solve.find_mechanisms(np.eye(2), free=np.arange(2)), "a square scipy.sparse matrix"),
+        (lambda: response.wall_sum([1.0, 2.0], problem.boundary), "one value per dof"),
+        (lambda: response.wall_forces("x"), "expected a solution"),
+        (lambda: exact.is_zero_energy(cells.uniaxial("sc").network, {0: nan}), "must be finite"),
+        (lambda: precompression.geometric_blocks(np.array([[2.0, 0, 0]]), 0.5), "unit vectors"),
+        (lambda: precompression.prestressed_stiffness(lattice.cell("bcc"), 0.01, K_n=-1), "K_n = -1"),
+        (lambda: precompression.check_overlap(0.1, R=-1), "sphere radius R = -1"),
+        (lambda: tensors.sphere_moment(10**6, 0, 0), "a = 1000000 is out of range"),
+        (lambda: moduli.in_alpha(nan), "must be a finite sympy expression"),
+        (lambda: validate.real(10**400, "x"), "401 digits\\) is too large"),
+    ]
+    for call, message in cases:
+        with pytest.raises(ValueError, match=message):
+            call()
+    assert cells.cubic_moduli("sc", axis="y")["C1"] == cells.cubic_moduli("sc")["C1"]  # 'x'/'y'/'z' accepted again
+    assert len(lattice.cell("fcc", R=sympy.Rational(1, 2))) == 14  # a sympy number radius builds spheres
+    line = fitting.line_fit([1e200, 2e200], [1.0, 3.0])  # data of any magnitude: the same line, rescaled
+    assert line.slope == pytest.approx(2e-200) and line.r2 == pytest.approx(1.0)

@@ -238,6 +238,9 @@ def is_zero_energy(network, motion):
     if bad:
         raise ValueError(f"motion names dofs {bad[:5]}: the network's dofs are 0 to {len(q) - 1} (6 per sphere)")
     for dof, value in motion.items():
-        q[dof] = sympy.sympify(value) / (s if dof % 6 >= 3 else 1)
+        value = sympy.sympify(value)
+        if value.has(sympy.nan, sympy.zoo, sympy.oo, -sympy.oo):
+            raise ValueError(f"motion[{dof}] = {value}: the motion's values must be finite")
+        q[dof] = value / (s if dof % 6 >= 3 else 1)
     C = stiffness.compatibility_exact(network).to_Matrix()
     return all(sympy.simplify(x) == 0 for x in C * sympy.Matrix(q))

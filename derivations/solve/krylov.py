@@ -27,7 +27,12 @@ def share_regimes(problems):
     >>> x.regime(1.0) is y.regime(1.0)
     True
     """
+    if isinstance(problems, (str, bytes)) or not hasattr(problems, "__iter__"):
+        raise ValueError(f"problems = {problems!r}: give a list of solve.Problem")
     problems = list(problems)
+    bad = [type(p).__name__ for p in problems if not hasattr(p, "adopt_regimes")]
+    if bad:
+        raise ValueError(f"problems: expected solve.Problem objects, got {bad[:3]}")
     for p in problems[1:]:
         p.adopt_regimes(problems[0])
     return problems
@@ -52,9 +57,11 @@ def krylov_sweep(problems, alphas, *, tol=1e-13, max_dim=1000):
     >>> round(s.poisson_ratio(), 12)  # Eq. (6): (1 - alpha) / (2 + alpha)
     0.2
     """
-    problems = list(problems)
+    problems = share_regimes(problems)
     if not problems:
         raise ValueError("krylov_sweep needs at least one problem (solve.Problem)")
+    if isinstance(alphas, (str, bytes)) or not hasattr(alphas, "__iter__"):
+        raise ValueError(f"alphas = {alphas!r}: give a sequence of alphas > 0, e.g. [0.5, 1.0]")
     if not (isinstance(tol, float) and 0 < tol < 1):
         raise ValueError(f"tol = {tol!r}: the relative residual allowed must be a number with 0 < tol < 1")
     if isinstance(max_dim, bool) or not isinstance(max_dim, int) or max_dim < 1:
@@ -62,8 +69,6 @@ def krylov_sweep(problems, alphas, *, tol=1e-13, max_dim=1000):
     alphas = [check_alpha(a) for a in alphas]
     if not alphas or min(alphas) <= 0:
         raise ValueError("krylov_sweep needs alphas > 0 (alpha = 0 is its own regime: use Problem.solve)")
-    if len(problems) > 1:
-        share_regimes(problems)
     reg = problems[0].regime(alphas[0])
     mech = reg.mechanisms
     b0 = np.concatenate([np.stack([p.bA + p.forces[p.free], p.bB], axis=1)[reg.active] for p in problems], axis=1)

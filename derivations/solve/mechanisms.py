@@ -20,6 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import scipy.linalg
+import scipy.sparse
 import sympy
 from sympy import QQ
 from sympy.polys.matrices import DomainMatrix
@@ -258,8 +259,13 @@ def find_mechanisms(K, free, *, trivial="", keep=None):
     >>> m.count, m.spheres(0)
     (1, {0: ['rotation']})
     """
-    N = null_space(K, keep=keep)
+    if not scipy.sparse.issparse(K) or K.ndim != 2 or K.shape[0] != K.shape[1]:
+        raise ValueError(f"K must be a square scipy.sparse matrix (e.g. scipy.sparse.csr_matrix(K)); got "
+                         f"{type(K).__name__} of shape {getattr(K, 'shape', None)}")
     free = np.asarray(free)
+    if free.shape != (K.shape[0],):
+        raise ValueError(f"free has shape {free.shape}: one global dof index per row of K, ({K.shape[0]},)")
+    N = null_space(K, keep=keep)
     if N.shape[1] == 0:
         return Mechanisms(N, N, np.zeros(0, int), free, trivial)
     _, _, piv = scipy.linalg.qr(N.T, mode="economic", pivoting=True)

@@ -32,6 +32,12 @@ from .pardiso import Factor, FactorisationError, one_blas_thread, upper
 __all__ = ["ArraySolution", "Problem", "Regime", "octant_problem", "periodic_problem", "uniaxial_problem"]
 
 
+def _alpha_list(alphas):
+    if isinstance(alphas, (str, bytes)) or not hasattr(alphas, "__iter__"):
+        raise ValueError(f"alphas = {alphas!r}: give a sequence of alphas, e.g. [0.5] (solve(alpha) solves one)")
+    return list(alphas)
+
+
 class Regime:
     """The reduced system of one regime (alpha > 0 or alpha = 0): kept dofs, pattern, mechanisms, factor.
 
@@ -331,7 +337,7 @@ class Problem:
 
     def sweep(self, alphas, *, method="direct"):
         """nu(alpha) for each alpha: "direct" (one factorisation per alpha) or "krylov" (one factorisation in all)."""
-        alphas = [check_alpha(a) for a in alphas]
+        alphas = [check_alpha(a) for a in _alpha_list(alphas)]
         if not alphas:
             raise ValueError("alphas is empty: give at least one alpha = K_t/K_n >= 0")
         if method not in ("direct", "krylov"):
