@@ -100,3 +100,45 @@ def test_dem_agreement_tolerance_is_not_trivially_met():
     assert worst > 100 * ch08_dem.DEM_AGREEMENT
 
 
+
+
+# ---------------------------------------------------------------- bad input (issue 13)
+
+
+@pytest.mark.parametrize("call, named", [
+    (lambda: dem.lammps_input(lattice.cell("fcc")[[0]]), "1 spheres have no contacts"),
+    (lambda: dem.write_input(lattice.cell("fcc"), "/tmp"), "path = '/tmp' is a directory"),
+    (lambda: dem.write_input(lattice.cell("fcc"), None), "path = None"),
+    (lambda: dem.write_input(lattice.cell("fcc"), ""), "path = ''"),
+    (lambda: dem.default_settings("x"), "not str"),
+    (lambda: dem.wall_forces("x"), "LAMMPS session.*not str"),
+    (lambda: dem.contact_forces(None), "LAMMPS session.*not NoneType"),
+    (lambda: dem.case_key("fcc", 1, "free", float("nan"), {}), "alpha = nan"),
+    (lambda: dem.case_key("fcc", 1, "free", 0.25, None), "settings = None"),
+    (lambda: dem.cached("fcc", 1, "free", 0.25, settings="x"), "settings = 'x'"),
+    (lambda: dem.cached("fcc", 1, "free", 0.25, settings={"zz": 1}), "unknown setting 'zz'"),
+    (lambda: dem.cached("fcc", 1, "free", float("nan")), "alpha = nan"),
+    (lambda: dem.cached("hcp", 1, "free", 0.5), "kind = 'hcp'"),
+    (lambda: dem.rebuild_cache(path="/nonexistent/d.json"), "'/nonexistent' does not exist"),
+])
+def test_bad_arguments_are_refused_by_name(call, named):
+    with pytest.raises(ValueError, match=named):
+        call()
+
+
+@pytest.mark.parametrize("target, named", [("/tmp", "is a directory"), ("", "--write-input = ''")])
+def test_the_command_refuses_a_directory_or_an_empty_name(target, named, capsys):
+    with pytest.raises(SystemExit) as stop:
+        dem.main(["--write-input", target])
+    assert stop.value.code == 2 and named in capsys.readouterr().err
+
+
+def test_a_cached_nu_must_follow_from_its_wall_forces(tmp_path):
+    results = json.loads(dem.CACHE.read_text())
+    key = dem.case_key("fcc", 1, "free", 0.5, {})
+    results[key]["nu"] += 0.01
+    path = tmp_path / "dem.json"
+    path.write_text(json.dumps(results))
+    with pytest.raises(ValueError, match="nu = .* is not dF"):
+        dem.read_cache(path=path)
+    assert dem.cached("fcc", 1, "free", 0, {}) is not None  # an int alpha = 0 finds the stored 0.0 run

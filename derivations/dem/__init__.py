@@ -38,16 +38,15 @@ and its net force named, as are a periodic specimen (no walls) and unequal radii
 """
 import argparse
 import sys
-from pathlib import Path
 
 from .. import lattice
-from .inputs import LATTICE_CONTACT_TOLERANCE, SETTINGS, check_settings, default_settings, lammps_input, write_input
+from .inputs import LATTICE_CONTACT_TOLERANCE, SETTINGS, check_settings, check_target, default_settings, lammps_input, write_input
 from .runs import (ALPHAS, CACHE, CASES, NEW_CACHE, REBUILD, RESULT_FIELDS, cached, case_key, contact_forces, read_cache,
                    rebuild_cache, run, run_case, wall_forces)
 
 __all__ = ["CACHE", "NEW_CACHE", "SETTINGS", "RESULT_FIELDS", "default_settings", "check_settings", "lammps_input",
            "write_input", "wall_forces", "contact_forces", "run", "ALPHAS", "CASES", "case_key", "run_case",
-           "rebuild_cache", "read_cache", "cached", "main", "LATTICE_CONTACT_TOLERANCE", "REBUILD"]
+           "rebuild_cache", "read_cache", "cached", "main", "LATTICE_CONTACT_TOLERANCE", "REBUILD", "check_target"]
 
 
 def main(argv=None):
@@ -70,18 +69,21 @@ def main(argv=None):
     args = parser.parse_args(argv)
     if args.replace and not args.rebuild_cache:
         parser.error("--replace needs --rebuild-cache (it says where the rebuild writes)")
-    if not (args.rebuild_cache or args.write_input):
+    if not (args.rebuild_cache or args.write_input is not None):
         parser.print_usage(sys.stderr)
         print(f"{parser.prog}: nothing to do: give --rebuild-cache or --write-input FILE (see --help)", file=sys.stderr)
         return 2
-    if args.write_input is not None and not Path(args.write_input).parent.is_dir():
-        parser.error(f"--write-input {args.write_input}: the folder {Path(args.write_input).parent} does not exist")
+    if args.write_input is not None:
+        try:
+            check_target(args.write_input, what="--write-input")
+        except ValueError as error:
+            parser.error(str(error))
     if args.rebuild_cache:
         path = CACHE if args.replace else NEW_CACHE
         results = rebuild_cache(path=path)
         print(f"{len(results)} runs written to {path}" + ("" if args.replace else (
             f", beside the committed {CACHE.name} (unchanged): rerun with --replace to write over it")))
-    if args.write_input:
+    if args.write_input is not None:
         print(write_input(lattice.cell("fcc"), args.write_input))
     return 0
 

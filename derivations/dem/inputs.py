@@ -6,6 +6,7 @@ for the protocol and which sphere sets it takes).
 """
 import difflib
 import math
+import os
 from pathlib import Path
 
 import numpy as np
@@ -14,7 +15,7 @@ from scipy.spatial import cKDTree
 from .. import boundary, lattice, validate
 
 
-__all__ = ["LATTICE_CONTACT_TOLERANCE", "SETTINGS", "check_settings", "default_settings", "lammps_input", "write_input"]
+__all__ = ["LATTICE_CONTACT_TOLERANCE", "SETTINGS", "check_settings", "check_target", "default_settings", "lammps_input", "write_input"]
 
 #: Every setting of the writer and its allowed range: (kind, low, high, low open, high open, what it is).
 SETTINGS = {
@@ -114,6 +115,9 @@ def check_settings(atoms, **settings):
     ij = tree.query_pairs(2 * R + s["overlap"], output_type="ndarray")
     d = np.linalg.norm(atoms.positions[ij[:, 1]] - atoms.positions[ij[:, 0]], axis=1) if len(ij) else np.zeros(0)
     contact = d <= 2 * R * (1 + tol)
+    if not contact.any():
+        raise ValueError(f"the {len(atoms)} spheres have no contacts: the DEM test loads a connected sphere set "
+                         "(e.g. lattice.cell('fcc'), not a single sphere)")
     _check_at_rest(atoms, ij[contact], d[contact], R, s)
     if (~contact).any():
         k = int(np.argmin(np.where(contact, np.inf, d)))
@@ -145,6 +149,11 @@ def default_settings(atoms):
     >>> s["overlap"], s["increment"], s["steps_per_period"]
     (2e-05, 2e-07, 100)
     """
+    from ase import Atoms
+
+    if not isinstance(atoms, Atoms):
+        raise ValueError(f"default_settings takes the ase Atoms of a sphere set (e.g. lattice.cell('fcc')), "
+                         f"not {type(atoms).__name__}")
     R = validate.real(atoms.info.get("R"), "atoms.info['R']", low=0, low_open=True,
                       fix="build the spheres with derivations.lattice or derivations.packing")
     return {
@@ -223,6 +232,24 @@ def lammps_input(atoms, *, rotation="free", **settings):
     return "\n".join(lines) + "\n"
 
 
+def check_target(path, *, what="path"):
+    """A file path to write: a str or Path, not empty, not a directory, in a folder that exists.
+
+    >>> check_target("/nonexistent/in.fcc")
+    Traceback (most recent call last):
+    ...
+    ValueError: path = '/nonexistent/in.fcc': its folder '/nonexistent' does not exist (create it first)
+    """
+    if not isinstance(path, (str, os.PathLike)) or str(path) == "":
+        raise ValueError(f"{what} = {path!r} must be a file name (str or pathlib.Path)")
+    path = Path(path)
+    if path.is_dir():
+        raise ValueError(f"{what} = {str(path)!r} is a directory: give a file name in it")
+    if not path.parent.is_dir():
+        raise ValueError(f"{what} = {str(path)!r}: its folder {str(path.parent)!r} does not exist (create it first)")
+    return path
+
+
 def write_input(atoms, path, *, rotation="free", **settings):
     """Write the LAMMPS input of ``lammps_input`` to ``path`` (atomically): run it with ``mpirun -np N lmp -in path``.
 
@@ -232,10 +259,8 @@ def write_input(atoms, path, *, rotation="free", **settings):
     ...     path.name, path.read_text().count("create_atoms")
     ('in.fcc', 14)
     """
+    path = check_target(path)
     text = lammps_input(atoms, rotation=rotation, **settings)
-    path = Path(path)
-    if not path.parent.is_dir():
-        raise FileNotFoundError(f"{path}: the folder {path.parent} does not exist")
     validate.write_atomically(path, text)
     return path
 

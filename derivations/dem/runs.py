@@ -6,6 +6,7 @@ its schema on load, ``validate.InvalidFile`` naming the file), ``cached`` one re
 """
 import ctypes
 import json
+import math
 import sys
 from functools import lru_cache
 from pathlib import Path
@@ -14,7 +15,7 @@ import numpy as np
 
 from .. import boundary, lattice, validate
 from ..validate import InvalidFile
-from .inputs import SETTINGS, check_settings, lammps_input
+from .inputs import SETTINGS, check_settings, check_target, lammps_input
 
 __all__ = ["ALPHAS", "CACHE", "CASES", "NEW_CACHE", "REBUILD", "RESULT_FIELDS", "cached", "case_key", "contact_forces",
            "read_cache", "rebuild_cache", "run", "run_case", "wall_forces"]
@@ -38,6 +39,12 @@ def _load_lammps():
     return lammps
 
 
+def _check_session(lmp, what):
+    if not (hasattr(lmp, "extract_fix") and hasattr(lmp, "command")):
+        raise ValueError(f"{what} takes a LAMMPS session (lammps.lammps) holding the DEM input, "
+                         f"not {type(lmp).__name__}")
+
+
 def wall_forces(lmp):
     """(F11, F22, F33): the force the high walls exert on their spheres, minus the contact force they cancel.
 
@@ -48,6 +55,7 @@ def wall_forces(lmp):
     >>> wall_forces(lmp).round(9).tolist()  # doctest: +SKIP
     [-0.000169706, -0.000169706, -0.000169706]
     """
+    _check_session(lmp, "wall_forces")
     return np.array([-lmp.extract_fix(f"wall_{name}hi", 0, 1, k) for k, name in enumerate("xyz")])
 
 
@@ -66,6 +74,7 @@ def contact_forces(lmp):
     >>> len(pairs), round(float(forces[:, 0].max()), 9), round(float(forces[:, 1].max()), 9)  # doctest: +SKIP
     (36, 2e-05, 0.0)
     """
+    _check_session(lmp, "contact_forces")
     lmp.command("compute contact_forces all pair/local fx fy fz p1 p2 p3 p10 p11 p12")
     lmp.command("compute contact_pairs all property/local patom1 patom2")
     lmp.command("run 0")
@@ -140,6 +149,16 @@ def case_key(kind, n, rotation, alpha, settings):
     >>> case_key("fcc", 1, "free", 0.5, {})
     '{"alpha": 0.5, "kind": "fcc", "n": 1, "rotation": "free"}'
     """
+    validate.choice(kind, "kind", lattice.KINDS)
+    n = validate.integer(n, "n", low=1)
+    validate.choice(rotation, "rotation", boundary.ROTATION_CHOICES)
+    alpha = validate.real(alpha, "alpha", low=0)  # a float: alpha = 0 and 0.0 are one run
+    if not isinstance(settings, dict):
+        raise ValueError(f"settings = {settings!r} must be a dict of DEM settings (e.g. {{}} or {{'overlap': 0.02}})")
+    for name, value in settings.items():
+        if name not in SETTINGS:
+            raise ValueError(f"unknown setting {name!r}: allowed are {', '.join(sorted(SETTINGS))}")
+        validate.real(value, name)
     return json.dumps({"kind": kind, "n": n, "rotation": rotation, "alpha": alpha, **settings}, sort_keys=True)
 
 
@@ -162,14 +181,13 @@ def rebuild_cache(*, path=CACHE):
     >>> len(rebuild_cache())  # doctest: +SKIP
     40
     """
+    path = check_target(path)
     cases = CASES
     if sys.stderr.isatty():
         from tqdm import tqdm
 
         cases = tqdm(cases, desc="LAMMPS runs")
     results = {case_key(*case): run_case(*case) for case in cases}
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
     validate.write_atomically(path, json.dumps(results, indent=1, sort_keys=True) + "\n")
     return results
 
@@ -198,7 +216,7 @@ def read_cache(*, path=CACHE):
 def _read_cache(path, mtime_ns, size):
     results = validate.read_json(path, fix=f"an object of runs keyed by case_key: rebuild it with {REBUILD}")
     for name, result in results.items():
-        problem = _case_problem(name) or _result_problem(result)
+        problem = _case_problem(name) or _result_problem(result) or _nu_problem(name, result)
         if problem:
             raise InvalidFile(path, f"run {name}: {problem}")
     return results
@@ -246,6 +264,18 @@ def _result_problem(result):
     return None
 
 
+def _nu_problem(name, result):
+    """Whether nu is the ratio of the wall-force increments dF (lateral / (axial + lateral)), or what is wrong."""
+    axis = json.loads(name).get("axis", 0)
+    dF = result["dF"]
+    lateral = (axis + 1) % 3
+    total = dF[axis] + dF[lateral]
+    expected = dF[lateral] / total if total != 0 else math.nan
+    if not abs(result["nu"] - expected) <= 1e-9 * max(1.0, abs(expected)):
+        return f"nu = {result['nu']!r} is not dF[lateral] / (dF[axial] + dF[lateral]) = {expected!r} of its dF"
+    return None
+
+
 def cached(kind, n, rotation, alpha, settings=None, *, path=CACHE):
     """The cached result of one run; rebuild with ``python -m derivations.dem --rebuild-cache``.
 
@@ -253,7 +283,7 @@ def cached(kind, n, rotation, alpha, settings=None, *, path=CACHE):
     >>> round(result["nu"], 6), result["contacts"]
     (0.188122, 36)
     """
-    key = case_key(kind, n, rotation, alpha, settings or {})
+    key = case_key(kind, n, rotation, alpha, {} if settings is None else settings)
     results = read_cache(path=path)
     if key not in results:
         raise KeyError(f"no cached DEM run for {key}: rebuild with {REBUILD}")
