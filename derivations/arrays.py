@@ -16,6 +16,7 @@ when read (``validate.InvalidFile`` names the file and the entry). Rebuild
 """
 import argparse
 import json
+import os
 import sys
 from functools import lru_cache
 from pathlib import Path
@@ -46,6 +47,12 @@ def key(kind, n, rotation, *, alphas=ALPHAS):
     >>> key("fcc", 2, "free", alphas=(0, 1))
     'v1|fcc|n=2|x|rotation=free|walls=frictionless|alphas=0,1'
     """
+    lattice.check_kind(kind)
+    n = validate.integer(n, "n", low=1)
+    validate.choice(rotation, "rotation", ROTATIONS)
+    if isinstance(alphas, str) or not hasattr(alphas, "__len__") or len(alphas) == 0:
+        raise ValueError(f"alphas = {alphas!r} must be a non-empty list of stiffness ratios alpha >= 0")
+    alphas = [validate.real(a, "alpha", low=0) for a in alphas]
     return f"v{VERSION}|{kind}|n={n}|x|rotation={rotation}|walls=frictionless|alphas={','.join(f'{a:g}' for a in alphas)}"
 
 
@@ -58,6 +65,27 @@ def sweep(kind, n, rotation, *, alphas=ALPHAS):
     return solve.octant_problem(lattice.array(kind, n), axis="x", rotation=rotation).sweep(alphas, method="krylov")
 
 
+def _check_target(path):
+    """The cache file to write: a path in an existing folder, not a folder (the rebuild does not create folders)."""
+    if not isinstance(path, (str, os.PathLike)) or str(path) == "":
+        raise ValueError(f"path = {path!r} must be a file path (str or pathlib.Path)")
+    path = Path(path)
+    if path.is_dir():
+        raise ValueError(f"path = {str(path)!r} is a directory: give a file path")
+    if not path.parent.is_dir():
+        raise ValueError(f"path = {str(path)!r}: its folder {str(path.parent)!r} does not exist (create it first)")
+    return path
+
+
+def _check_cached(kind, n, rotation):
+    """kind, n and rotation of a sweep the cache holds (``ARRAYS`` x ``ROTATIONS``), else a ValueError naming them."""
+    validate.choice(kind, "kind", tuple(ARRAYS), fix="the cached arrays are FCC and BCC")
+    n = validate.integer(n, "n", low=1)
+    validate.choice(n, "n", ARRAYS[kind], fix=f"the cached {kind} arrays; compute another with sweep({kind!r}, {n}, ...)")
+    validate.choice(rotation, "rotation", ROTATIONS)
+    return kind, n, rotation
+
+
 def rebuild_cache(*, path=CACHE_FILE, progress=None):
     """Compute every sweep of ``ARRAYS`` x ``ROTATIONS`` and write the cache file (atomically).
 
@@ -66,6 +94,7 @@ def rebuild_cache(*, path=CACHE_FILE, progress=None):
     >>> len(rebuild_cache())  # doctest: +SKIP
     32
     """
+    path = _check_target(path)
     entries = {}
     jobs = [(kind, n, rot) for kind, sizes in ARRAYS.items() for n in sizes for rot in ROTATIONS]
     if progress is None and sys.stderr.isatty():
@@ -76,8 +105,6 @@ def rebuild_cache(*, path=CACHE_FILE, progress=None):
         entries[key(kind, n, rot)] = {"kind": kind, "n": n, "rotation": rot, "alphas": list(ALPHAS),
                                       "nu": [float(x) for x in sweep(kind, n, rot)],
                                       "spheres": lattice.sphere_count(kind, n)}
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
     text = json.dumps({"version": VERSION, "command": REBUILD, "sweeps": entries}, indent=0) + "\n"
     validate.write_atomically(path, text)
     return entries
@@ -90,6 +117,7 @@ def cached(kind, n, rotation, *, path=CACHE_FILE):
     >>> len(alphas), float(alphas[10]), round(float(nu[10]), 6)
     (21, 1.0, 0.019612)
     """
+    kind, n, rotation = _check_cached(kind, n, rotation)
     entries = read_cache(path=path)["sweeps"]
     k = key(kind, n, rotation)
     if k not in entries:
@@ -144,9 +172,9 @@ def _read_cache(path, mtime_ns, size):
         elif not (isinstance(e["nu"], list) and len(e["nu"]) == len(e["alphas"])):
             problem = f"it has {len(e['nu']) if isinstance(e['nu'], list) else 'no list of'} nu for " \
                       f"{len(e['alphas'])} alphas"
-        elif not all(validate.is_real(x) for x in e["nu"]):
-            k = next(k for k, x in enumerate(e["nu"]) if not validate.is_real(x))
-            problem = f"nu at alpha = {e['alphas'][k]} is {e['nu'][k]!r}, not a finite number"
+        elif not all(validate.is_real(x) and -1 < x <= 0.5 + 1e-9 for x in e["nu"]):
+            k = next(k for k, x in enumerate(e["nu"]) if not (validate.is_real(x) and -1 < x <= 0.5 + 1e-9))
+            problem = f"nu at alpha = {e['alphas'][k]} is {e['nu'][k]!r}, not a Poisson's ratio -1 < nu <= 1/2"
         elif name != key(e["kind"], e["n"], e["rotation"], alphas=e["alphas"]):
             problem = f"it is stored under the key of other inputs than its own ({key(e['kind'], e['n'], e['rotation'], alphas=e['alphas'])!r})"
         if problem:
@@ -187,6 +215,9 @@ def fitted_zeta(kind, n, *, rotation="free", alpha_max=2.0, method="linearised")
     (0.8835, 0.8885)
     """
     alphas, nu = cached(kind, n, rotation)
+    smallest = float(alphas[alphas > 0].min())
+    alpha_max = validate.real(alpha_max, "alpha_max", low=smallest,
+                              fix=f"the fit needs a cached alpha in (0, alpha_max]; the smallest is {smallest:g}")
     keep = (alphas > 0) & (alphas <= alpha_max + 1e-12)
     return response.fit_zeta(nu[keep], alphas[keep], kind, method=method)
 
@@ -197,6 +228,8 @@ def smallest_array_with_zeta(kind, threshold, *, rotation="free", alpha_max=2.0)
     >>> smallest_array_with_zeta("bcc", 0.5), smallest_array_with_zeta("fcc", 2.0)
     (3, None)
     """
+    validate.choice(kind, "kind", tuple(ARRAYS), fix="the cached arrays are FCC and BCC")
+    threshold = validate.real(threshold, "threshold")
     for n in ARRAYS[kind]:
         if fitted_zeta(kind, n, rotation=rotation, alpha_max=alpha_max) >= threshold:
             return n
@@ -209,6 +242,14 @@ def boundary_planes(atoms):
     >>> np.bincount(boundary_planes(lattice.array("fcc", 2))).tolist()  # interior, face, edge, corner
     [13, 30, 12, 8]
     """
+    from ase import Atoms
+
+    if not isinstance(atoms, Atoms):
+        raise ValueError(f"boundary_planes takes the ase Atoms of a lattice array (lattice.array), "
+                         f"not {type(atoms).__name__}")
+    if atoms.pbc.any():
+        raise ValueError(f"these spheres are periodic (pbc = {atoms.pbc.tolist()}): a periodic cell has no boundary "
+                         "planes; give lattice.array(kind, n) or lattice.cell(kind)")
     g = lattice.grid_coordinates(atoms)
     return ((g == g.min(axis=0)) | (g == g.max(axis=0))).sum(axis=1)
 

@@ -42,7 +42,7 @@ def test_every_cached_sweep_is_what_the_solver_gives_now(kind, n, rotation):
 def test_cache_holds_exactly_the_listed_sweeps_and_names_its_rebuild():
     entries = json.loads(arrays.CACHE_FILE.read_text())["sweeps"]
     assert sorted(entries) == sorted(arrays.key(*s) for s in SWEEPS)
-    with pytest.raises(KeyError, match="rebuild-cache"):
+    with pytest.raises(ValueError, match="n = 11 is not one of 1, 2, 3, 4, 5, 6, 7, 8"):  # not a cached size
         arrays.cached("fcc", 11, "free")
 
 
@@ -55,3 +55,44 @@ def test_zeta_is_fitted_over_alpha_in_0_2(kind, n):
     assert arrays.fitted_zeta(kind, n) == response.fit_zeta(nu[inside], alphas[inside], kind)
     half = (alphas > 0) & (alphas <= 1)
     assert abs(response.fit_zeta(nu[half], alphas[half], kind) - arrays.fitted_zeta(kind, n)) > 1e-4
+
+
+# ---------------------------------------------------------------- bad input (issue 13)
+
+
+@pytest.mark.parametrize("call, named", [
+    (lambda: arrays.cached("hcp", 1, "free"), "kind = 'hcp'"), (lambda: arrays.cached("sc", 1, "free"), "kind = 'sc'"),
+    (lambda: arrays.cached("fcc", 1, "none"), "rotation = 'none'"), (lambda: arrays.cached("fcc", 9, "free"), "n = 9"),
+    (lambda: arrays.fitted_zeta("sc", 1), "kind = 'sc'"),
+    (lambda: arrays.pointwise_zeta("fcc", 3, rotation="x"), "rotation = 'x'"),
+    (lambda: arrays.fitted_zeta("fcc", 2, alpha_max=0), "alpha_max = 0"),
+    (lambda: arrays.fitted_zeta("fcc", 2, alpha_max=-1), "alpha_max = -1"),
+    (lambda: arrays.fitted_zeta("fcc", 2, alpha_max=float("nan")), "alpha_max = nan"),
+    (lambda: arrays.fitted_zeta("fcc", 2, alpha_max=0.05), "alpha_max = 0.05"),
+    (lambda: arrays.smallest_array_with_zeta("bcc", float("nan")), "threshold = nan"),
+    (lambda: arrays.smallest_array_with_zeta("bcc", "0.9"), "threshold = '0.9'"),
+    (lambda: arrays.key("fcc", 1, "free", alphas=[]), "alphas = \\[\\]"),
+    (lambda: arrays.key("fcc", 1, "free", alphas=[float("nan")]), "alpha = nan"),
+    (lambda: arrays.boundary_planes(lattice.unit_cell("fcc")), "periodic"),
+    (lambda: arrays.boundary_planes("x"), "not str"),
+    (lambda: arrays.rebuild_cache(path="/nonexistent/a.json"), "'/nonexistent' does not exist"),
+])
+def test_bad_arguments_are_refused_by_name(call, named):
+    with pytest.raises(ValueError, match=named):
+        call()
+
+
+def test_valid_edges_are_accepted():
+    assert arrays.cached("fcc", 2.0, "free")[1].shape == (21,)  # a whole float n
+    assert arrays.fitted_zeta("fcc", 2, alpha_max=0.1) > 0  # the smallest cached alpha alone
+    assert arrays.smallest_array_with_zeta("bcc", 2.0) is None
+
+
+def test_a_cached_nu_outside_the_poisson_range_is_named(tmp_path):
+    data = json.loads(arrays.CACHE_FILE.read_text())
+    first = next(iter(data["sweeps"].values()))
+    first["nu"][3] = 5.0
+    path = tmp_path / "arrays.json"
+    path.write_text(json.dumps(data))
+    with pytest.raises(ValueError, match="is 5.0, not a Poisson's ratio"):
+        arrays.read_cache(path=path)
