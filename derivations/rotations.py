@@ -14,7 +14,11 @@ from scipy.sparse.csgraph import connected_components
 
 from . import validate
 
-__all__ = ["clustering", "max_over_rms", "rotation_magnitudes"]
+__all__ = ["MAX_SHUFFLES", "clustering", "max_over_rms", "rotation_magnitudes"]
+
+#: The most random relabellings ``clustering`` draws: each costs a pass over the contacts (about 0.1 ms per
+#: thousand); 10**5 of a 30 000-sphere specimen already take minutes, and the mean is converged long before.
+MAX_SHUFFLES = 10**5
 
 
 def rotation_magnitudes(solution):
@@ -24,7 +28,10 @@ def rotation_magnitudes(solution):
     >>> rotation_magnitudes(SimpleNamespace(rotations=np.array([[3.0, 4.0, 0.0], [0.0, 0.0, 0.0]])))
     array([5., 0.])
     """
-    return np.linalg.norm(solution.rotations, axis=1)
+    if not hasattr(solution, "rotations"):
+        raise ValueError(f"rotation_magnitudes takes a solution with per-sphere rotations (solve(...).rotations), "
+                         f"not {type(solution).__name__}")
+    return np.linalg.norm(validate.finite_array(solution.rotations, "solution.rotations", shape=(None, 3)), axis=1)
 
 
 def max_over_rms(values):
@@ -73,8 +80,16 @@ def clustering(magnitudes, i, j, *, factor=2.0, shuffles=200, seed=0):
         raise ValueError(f"contacts name spheres {min(i.min(), j.min())} to {max(i.max(), j.max())}: "
                          f"they must be 0 to {len(m) - 1}, one per magnitude")
     factor = validate.real(factor, "factor", low=0, low_open=True)
-    shuffles = validate.integer(shuffles, "shuffles", low=1)
+    shuffles = validate.integer(shuffles, "shuffles", low=1, high=MAX_SHUFFLES,
+                                fix="each shuffle is a pass over the contacts; the book uses 200")
+    seed = validate.integer(seed, "seed", low=0, fix="the seed of numpy's default_rng, a whole number >= 0")
+    if not len(i):
+        raise ValueError("there are no contacts (i and j are empty): the fraction of fast spheres touching each "
+                         "other is undefined")
     rms = math.sqrt(float(np.mean(m**2)))
+    if rms == 0:
+        raise ValueError("every rotation is zero: the spheres rotating more than factor x rms are undefined "
+                         "(as for max_over_rms; is rotation prohibited?)")
     fast = m > factor * rms
 
     def neighbour_fraction(mask):

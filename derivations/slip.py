@@ -43,6 +43,9 @@ def contact_increments(solution):
     >>> contact_increments(solution)
     (array([1.]), array([2.]))
     """
+    if not (callable(getattr(solution, "contact_forces", None)) and hasattr(solution, "problem")):
+        raise ValueError(f"contact_increments takes a solution of a loading problem (problem.solve(alpha)), "
+                         f"not {type(solution).__name__}")
     f = solution.contact_forces()
     n = solution.problem.assembly.normals
     fn = np.einsum("mi,mi->m", f, n)
@@ -70,6 +73,12 @@ def slip_free_displacement(dn, dt, f0, *, friction=FRICTION):
     dn, dt, f0 = (validate.finite_array(v, name, shape=(None,)) for v, name in ((dn, "dn"), (dt, "dt"), (f0, "f0")))
     if not (dn.shape == dt.shape == f0.shape):
         raise ValueError(f"dn, dt and f0 must have one entry per contact each; got lengths {len(dn)}, {len(dt)}, {len(f0)}")
+    if not len(dn):
+        raise ValueError("dn, dt and f0 are empty: there are no contacts to slip")
+    for values, name, what in ((dt, "dt", "tangential increment |d_t|"), (f0, "f0", "initial compression")):
+        if not values.min() >= 0:
+            k = int(np.argmin(values))
+            raise ValueError(f"{name}[{k}] = {float(values[k])!r}: a {what} is >= 0")
     critical = dt > friction * dn
     if not critical.any():
         return math.inf, 0
@@ -90,6 +99,12 @@ def slip_check(atoms, *, rotation="free", friction=FRICTION, alpha=1.0):
     ('3.23e-05', 0)
     """
     validate.real(friction, "friction", low=0, low_open=True, fix="a Coulomb friction coefficient, e.g. 0.5")
+    from ase import Atoms
+
+    if not isinstance(atoms, Atoms) or atoms.info.get("kind") != "random":
+        kind = atoms.info.get("kind") if isinstance(atoms, Atoms) else type(atoms).__name__
+        raise ValueError(f"slip_check takes the atoms of a random specimen (loading.specimen_atoms), not {kind!r}: "
+                         "the initial forces are those of the grown radii")
     f0 = initial_normal_forces(atoms, packing.atoms_contacts(atoms))
     problem = uniaxial_problems(atoms, rotation=rotation)[2]
     try:
@@ -98,7 +113,8 @@ def slip_check(atoms, *, rotation="free", friction=FRICTION, alpha=1.0):
         problem.free_memory()
     loaded = f0 > 0
     slips_at_once = ~loaded & (dt > friction * dn)
-    delta, critical = slip_free_displacement(dn[loaded], dt[loaded], f0[loaded], friction=friction)
+    delta, critical = (slip_free_displacement(dn[loaded], dt[loaded], f0[loaded], friction=friction)
+                       if loaded.any() else (math.inf, 0))  # every contact touching (g = 0): none compressed
     height = 1.0 if atoms.pbc.all() else float(np.diff(atoms.info["wall_planes"], axis=1).ravel()[2])
     return {"strain": delta / height, "critical": critical, "loaded": int(loaded.sum()),
             "touching": int((~loaded).sum()), "touching_slip": int(slips_at_once.sum()),

@@ -32,3 +32,27 @@ def test_clustering_of_apart_fast_spheres_finds_no_cluster():
     m[[3, 12]] = 10.0
     c = rotations.clustering(m, i, j)
     assert c["count"] == 2 and c["neighbour_fraction"] == 0.0 and c["largest_cluster"] == 1
+
+
+# ---------------------------------------------------------------- bad input (issue 13)
+
+CHAIN_I, CHAIN_J = np.arange(19), np.arange(1, 20)
+
+
+@pytest.mark.parametrize("call, named", [
+    (lambda: rotations.rotation_magnitudes("x"), "not str"),
+    (lambda: rotations.clustering(np.ones(20), CHAIN_I, CHAIN_J, seed="a"), "seed = 'a'"),
+    (lambda: rotations.clustering(np.ones(20), CHAIN_I, CHAIN_J, seed=-1), "seed = -1"),
+    (lambda: rotations.clustering(np.ones(20), CHAIN_I, CHAIN_J, shuffles=10**9), "shuffles = 1000000000"),
+    (lambda: rotations.clustering(np.ones(20), [], []), "no contacts"),
+    (lambda: rotations.clustering(np.zeros(20), CHAIN_I, CHAIN_J), "every rotation is zero"),
+    (lambda: rotations.max_over_rms(np.zeros(20)), "every rotation is zero"),
+])
+def test_bad_arguments_are_refused_by_name(call, named):
+    with pytest.raises(ValueError, match=named):
+        call()
+
+
+def test_the_largest_shuffle_count_is_accepted():
+    c = rotations.clustering(np.ones(3), [0, 1], [1, 2], shuffles=rotations.MAX_SHUFFLES, seed=0)
+    assert c["count"] == 0

@@ -41,3 +41,26 @@ def test_contact_increments_of_unequal_length_or_nan_are_refused():
         slip.slip_free_displacement([1.0, 2.0], [2.0], [1.0])
     with pytest.raises(ValueError, match="dt"):
         slip.slip_free_displacement([1.0], [float("nan")], [1.0])
+
+
+# ---------------------------------------------------------------- bad input (issue 13)
+
+
+@pytest.mark.parametrize("call, named", [
+    (lambda: slip.slip_free_displacement([1.0], [2.0], [-1.0]), "f0\\[0\\] = -1.0"),
+    (lambda: slip.slip_free_displacement([1.0], [-1.0], [1.0]), "dt\\[0\\] = -1.0"),
+    (lambda: slip.slip_free_displacement([], [], []), "empty"),
+    (lambda: slip.contact_increments("x"), "not str"),
+    (lambda: slip.slip_check("x"), "not 'str'"),
+])
+def test_bad_arguments_are_refused_by_name(call, named):
+    with pytest.raises(ValueError, match=named):
+        call()
+
+
+def test_a_lattice_cell_is_not_a_random_specimen():
+    from derivations import lattice
+
+    with pytest.raises(ValueError, match="random specimen.*not 'fcc'"):
+        slip.slip_check(lattice.cell("fcc"))
+    assert slip.slip_free_displacement([1.0], [0.0], [0.0]) == (math.inf, 0)  # the valid edge f0 = 0, dt = 0
