@@ -19,6 +19,7 @@ import io
 import json
 import math
 import numbers
+import os
 import sys
 from collections import Counter
 from dataclasses import asdict
@@ -38,6 +39,28 @@ __all__ = ["Claim", "Check", "Checks", "Unchecked", "claims", "claim", "agrees",
            "format_value", "latex_value", "claim_target", "STATUS_BADGES", "main", "CLAIMS_FILE", "STATUSES", "CHECKED_STATUSES", "KINDS", "CSV_COLUMNS",
            "expected_type", "check_value_type"]
 
+def _check_entry(entry, what):
+    if not isinstance(entry, Claim):
+        raise ValueError(f"{what} takes a ledger entry (ledger.claim('count-fcc-cell')), not {type(entry).__name__}")
+    return entry
+
+
+def _check_given(entry, given):
+    """``given`` None or a dict of symbols of the claim's stated formula, else a ValueError naming them."""
+    if given is None:
+        return None
+    if not isinstance(given, dict):
+        raise ValueError(f"{entry.id}: given = {given!r} must be a dict of the stated formula's parameters, e.g. {{'xi': 0}}")
+    if given and entry.kind != "exact":
+        raise ValueError(f"{entry.id}: 'given' applies to exact claims only")
+    symbols = sorted(str(x) for x in entry.value.free_symbols) if entry.kind == "exact" else []
+    unknown = [k for k in given if str(k) not in NAMESPACE or str(k) not in symbols]
+    if unknown:
+        raise ValueError(f"{entry.id}: given names {unknown}, which the stated formula {entry.stated!r} does not have; "
+                         f"its symbols are {symbols}")
+    return given
+
+
 def agrees(entry, computed, given=None):
     """Whether a computed value reproduces the stated one: exactly (sympy), or within the tolerance.
 
@@ -48,10 +71,10 @@ def agrees(entry, computed, given=None):
     >>> agrees(claim("s22-bcc-precomp-001"), 0.5076), agrees(claim("s22-bcc-precomp-001"), 0.51)
     (True, False)
     """
+    _check_entry(entry, "agrees")
+    given = _check_given(entry, given)
     stated = entry.value
     if given:
-        if entry.kind != "exact":
-            raise ValueError(f"{entry.id}: 'given' applies to exact claims only")
         stated = stated.subs({NAMESPACE[str(k)]: v for k, v in given.items()})
     if entry.kind == "exact":
         computed = sympy.sympify(computed)
@@ -71,6 +94,7 @@ def expected_type(entry):
     >>> expected_type(claim("appA-eq-a14")), expected_type(claim("count-bcc-cell"))
     ('a bool (True or False)', 'a whole number (int)')
     """
+    _check_entry(entry, "expected_type")
     if entry.kind == "exact":
         return "an exact value (a sympy expression or a finite number; a float never agrees)"
     if entry.kind == "number":
@@ -102,6 +126,7 @@ def check_value_type(entry, computed):
     ...
     ValueError: appA-eq-a14: computed value 1 (int) is not a bool (True or False), as a claim stated as True needs
     """
+    _check_entry(entry, "check_value_type")
     ok = True
     if entry.kind == "claim":
         ok = _is_bool(computed) if isinstance(entry.stated, bool) else isinstance(computed, str)
@@ -145,8 +170,7 @@ def check(claim_id, computed, given=None):
         raise AssertionError(f"{claim_id} is marked {entry.status!r} in the ledger: mark it reproduced, by construction "
                              "or differs first")
     check_value_type(entry, computed)
-    if given is not None and not isinstance(given, dict):
-        raise ValueError(f"{claim_id}: given = {given!r} must be a dict of the stated formula's parameters, e.g. {{'xi': 0}}")
+    _check_given(entry, given)
     ok = agrees(entry, computed, given)
     result = Check.of(entry, computed, given)
     line = result.line()
@@ -232,6 +256,12 @@ def status_counts():
     return {s: counts.get(s, 0) for s in STATUSES}
 
 
+def _check_ids(ids):
+    if isinstance(ids, str) or not hasattr(ids, "__iter__"):
+        raise ValueError(f"ids = {ids!r} must be a list of claim ids (e.g. ['count-fcc-cell']), not a single string")
+    return list(ids)
+
+
 def entries_with_values(*, values=None, ids=None):
     """Every entry (or those of ``ids``) as a dict with its stated value and, where the package computes it, the computed one.
 
@@ -247,7 +277,7 @@ def entries_with_values(*, values=None, ids=None):
     """
     from .claims import REGISTRY
 
-    wanted = list(claims()) if ids is None else [claim(i).id for i in ids]
+    wanted = list(claims()) if ids is None else [claim(i).id for i in _check_ids(ids)]
     values = _checked_values(values, [i for i in wanted if i in REGISTRY])
     out = []
     for entry in (claims()[i] for i in wanted):
@@ -277,6 +307,9 @@ def chapter_title(notebook, *, root=ROOT):
     >>> chapter_title("notebooks/99-not-written.ipynb") is None
     True
     """
+    for value, name in ((notebook, "notebook"), (root, "root")):
+        if not isinstance(value, (str, os.PathLike)) or str(value) == "":
+            raise ValueError(f"{name} = {value!r} must be a path (e.g. 'notebooks/01-cubic-cells-without-rotation.ipynb')")
     path = Path(root) / notebook
     if not path.exists():
         return None
@@ -299,7 +332,7 @@ def computed_values(*, ids=None):
     """
     from .claims import REGISTRY
 
-    wanted = claims() if ids is None else [claim(i).id for i in ids]
+    wanted = claims() if ids is None else [claim(i).id for i in _check_ids(ids)]
     return {i: compute(i) for i in wanted if i in REGISTRY}
 
 

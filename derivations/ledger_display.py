@@ -79,6 +79,12 @@ def claim_target(claim_id):
     >>> claim_target("s21-fcc-xi")
     'claim-s21-fcc-xi'
     """
+    from .paper import claim  # paper does not import this module
+
+    try:
+        claim(claim_id)
+    except KeyError as error:
+        raise ValueError(str(error).strip('"')) from None
     return f"claim-{claim_id}"
 
 

@@ -32,6 +32,8 @@ __all__ = ["CLAIMS_FILE", "END_MARKER", "FIELDS", "KINDS", "STATUSES", "CHECKED_
            "end_marker"]
 
 CLAIMS_FILE = Path(__file__).with_name("data") / "claims.yaml"
+#: The repository root: the notebooks of the package's own claims.yaml are named relative to it.
+_REPOSITORY = Path(__file__).resolve().parents[1]
 #: reproduced: the check could fail and does not; by construction: the value is compared and agrees, but the
 #: check cannot fail (it counts our own inputs or compares a value with one derived from itself; the reason says
 #: why); differs: the computation disagrees; not reproducible here / pending: not computed (with the reason).
@@ -176,9 +178,12 @@ def claims(path=CLAIMS_FILE):
     if len(entries) != int(marker.group(1)):
         raise InvalidFile(path, f"holds {len(entries)} entries but its last line declares {marker.group(1)}: "
                                 "entries were lost or added without updating the count")
+    own = path.resolve() == CLAIMS_FILE.resolve()  # the package's own ledger: its notebooks are in the repository
     out, seen = {}, {}
     for position, entry in enumerate(entries):
         problem = _entry_problem(entry, position, seen)
+        if problem is None and own and not (_REPOSITORY / entry["notebook"]).is_file():
+            problem = f"entry {position} ({entry['id']!r}): notebook {entry['notebook']!r} does not exist in {_REPOSITORY}"
         if problem:
             raise InvalidFile(path, problem)
         seen[entry["id"]] = position

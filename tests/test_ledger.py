@@ -494,3 +494,40 @@ def test_json_and_csv_refuse_values_that_lack_claims_and_accept_a_subset():
         ledger.csv_table(statuses="differs")
     rows = json.loads(ledger.json_text(values={"count-bcc-cell": (9, None)}, ids=["count-bcc-cell", "s3-suiker-voigt"]))
     assert [(r["id"], r["computed"]) for r in rows] == [("count-bcc-cell", "9"), ("s3-suiker-voigt", None)]
+
+
+# ---------------------------------------------------------------- bad input (issue 13)
+
+
+@pytest.mark.parametrize("call, named", [
+    (lambda: ledger.claim_target("nope"), "no claim 'nope'"),
+    (lambda: ledger.agrees(None, 1), "not NoneType"),
+    (lambda: ledger.expected_type({}), "not dict"),
+    (lambda: ledger.check_value_type(None, 1), "not NoneType"),
+    (lambda: ledger.check("eq1-fcc-C1", 1, given={"zz": 1}), "given names \\['zz'\\]"),
+    (lambda: ledger.json_text(ids="count-fcc-cell"), "ids = 'count-fcc-cell'"),
+    (lambda: ledger.computed_values(ids="count-fcc-cell"), "ids = 'count-fcc-cell'"),
+    (lambda: ledger.chapter_title(None), "notebook = None"),
+])
+def test_bad_arguments_are_refused_by_name(call, named):
+    with pytest.raises(ValueError, match=named):
+        call()
+
+
+def test_the_packages_claims_must_name_existing_notebooks(tmp_path, monkeypatch):
+    from derivations import paper
+
+    text = paper.CLAIMS_FILE.read_text().replace("notebooks/01-cubic-cells-without-rotation.ipynb",
+                                                 "notebooks/01-not-there.ipynb", 1)
+    copy = tmp_path / "claims.yaml"
+    copy.write_text(text)
+    assert len(paper.claims(copy)) == len(paper.claims())  # another file's notebooks are not looked for
+    monkeypatch.setattr(paper, "CLAIMS_FILE", copy)  # as if it were the package's own
+    paper.claims.cache_clear()
+    try:
+        with pytest.raises(ValueError, match="notebook 'notebooks/01-not-there.ipynb' does not exist"):
+            paper.claims(copy)
+    finally:
+        monkeypatch.undo()
+        paper.claims.cache_clear()
+    assert ledger.claim_target("count-fcc-cell") == "claim-count-fcc-cell"
