@@ -1,5 +1,7 @@
 """The paper's arrays (Figs. 3 and 5): rotation at edges and corners, the zeta fits, and every cached sweep recomputed."""
 import json
+import tempfile
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -59,6 +61,9 @@ def test_zeta_is_fitted_over_alpha_in_0_2(kind, n):
 
 # ---------------------------------------------------------------- bad input (issue 13)
 
+#: A folder that does not exist (in a fresh temporary folder: no other run can have created it).
+MISSING = Path(tempfile.mkdtemp()) / "missing"
+
 
 @pytest.mark.parametrize("call, named", [
     (lambda: arrays.cached("hcp", 1, "free"), "kind = 'hcp'"), (lambda: arrays.cached("sc", 1, "free"), "kind = 'sc'"),
@@ -75,7 +80,7 @@ def test_zeta_is_fitted_over_alpha_in_0_2(kind, n):
     (lambda: arrays.key("fcc", 1, "free", alphas=[float("nan")]), "alpha = nan"),
     (lambda: arrays.boundary_planes(lattice.unit_cell("fcc")), "periodic"),
     (lambda: arrays.boundary_planes("x"), "not str"),
-    (lambda: arrays.rebuild_cache(path="/nonexistent/a.json"), "'/nonexistent' does not exist"),
+    (lambda: arrays.rebuild_cache(path=MISSING / "a.json"), "missing' does not exist"),
 ])
 def test_bad_arguments_are_refused_by_name(call, named):
     with pytest.raises(ValueError, match=named):

@@ -400,7 +400,7 @@ def exit_status(main, argv):
     (arrays.main, ["--replace"], "--replace needs --rebuild-cache"),
     (dem.main, ["--rebuild"], "unrecognized arguments: --rebuild"),
     (dem.main, ["--replace"], "--replace needs --rebuild-cache"),
-    (dem.main, ["--write-input", "/nonexistent-folder/in.fcc"], "the folder /nonexistent-folder does not exist"),
+    (dem.main, ["--write-input", "/nonexistent-folder/in.fcc"], "folder '/nonexistent-folder' does not exist"),
 ])
 def test_command_line_misuse_exits_2_with_a_message(monkeypatch, capsys, main, argv, message):
     for module in (measurements, packing, arrays, dem):
@@ -597,7 +597,7 @@ def test_write_input_is_atomic_and_names_a_missing_folder(tmp_path):
     with pytest.raises(ValueError, match="damping_ratio"):
         dem.write_input(lattice.cell("fcc"), path, damping_ratio=-1)
     assert path.read_text() == dem.lammps_input(lattice.cell("sc"))  # the refused write left the file alone
-    with pytest.raises(FileNotFoundError, match="no-folder"):
+    with pytest.raises(ValueError, match="no-folder' does not exist"):
         dem.write_input(lattice.cell("sc"), tmp_path / "no-folder" / "sc.in")
 
 

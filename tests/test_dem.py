@@ -1,5 +1,7 @@
 """The LAMMPS input, its run and cache (the pre-compressed cell's linearisation is tests/test_precompression.py)."""
 import json
+import tempfile
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -104,6 +106,9 @@ def test_dem_agreement_tolerance_is_not_trivially_met():
 
 # ---------------------------------------------------------------- bad input (issue 13)
 
+#: A folder that does not exist (in a fresh temporary folder: no other run can have created it).
+MISSING = Path(tempfile.mkdtemp()) / "missing"
+
 
 @pytest.mark.parametrize("call, named", [
     (lambda: dem.lammps_input(lattice.cell("fcc")[[0]]), "1 spheres have no contacts"),
@@ -119,7 +124,7 @@ def test_dem_agreement_tolerance_is_not_trivially_met():
     (lambda: dem.cached("fcc", 1, "free", 0.25, settings={"zz": 1}), "unknown setting 'zz'"),
     (lambda: dem.cached("fcc", 1, "free", float("nan")), "alpha = nan"),
     (lambda: dem.cached("hcp", 1, "free", 0.5), "kind = 'hcp'"),
-    (lambda: dem.rebuild_cache(path="/nonexistent/d.json"), "'/nonexistent' does not exist"),
+    (lambda: dem.rebuild_cache(path=MISSING / "d.json"), "missing' does not exist"),
 ])
 def test_bad_arguments_are_refused_by_name(call, named):
     with pytest.raises(ValueError, match=named):

@@ -1,6 +1,8 @@
 """The measurement cache of Section 4 (measure, store, read back, summarise), its command line, chapter 10's claims."""
 import hashlib
 import json
+import tempfile
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -117,6 +119,9 @@ def test_section4_claims_recompute(claim_id):
 
 # ------------------------------------------------------------------ bad input (issue 13)
 
+#: A folder that does not exist (in a fresh temporary folder: no other run can have created it).
+MISSING = Path(tempfile.mkdtemp()) / "missing"
+
 
 @pytest.mark.parametrize("call, named", [
     (lambda: M.key("box-3430-s1", -1), "g = -1"), (lambda: M.key(None, 0.02), "configuration = None"),
@@ -124,14 +129,14 @@ def test_section4_claims_recompute(claim_id):
     (lambda: M.six(g=float("nan")), "g = nan"), (lambda: M.six(g=0.03), "g = 0.03"),
     (lambda: M.statistics("nope", 0.02), "configuration = 'nope'"),
     (lambda: M.summary({}), "lacks the fields"), (lambda: M.summary("x"), "not str"),
-    (lambda: M.store_rotations("nope", 0.02, [1.0], path="/nonexistent/r.npz"), "configuration = 'nope'"),
-    (lambda: M.store_rotations("box-3430-s1", 0.02, [1.0, 2.0], path="/nonexistent/r.npz"), "hold 2 values.*3403"),
+    (lambda: M.store_rotations("nope", 0.02, [1.0], path=MISSING / "r.npz"), "configuration = 'nope'"),
+    (lambda: M.store_rotations("box-3430-s1", 0.02, [1.0, 2.0], path=MISSING / "r.npz"), "hold 2 values.*3403"),
     (lambda: M.measure("box-3430-s1", 0.02, alphas=[]), "must include alpha = 1"),
     (lambda: M.measure("box-3430-s1", 0.02, alphas=[0.5]), "must include alpha = 1"),
     (lambda: M.measure("box-3430-s1", 0.02, alphas=[-1, 1]), "alpha = -1"),
     (lambda: M.measure("box-3430-s1", 0.02, alphas=[float("nan"), 1]), "alpha = nan"),
     (lambda: M.rebuild_cache(only="box-3430-s1"), "only = 'box-3430-s1'"),
-    (lambda: M.rebuild_cache(path="/nonexistent/m.json"), "'/nonexistent' does not exist"),
+    (lambda: M.rebuild_cache(path=MISSING / "m.json"), "missing' does not exist"),
 ])
 def test_bad_arguments_are_refused_by_name(call, named):
     with pytest.raises(ValueError, match=named):

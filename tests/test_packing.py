@@ -1,5 +1,7 @@
 """Random packings (Section 4): generation, protocol, rattlers, overlaps, walls, fabric, stored specimens."""
 import math
+import tempfile
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -203,6 +205,9 @@ def test_stored_specimens_match_their_recorded_statistics():
 
 # ------------------------------------------------------------------ bad input (issue 13)
 
+#: A folder that does not exist (in a fresh temporary folder: no other run can have created it).
+MISSING = Path(tempfile.mkdtemp()) / "missing"
+
 STACK = 1.0 + 2.0 * np.indices((2, 2, 2)).reshape(3, 8).T
 
 
@@ -264,7 +269,7 @@ def test_a_specimen_checks_its_configuration_and_growth():
     (lambda: packing.load_configuration("../specimens/box-3430-s1"), "'../specimens/box-3430-s1'"),
     (lambda: packing.read_configuration(None), "path = None"), (lambda: packing.read_configuration(123), "path = 123"),
     (lambda: packing.stored_specimens(index_file=None), "index_file = None"),
-    (lambda: packing.write_index(index_file="/nonexistent/i.json"), "'/nonexistent' does not exist"),
+    (lambda: packing.write_index(index_file=MISSING / "i.json"), "missing' does not exist"),
     (lambda: packing.rebuild(names="box-3430-s1"), "names = 'box-3430-s1'"),
 ])
 def test_bad_arguments_are_refused_by_name(call, named):

@@ -225,6 +225,7 @@ def save_configuration(config, *, directory=SPECIMEN_DIR):
 
     if not isinstance(config, Configuration):
         raise ValueError(f"save_configuration takes a packing.Configuration, not {type(config).__name__}")
+    validate.finite_array(config.positions, "positions", shape=(config.n, 3))  # an array changed in place since
     directory = _check_path(directory, "directory")
     directory.mkdir(parents=True, exist_ok=True)
     path = directory / f"{config.name}.npz"
