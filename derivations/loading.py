@@ -117,7 +117,11 @@ def sweep_wall_forces(solutions):
     >>> sweep_wall_forces([[None, solution]])
     [[None, [-1.0, -1.0, -9.0]]]
     """
-    return [[None if s is None else list(s.wall_forces()) for s in row] for row in solutions]
+    rows = [row for row in solutions] if not isinstance(solutions, (str, bytes)) else None
+    if rows is None or not all(isinstance(row, (list, tuple)) and all(s is None or hasattr(s, "wall_forces") for s in row)
+                               for row in rows):
+        raise ValueError("solutions: expected solve_all's rows of solutions (or None), one row per load")
+    return [[None if s is None else list(s.wall_forces()) for s in row] for row in rows]
 
 
 def lateral_ratios(forces, *, axis):
@@ -152,11 +156,24 @@ def lateral_poisson_ratios(forces):
            [0.1 , 0.25],
            [0.1 , 0.25]])
     """
-    F = np.asarray(forces, float)
+    try:
+        F = np.asarray(forces, float)
+    except (TypeError, ValueError):
+        raise ValueError("forces: expected sweep_wall_forces' (3 loads, alphas, 3) wall forces, with no None") from None
+    if F.ndim != 3 or F.shape[0] != 3 or F.shape[2] != 3:
+        raise ValueError(f"forces has shape {F.shape}: (3 loads, alphas, 3 wall forces) is needed")
     out = np.empty((3, 2, F.shape[1]))
     for k in range(3):
         out[k] = lateral_ratios([F[k, :, m] for m in range(3)], axis=k)
     return out
+
+
+def _row_forces(row, rotation):
+    """A measurement row's wall forces and alphas, or a ValueError saying the row is not one."""
+    key = f"forces_{boundary.check_rotation(rotation)}"
+    if not isinstance(row, dict) or key not in row or "alphas" not in row:
+        raise ValueError(f"row: expected a stored measurement (measurements.cached) with 'alphas' and {key!r}")
+    return row[key]
 
 
 def stressed(row, *, rotation="free"):
@@ -169,7 +186,7 @@ def stressed(row, *, rotation="free"):
     >>> stressed({"alphas": [0.0, 1.0], "forces_free": loads})
     array([False,  True])
     """
-    forces = row[f"forces_{boundary.check_rotation(rotation)}"]
+    forces = _row_forces(row, rotation)
     scale = max(abs(f) for load in forces for at in load if at is not None for f in at)
     return np.array([all(forces[k][m] is not None and max(abs(f) for f in forces[k][m]) > NO_STRESS * scale
                          for k in range(3)) for m in range(len(row["alphas"]))])
@@ -185,6 +202,7 @@ def measured_ratios(row, *, rotation="free"):
     >>> float(alphas[0]), nu.shape  # alpha = 0 left out: the jammed network carries no stress there
     (0.1, (6, 20))
     """
+    _row_forces(row, rotation)
     a = np.array(row["alphas"])
     use = stressed(row, rotation=rotation)
     forces = row[f"forces_{rotation}"]

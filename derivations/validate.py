@@ -141,6 +141,8 @@ def finite_array(value, name, *, shape=None, fix=None):
     ...
     ValueError: positions must be finite: entry (0, 1) is nan
     """
+    if isinstance(value, (str, bytes)) or (isinstance(value, (list, tuple)) and any(isinstance(v, str) for v in value)):
+        raise ValueError(f"{name} must be an array of numbers; got text{_fix(fix)}")
     try:
         a = np.asarray(value, dtype=float)
     except (TypeError, ValueError):
@@ -220,6 +222,8 @@ def write_atomically(path, data):
     >>> write_atomically(target, "{}\\n") == target, target.read_text()
     (True, '{}\\n')
     """
+    if not (callable(data) or isinstance(data, (str, bytes))):
+        raise ValueError(f"data: str, bytes or a function writing to a binary file; got {type(data).__name__}")
     path = Path(path)
     handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     try:

@@ -274,3 +274,16 @@ def test_review_findings_in_the_stages_are_refused_with_their_names():
     assert len(lattice.cell("fcc", R=sympy.Rational(1, 2))) == 14  # a sympy number radius builds spheres
     line = fitting.line_fit([1e200, 2e200], [1.0, 3.0])  # data of any magnitude: the same line, rescaled
     assert line.slope == pytest.approx(2e-200) and line.r2 == pytest.approx(1.0)
+
+
+def test_rows_and_sweeps_of_the_wrong_shape_are_named():
+    from derivations import validate
+
+    for call, message in [(lambda: loading.sweep_wall_forces("x"), "expected solve_all's rows"),
+                          (lambda: loading.measured_ratios({}), "expected a stored measurement"),
+                          (lambda: loading.stressed({}), "expected a stored measurement"),
+                          (lambda: loading.lateral_poisson_ratios([[None]]), "forces has shape \\(1, 1\\)"),
+                          (lambda: validate.write_atomically("unused", 123), "data: str, bytes or a function"),
+                          (lambda: validate.finite_array(["1"], "q"), "q must be an array of numbers; got text")]:
+        with pytest.raises(ValueError, match=message):
+            call()
