@@ -16,7 +16,6 @@ when read (``validate.InvalidFile`` names the file and the entry). Rebuild
 """
 import argparse
 import json
-import os
 import sys
 from functools import lru_cache
 from pathlib import Path
@@ -65,18 +64,6 @@ def sweep(kind, n, rotation, *, alphas=ALPHAS):
     return solve.octant_problem(lattice.array(kind, n), axis="x", rotation=rotation).sweep(alphas, method="krylov")
 
 
-def _check_target(path):
-    """The cache file to write: a path in an existing folder, not a folder (the rebuild does not create folders)."""
-    if not isinstance(path, (str, os.PathLike)) or str(path) == "":
-        raise ValueError(f"path = {path!r} must be a file path (str or pathlib.Path)")
-    path = Path(path)
-    if path.is_dir():
-        raise ValueError(f"path = {str(path)!r} is a directory: give a file path")
-    if not path.parent.is_dir():
-        raise ValueError(f"path = {str(path)!r}: its folder {str(path.parent)!r} does not exist (create it first)")
-    return path
-
-
 def _check_cached(kind, n, rotation):
     """kind, n and rotation of a sweep the cache holds (``ARRAYS`` x ``ROTATIONS``), else a ValueError naming them."""
     validate.choice(kind, "kind", tuple(ARRAYS), fix="the cached arrays are FCC and BCC")
@@ -94,7 +81,7 @@ def rebuild_cache(*, path=CACHE_FILE, progress=None):
     >>> len(rebuild_cache())  # doctest: +SKIP
     32
     """
-    path = _check_target(path)
+    path = validate.file_target(path)
     entries = {}
     jobs = [(kind, n, rot) for kind, sizes in ARRAYS.items() for n in sizes for rot in ROTATIONS]
     if progress is None and sys.stderr.isatty():

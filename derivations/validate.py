@@ -24,7 +24,7 @@ from pathlib import Path
 import numpy as np
 
 __all__ = ["InvalidFile", "choice", "finite_array", "integer", "is_count", "is_real", "read_json", "real",
-           "write_atomically"]
+           "file_target", "write_atomically"]
 
 
 class InvalidFile(ValueError):
@@ -209,6 +209,26 @@ def is_count(value):
     (True, False, False)
     """
     return isinstance(value, int) and not isinstance(value, bool) and value >= 0
+
+
+def file_target(path, *, name="path"):
+    """The file a writer is to write: a path (str or ``PathLike``) in an existing folder, not a folder itself.
+
+    Writers do not create folders: a mistyped folder is an error, not a new directory.
+
+    >>> file_target("/nonexistent/in.fcc")
+    Traceback (most recent call last):
+    ...
+    ValueError: path = '/nonexistent/in.fcc': its folder '/nonexistent' does not exist (create it first)
+    """
+    if not isinstance(path, (str, os.PathLike)) or str(path) == "":
+        raise ValueError(f"{name} = {path!r} must be a file path (str or pathlib.Path)")
+    path = Path(path)
+    if path.is_dir():
+        raise ValueError(f"{name} = {str(path)!r} is a directory: give a file path")
+    if not path.parent.is_dir():
+        raise ValueError(f"{name} = {str(path)!r}: its folder {str(path.parent)!r} does not exist (create it first)")
+    return path
 
 
 def write_atomically(path, data):

@@ -39,14 +39,14 @@ and its net force named, as are a periodic specimen (no walls) and unequal radii
 import argparse
 import sys
 
-from .. import lattice
-from .inputs import LATTICE_CONTACT_TOLERANCE, SETTINGS, check_settings, check_target, default_settings, lammps_input, write_input
+from .. import lattice, validate
+from .inputs import LATTICE_CONTACT_TOLERANCE, SETTINGS, check_settings, default_settings, lammps_input, write_input
 from .runs import (ALPHAS, CACHE, CASES, NEW_CACHE, REBUILD, RESULT_FIELDS, cached, case_key, contact_forces, read_cache,
                    rebuild_cache, run, run_case, wall_forces)
 
 __all__ = ["CACHE", "NEW_CACHE", "SETTINGS", "RESULT_FIELDS", "default_settings", "check_settings", "lammps_input",
            "write_input", "wall_forces", "contact_forces", "run", "ALPHAS", "CASES", "case_key", "run_case",
-           "rebuild_cache", "read_cache", "cached", "main", "LATTICE_CONTACT_TOLERANCE", "REBUILD", "check_target"]
+           "rebuild_cache", "read_cache", "cached", "main", "LATTICE_CONTACT_TOLERANCE", "REBUILD"]
 
 
 def main(argv=None):
@@ -75,7 +75,7 @@ def main(argv=None):
         return 2
     if args.write_input is not None:
         try:
-            check_target(args.write_input, what="--write-input")
+            validate.file_target(args.write_input, name="--write-input")
         except ValueError as error:
             parser.error(str(error))
     if args.rebuild_cache:

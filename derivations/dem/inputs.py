@@ -6,8 +6,6 @@ for the protocol and which sphere sets it takes).
 """
 import difflib
 import math
-import os
-from pathlib import Path
 
 import numpy as np
 from scipy.spatial import cKDTree
@@ -15,7 +13,7 @@ from scipy.spatial import cKDTree
 from .. import boundary, lattice, validate
 
 
-__all__ = ["LATTICE_CONTACT_TOLERANCE", "SETTINGS", "check_settings", "check_target", "default_settings", "lammps_input", "write_input"]
+__all__ = ["LATTICE_CONTACT_TOLERANCE", "SETTINGS", "check_settings", "default_settings", "lammps_input", "write_input"]
 
 #: Every setting of the writer and its allowed range: (kind, low, high, low open, high open, what it is).
 SETTINGS = {
@@ -232,34 +230,17 @@ def lammps_input(atoms, *, rotation="free", **settings):
     return "\n".join(lines) + "\n"
 
 
-def check_target(path, *, what="path"):
-    """A file path to write: a str or Path, not empty, not a directory, in a folder that exists.
-
-    >>> check_target("/nonexistent/in.fcc")
-    Traceback (most recent call last):
-    ...
-    ValueError: path = '/nonexistent/in.fcc': its folder '/nonexistent' does not exist (create it first)
-    """
-    if not isinstance(path, (str, os.PathLike)) or str(path) == "":
-        raise ValueError(f"{what} = {path!r} must be a file name (str or pathlib.Path)")
-    path = Path(path)
-    if path.is_dir():
-        raise ValueError(f"{what} = {str(path)!r} is a directory: give a file name in it")
-    if not path.parent.is_dir():
-        raise ValueError(f"{what} = {str(path)!r}: its folder {str(path.parent)!r} does not exist (create it first)")
-    return path
-
-
 def write_input(atoms, path, *, rotation="free", **settings):
     """Write the LAMMPS input of ``lammps_input`` to ``path`` (atomically): run it with ``mpirun -np N lmp -in path``.
 
     >>> import tempfile
+    >>> from pathlib import Path
     >>> with tempfile.TemporaryDirectory() as folder:
     ...     path = write_input(lattice.cell("fcc"), Path(folder) / "in.fcc")
     ...     path.name, path.read_text().count("create_atoms")
     ('in.fcc', 14)
     """
-    path = check_target(path)
+    path = validate.file_target(path)
     text = lammps_input(atoms, rotation=rotation, **settings)
     validate.write_atomically(path, text)
     return path

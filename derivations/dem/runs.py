@@ -15,7 +15,7 @@ import numpy as np
 
 from .. import boundary, lattice, validate
 from ..validate import InvalidFile
-from .inputs import SETTINGS, check_settings, check_target, lammps_input
+from .inputs import SETTINGS, check_settings, lammps_input
 
 __all__ = ["ALPHAS", "CACHE", "CASES", "NEW_CACHE", "REBUILD", "RESULT_FIELDS", "cached", "case_key", "contact_forces",
            "read_cache", "rebuild_cache", "run", "run_case", "wall_forces"]
@@ -181,7 +181,7 @@ def rebuild_cache(*, path=CACHE):
     >>> len(rebuild_cache())  # doctest: +SKIP
     40
     """
-    path = check_target(path)
+    path = validate.file_target(path)
     cases = CASES
     if sys.stderr.isatty():
         from tqdm import tqdm

@@ -19,12 +19,10 @@ Every cache file is checked against its schema when read
 """
 import argparse
 import json
-import os
 import sys
 import time
 from contextlib import contextmanager
 from functools import lru_cache
-from pathlib import Path
 
 import numpy as np
 
@@ -93,18 +91,6 @@ def _locked(path):
             fcntl.flock(lock, fcntl.LOCK_UN)
 
 
-def _check_target(path, what):
-    """A file path to write, in an existing folder (not a folder itself), else a ValueError naming it."""
-    if not isinstance(path, (str, os.PathLike)) or str(path) == "":
-        raise ValueError(f"{what} = {path!r} must be a file path (str or pathlib.Path)")
-    path = Path(path)
-    if path.is_dir():
-        raise ValueError(f"{what} = {str(path)!r} is a directory: give a file path")
-    if not path.parent.is_dir():
-        raise ValueError(f"{what} = {str(path)!r}: its folder {str(path.parent)!r} does not exist (create it first)")
-    return path
-
-
 def rebuild_cache(*, only=None, path=CACHE_FILE, rotations_path=ROTATIONS_FILE, progress=None, resume=False):
     """Measure every specimen (or the named configurations') and write the cache (merging with what is there).
 
@@ -124,8 +110,8 @@ def rebuild_cache(*, only=None, path=CACHE_FILE, rotations_path=ROTATIONS_FILE, 
     unknown = sorted(set(only or ()) - set(packing.CONFIGURATIONS))
     if unknown:
         raise ValueError(f"unknown configurations {unknown}: stored are {', '.join(packing.CONFIGURATIONS)}")
-    path = _check_target(path, "path")
-    rotations_path = _check_target(rotations_path, "rotations_path")
+    path = validate.file_target(path)
+    rotations_path = validate.file_target(rotations_path, name="rotations_path")
     data = read_cache(path=path) if path.exists() else {"alphas": list(ALPHAS), "specimens": {}}
     if data["alphas"] != list(ALPHAS):
         raise InvalidFile(path, f"it was measured at alphas {data['alphas']}, not the package's ALPHAS: "
