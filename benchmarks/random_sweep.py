@@ -33,7 +33,7 @@ def peak_mb():
 
 def run(name, g=0.02, axes=1):
     t0 = time.perf_counter()
-    atoms = loading.specimen_atoms(name, g)
+    atoms = loading.specimen_of(name, g)
     contacts = packing.atoms_contacts(atoms)
     t1 = time.perf_counter()
     problems = loading.uniaxial_problems(atoms, rotation="free")
@@ -67,7 +67,7 @@ def main(argv=None):
     small = run("box-3430-s1")
     large = run("box-29660-s1")
     print(f"scaling: {large / small:.1f} x the time for "
-          f"{len(loading.specimen_atoms('box-29660-s1', 0.02)) / len(loading.specimen_atoms('box-3430-s1', 0.02)):.1f} x the spheres")
+          f"{len(loading.specimen_of('box-29660-s1', 0.02)) / len(loading.specimen_of('box-3430-s1', 0.02)):.1f} x the spheres")
     run("box-3430-s1", axes=3)
     run("box-29660-s1", axes=3)
 

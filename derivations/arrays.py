@@ -223,25 +223,20 @@ def smallest_array_with_zeta(kind, threshold, *, rotation="free", alpha_max=2.0)
     return None
 
 
-def boundary_planes(atoms):
-    """Number of boundary planes each sphere lies on: 0 interior, 1 face, 2 edge, 3 corner.
+def boundary_planes(crystal):
+    """Number of boundary planes each sphere lies on: 0 interior, 1 face, 2 edge, 3 corner (``Crystal.faces``).
 
     >>> np.bincount(boundary_planes(lattice.array("fcc", 2))).tolist()  # interior, face, edge, corner
     [13, 30, 12, 8]
     """
-    from ase import Atoms
-
-    if not isinstance(atoms, Atoms):
-        raise ValueError(f"boundary_planes takes the ase Atoms of a lattice array (lattice.array), "
-                         f"not {type(atoms).__name__}")
-    if atoms.pbc.any():
-        raise ValueError(f"these spheres are periodic (pbc = {atoms.pbc.tolist()}): a periodic cell has no boundary "
-                         "planes; give lattice.array(kind, n) or lattice.cell(kind)")
-    g = lattice.grid_coordinates(atoms)
-    return ((g == g.min(axis=0)) | (g == g.max(axis=0))).sum(axis=1)
+    crystal = lattice.check_crystal(crystal, "boundary_planes (the faces of a lattice array)")
+    if crystal.periodic:
+        raise ValueError("this crystal is periodic: a periodic cell has no boundary planes; give lattice.array(kind, n) "
+                         "or lattice.cell(kind)")
+    return crystal.faces().any(axis=2).sum(axis=1)
 
 
-def affine_moments(atoms, *, alpha=1.0):
+def affine_moments(crystal, *, alpha=1.0):
     """|moment| / R on every sphere under the affine uniaxial strain u_x = -x / L with no rotation (Section 2).
 
     The BCC cell: 1/sqrt(6) on each corner, none on the centre (sphere 4):
@@ -249,9 +244,9 @@ def affine_moments(atoms, *, alpha=1.0):
     >>> affine_moments(lattice.cell("bcc")).round(6).tolist()
     [0.408248, 0.408248, 0.408248, 0.408248, 0.0, 0.408248, 0.408248, 0.408248, 0.408248]
     """
-    g = lattice.grid_coordinates(atoms)
-    asm = stiffness.assemble(contacts.network(atoms))
-    q = np.zeros(6 * len(atoms))
+    g = lattice.grid_coordinates(crystal)
+    asm = stiffness.assemble(contacts.network(crystal))
+    q = np.zeros(6 * len(crystal))
     q.reshape(-1, 6)[:, 0] = -g[:, 0] / g[:, 0].max()
     f = asm.A @ q + stiffness.check_alpha(alpha) * (asm.B @ q)
     return np.linalg.norm(f.reshape(-1, 6)[:, 3:], axis=1)

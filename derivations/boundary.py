@@ -27,7 +27,7 @@ from . import contacts as _contacts
 from . import lattice, validate
 
 __all__ = ["AXES", "Boundary", "Octant", "ROTATION_CHOICES", "affine", "check_axis", "check_rotation", "octant",
-           "periodic", "prohibit_rotations", "wall_masks", "walls"]
+           "periodic", "prohibit_rotations", "walls"]
 
 #: The paper's two rotation conditions (a collection of sphere indices prohibits the rotation of those only).
 ROTATION_CHOICES = ("free", "prohibited")
@@ -61,9 +61,11 @@ class Boundary:
     """Prescribed dofs (dof -> value) of ``n_spheres`` spheres, all others free, and how forces are read.
 
     ``wall_mask`` (N, 3): the spheres whose reactions along axis k sum to the
-    force on the wall of axis k, times ``factor``; ``strain``: the imposed mean
-    strain of a periodic cell (its stress replaces the wall forces);
-    ``copies``: how many such pieces make the whole (8 for an octant).
+    force on the wall of axis k, times ``wall_force_scale`` (an octant's low
+    walls carry -1/4 of the whole wall's force: -4); ``strain``: the imposed
+    mean strain of a periodic cell (its stress replaces the wall forces);
+    ``copies``: how many such pieces make the whole (8 for an octant), and
+    ``part_of``: the indices of this piece's spheres in the whole array.
 
     >>> b = Boundary(2, {0: 0.0, 6: -1.0})
     >>> b.free[:3], len(b.free)
@@ -74,10 +76,11 @@ class Boundary:
     prescribed: dict = field(default_factory=dict)
     description: str = ""
     wall_mask: np.ndarray = None
-    factor: float = 1
+    wall_force_scale: float = 1
     copies: int = 1
     strain: np.ndarray = None
     axis: int = None
+    part_of: np.ndarray = None
 
     def __post_init__(self):
         if isinstance(self.n_spheres, bool) or not isinstance(self.n_spheres, (int, np.integer)) or self.n_spheres < 1:
@@ -114,23 +117,6 @@ def prohibit_rotations(boundary, rotation):
     return boundary
 
 
-def wall_masks(atoms):
-    """Which spheres lie on which wall, (N, 3, 2): a random specimen's recorded masks, or the lattice's faces.
-
-    >>> from derivations import lattice
-    >>> int(wall_masks(lattice.cell("sc"))[:, 0, 1].sum())  # the face x = a of the SC cell
-    4
-    """
-    if "wall_masks" in atoms.info:
-        masks = np.asarray(atoms.info["wall_masks"], dtype=bool)
-        if masks.shape != (len(atoms), 3, 2):
-            raise ValueError(f"atoms.info['wall_masks'] has shape {masks.shape}, expected ({len(atoms)}, 3, 2)")
-        return masks
-    if atoms.info.get("kind") not in lattice.KINDS:
-        raise ValueError(f"atoms {atoms.info.get('name', '')!r} carry no wall masks (a periodic specimen has no walls)")
-    return lattice.face_masks(atoms)
-
-
 def _values(values, name, shape, fix):
     """Wall displacements or a gradient: numbers (finite) or sympy expressions, of the given shape."""
     try:
@@ -146,46 +132,43 @@ def _values(values, name, shape, fix):
     return a.tolist()
 
 
-def walls(atoms, displacement, *, rotation="free", masks=None):
-    """Frictionless rigid walls through the centres of the outermost spheres (Section 2.1).
+def walls(packing, displacement, *, rotation="free"):
+    """Frictionless rigid walls (Section 2.1: through the centres of the outermost spheres of a crystal).
 
     The wall on the low face of axis k is fixed; the wall on the high face moves
-    by ``displacement[k]`` along axis k. A sphere on a wall has its normal
-    translation prescribed; its tangential translations and its rotations are
-    free, so the walls carry no tangential force. ``masks`` (N, 3, 2) names the
-    spheres on each wall; by default ``wall_masks(atoms)``. The strain axis
-    is the one whose wall moves.
+    by ``displacement[k]`` along axis k. A sphere on a wall (the packing's
+    ``walls.masks``) has its normal translation prescribed; its tangential
+    translations and its rotations are free, so the walls carry no tangential
+    force. The strain axis is the one whose wall moves.
 
     >>> from derivations import lattice
     >>> b = walls(lattice.cell("fcc"), [-1, 0, 0])
     >>> b.axis, int(b.wall_mask[:, 0].sum())
     (0, 5)
     """
-    lattice.check_spheres(atoms)
-    if any(atoms.pbc):
-        raise ValueError(f"walls need a specimen with walls, but these atoms are periodic (pbc = {atoms.pbc.tolist()}): "
-                         "load a periodic cell with boundary.periodic(atoms, strain) instead")
+    _contacts.check_packing(packing)
+    if packing.periodic:
+        raise ValueError("walls need a packing between walls, but this packing is periodic: load a periodic cell with "
+                         "boundary.periodic(packing, strain) instead")
     displacement = _values(displacement, "displacement", (3,), "give one wall displacement per axis (3 values)")
-    if masks is not None and np.asarray(masks).dtype != bool:
-        raise ValueError(f"masks must be booleans (N, 3, 2): sphere s on the low (0) or high (1) wall of axis k; "
-                         f"got dtype {np.asarray(masks).dtype}")
-    masks = wall_masks(atoms) if masks is None else np.asarray(masks, dtype=bool)
-    if masks.shape != (len(atoms), 3, 2):
-        raise ValueError(f"wall masks have shape {masks.shape}: expected ({len(atoms)}, 3, 2)")
+    masks = packing.walls.masks
+    empty = [f"{'xyz'[k]} {('low', 'high')[s]}" for k in range(3) for s in range(2) if not masks[:, k, s].any()]
+    if empty:
+        raise ValueError(f"no sphere touches the {', '.join(empty)} wall (walls {packing.walls.planes.round(6).tolist()}): "
+                         "the spheres must reach every wall")
     moved = [k for k in range(3) if displacement[k] != 0]
-    b = Boundary(len(atoms), description=f"frictionless walls, high faces moved by {tuple(displacement)}",
+    b = Boundary(len(packing), description=f"frictionless walls, high faces moved by {tuple(displacement)}",
                  wall_mask=masks[:, :, 1], axis=moved[0] if len(moved) == 1 else None)
-    for s in range(len(atoms)):
-        for k in range(3):
-            if masks[s, k, 1]:
-                b.prescribed[6 * s + k] = displacement[k]
-            elif masks[s, k, 0]:
-                b.prescribed[6 * s + k] = 0
+    on = {}
+    for k in range(3):
+        on.update(dict.fromkeys((6 * np.flatnonzero(masks[:, k, 0]) + k).tolist(), 0))
+        on.update(dict.fromkeys((6 * np.flatnonzero(masks[:, k, 1]) + k).tolist(), displacement[k]))  # high wins
+    b.prescribed.update((d, on[d]) for d in sorted(on))  # in the order of the dofs
     return prohibit_rotations(b, rotation)
 
 
-def affine(atoms, gradient, *, rotation="free"):
-    """Boundary spheres translated affinely, u = H g (g: centre in grid steps a/2); interior spheres free.
+def affine(crystal, gradient, *, rotation="free"):
+    """Boundary spheres of a crystal translated affinely, u = H g (g: centre in grid steps a/2); interior spheres free.
 
     ``gradient`` H is the displacement per grid step (3 x 3), i.e. the strain
     times a/2. Used for the shear states of Section 2.3, which frictionless
@@ -196,15 +179,15 @@ def affine(atoms, gradient, *, rotation="free"):
     >>> b.prescribed[6 * 2]  # sphere 2 sits at grid (0, 2, 0): u_x = 2
     2
     """
-    lattice.check_spheres(atoms)
-    if any(atoms.pbc):
-        raise ValueError(f"an affine boundary moves the boundary spheres of a cell or array, but these atoms are periodic "
-                         f"(pbc = {atoms.pbc.tolist()}): use boundary.periodic(atoms, strain)")
+    crystal = lattice.check_crystal(crystal, "an affine boundary (the boundary spheres of a cell or array)")
+    if crystal.periodic:
+        raise ValueError("an affine boundary moves the boundary spheres of a cell or array, but this crystal is "
+                         "periodic: use boundary.periodic(packing, strain)")
     H = np.asarray(_values(gradient, "gradient", (3, 3), "a 3 x 3 displacement gradient is needed"), dtype=object)
-    grid = lattice.grid_coordinates(atoms)
-    on_boundary = lattice.face_masks(atoms).any(axis=(1, 2))
-    b = Boundary(len(atoms), description="affine translation of the boundary spheres",
-                 wall_mask=lattice.face_masks(atoms)[:, :, 1])
+    grid = crystal.grid
+    faces = crystal.faces()
+    on_boundary = faces.any(axis=(1, 2))
+    b = Boundary(len(crystal), description="affine translation of the boundary spheres", wall_mask=faces[:, :, 1])
     for s in np.where(on_boundary)[0]:
         u = H.dot(grid[s])
         for k in range(3):
@@ -212,7 +195,7 @@ def affine(atoms, gradient, *, rotation="free"):
     return prohibit_rotations(b, rotation)
 
 
-def periodic(atoms, strain, *, rotation="free"):
+def periodic(packing, strain, *, rotation="free"):
     """A periodic cell (the bulk material) under the mean strain ``strain``: sphere 0 holds the rigid translation.
 
     >>> from derivations import lattice
@@ -220,12 +203,12 @@ def periodic(atoms, strain, *, rotation="free"):
     >>> sorted(b.prescribed), b.axis
     ([0, 1, 2], 0)
     """
-    lattice.check_spheres(atoms)
-    if not all(atoms.pbc):
-        raise ValueError("a periodic boundary needs a periodic cell (atoms.pbc all True), e.g. lattice.unit_cell")
+    _contacts.check_packing(packing)
+    if not packing.periodic:
+        raise ValueError("a periodic boundary needs a periodic cell (a periodic packing), e.g. lattice.unit_cell")
     E = validate.finite_array(strain, "strain", shape=(3, 3), fix="a finite 3 x 3 mean strain is needed")
     diagonal = [k for k in range(3) if E[k, k] != 0]
-    b = prohibit_rotations(Boundary(len(atoms), description="periodic cell under a mean strain", strain=E,
+    b = prohibit_rotations(Boundary(len(packing), description="periodic cell under a mean strain", strain=E,
                                     axis=diagonal[0] if len(diagonal) == 1 else None), rotation)
     for k in range(3):
         b.prescribed[k] = 0.0
@@ -246,7 +229,7 @@ class Octant:
     boundary: Boundary
 
 
-def octant(atoms, *, axis="x", rotation="free"):
+def octant(crystal, *, axis="x", rotation="free"):
     """Uniaxial strain of a cube array between walls, reduced to one octant: the mid-planes are mirror planes.
 
     The cube and its load are symmetric under the three reflections through
@@ -264,9 +247,10 @@ def octant(atoms, *, axis="x", rotation="free"):
     (9, 8)
     """
     axis = check_axis(axis)
-    grid = lattice.grid_coordinates(atoms)
+    crystal = lattice.check_crystal(crystal, "the mirror octant")
+    grid = crystal.grid
     mid = grid.max(axis=0)
-    if np.any(mid % 2) or np.any(grid.min(axis=0) != 0) or len(set(mid.tolist())) != 1:
+    if crystal.periodic or np.any(mid % 2) or np.any(grid.min(axis=0) != 0) or len(set(mid.tolist())) != 1:
         raise ValueError("octant needs a cube array from derivations.lattice.array (mid-planes on the grid)")
     mid = mid // 2
     for k in range(3):
@@ -275,14 +259,13 @@ def octant(atoms, *, axis="x", rotation="free"):
                              f"octant does not hold (an SC array needs an even n): solve the whole array "
                              "(solve.uniaxial_problem)")
     keep = np.where(np.all(grid <= mid, axis=1))[0]
-    sub = atoms[keep]
-    sub.info.update(atoms.info)
+    sub = crystal.subset(keep, name=f"an octant of the {crystal.name}")
     g = grid[keep]
-    found = _contacts.find_contacts(sub)
+    found = sub.contacts
     on_mid = (g[found.i] == mid) & (g[found.j] == mid)
-    net = _contacts.network(sub, found=found, weights=0.5 ** on_mid.sum(axis=1))
+    net = _contacts.network(sub, weights=0.5 ** on_mid.sum(axis=1))
     b = Boundary(len(sub), description="one octant of a cube array between frictionless walls",
-                 wall_mask=g == 0, factor=-4.0, copies=8, axis=axis)
+                 wall_mask=g == 0, wall_force_scale=-4.0, copies=8, axis=axis, part_of=keep)
     for k in range(3):
         for s in np.where(g[:, k] == 0)[0]:
             b.prescribed[6 * int(s) + k] = 0.5 if k == axis else 0.0

@@ -1,6 +1,6 @@
 """The elementary-cell experiments of Sections 2.1-2.3 and Appendix A, solved exactly.
 
-Each function builds the ase cell, its contact network (lone cell: every
+Each function builds the crystal cell, its contact network (lone cell: every
 contact at full weight; material element: face contacts at half weight),
 the boundary, and solves; the notebooks and the ledger call these.
 """
@@ -29,11 +29,11 @@ def uniaxial(kind, *, element="lone", rotation="free", gaps=(), axis=0):
     """
     _check_element(element)
     axis = boundary.check_axis(axis)
-    atoms = lattice.cell(kind)
+    crystal = lattice.cell(kind)
     displacement = [0, 0, 0]
     displacement[axis] = -delta11
-    return solve.solve_exact(contacts.network(atoms, element=element, gaps=gaps),
-                             boundary.walls(atoms, displacement, rotation=rotation))
+    return solve.solve_exact(contacts.network(crystal, element=element, gaps=gaps),
+                             boundary.walls(crystal, displacement, rotation=rotation))
 
 
 def shear(kind, *, element="lone", rotation="free", gaps=(), gamma=sympy.Symbol("gamma"), simple=False, plane=(0, 1)):
@@ -58,9 +58,9 @@ def shear(kind, *, element="lone", rotation="free", gaps=(), gamma=sympy.Symbol(
         H[a][b] = gamma * step
     else:
         H[a][b] = H[b][a] = gamma * step / 2
-    atoms = lattice.cell(kind)
-    return solve.solve_exact(contacts.network(atoms, element=element, gaps=gaps),
-                             boundary.affine(atoms, H, rotation=rotation))
+    crystal = lattice.cell(kind)
+    return solve.solve_exact(contacts.network(crystal, element=element, gaps=gaps),
+                             boundary.affine(crystal, H, rotation=rotation))
 
 
 def face_forces(kind, *, element="lone", rotation="free", gaps=(), axis=0):
@@ -129,7 +129,7 @@ def face_force_contribution(solution, c, axis, *, rotations=None):
     axis = boundary.check_axis(axis)
     m = len(solution.network)
     c = validate.integer(c, "contact c", low=0, high=m - 1, fix=f"the network has {m} contacts; contact_between(solution, a, b) finds one")
-    masks = lattice.face_masks(solution.network.atoms)
+    masks = lattice.face_masks(solution.network.packing)
     ends = (int(solution.network.contacts.i[c]), int(solution.network.contacts.j[c]))
     total = sum((-solution.force_on(c, s, rotations)[axis] for s in ends if masks[s, axis, 1]), sympy.Integer(0))
     return sympy.expand(total)
@@ -141,9 +141,10 @@ def tetrahedron(solution, *, corner=(2, 2, 2)):
     >>> tetrahedron(uniaxial("fcc", rotation="prohibited"))
     {1: 11, 2: 8, 3: 7, 4: 13}
     """
-    if solution.network.atoms.info.get("kind") != "fcc" or len(solution.network.atoms) != 14:
+    crystal = solution.network.packing
+    if not isinstance(crystal, lattice.Crystal) or crystal.kind != "fcc" or len(crystal) != 14:
         raise ValueError("tetrahedron: Appendix A's tetrahedron is of the lone FCC cell (cells.uniaxial('fcc'))")
-    grid = {tuple(g): s for s, g in enumerate(lattice.grid_coordinates(solution.network.atoms).tolist())}
+    grid = {tuple(g): s for s, g in enumerate(crystal.grid.tolist())}
     if not (isinstance(corner, tuple) and len(corner) == 3):
         raise ValueError(f"corner = {corner!r}: a corner of the loaded face x = a, in grid steps, e.g. (2, 2, 2)")
     x, y, z = corner

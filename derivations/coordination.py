@@ -4,7 +4,7 @@ The paper leaves open what xi reflects ("local asymmetry", correlated with
 the contact density, Eq. 20). Here each state is a periodic cell (no walls),
 jammed once by ``packing.generate`` (seeded) and brought to coordination z by
 the book's radius growth g (``packing.Specimen``; rattlers, spheres with
-fewer than 4 contacts, removed by ``packing.to_atoms``). For every state,
+fewer than 4 contacts, removed by ``packing.specimen_packing``). For every state,
 rotation free and prohibited, and every alpha in ALPHAS, ``state`` records
 the full tensor's isotropic projection (``packing_moduli``): kappa, G, nu,
 G / kappa, and the xi that each of Eqs. (10)-(16) needs to give that nu and,
@@ -44,7 +44,8 @@ from pathlib import Path
 import numpy as np
 
 from . import packing, validate
-from .packing_moduli import PeriodicCell, as_packing, isotropic_projection, xi_for_nu, xi_for_shear
+from .packing_moduli import PeriodicCell
+from .packing_moduli.report import isotropic_projection, xi_for_nu, xi_for_shear
 
 __all__ = ["ALPHAS", "CACHE_FILE", "GROWTHS", "NEW_CACHE_FILE", "NEW_SIZE_CACHE_FILE", "SEEDS", "SIZE", "SIZE_ALPHAS",
            "SIZE_CACHE_FILE", "SIZE_GROWTHS", "SIZE_STATES", "STATES", "Z_ISO", "configuration", "main", "mode_count", "read_cache",
@@ -134,16 +135,16 @@ def state(seed, g, *, n=SIZE, alphas=ALPHAS, directory=CONFIG_DIR):
     g = validate.real(g, "g", low=0, high=0.5)
     spec = packing.Specimen(configuration(seed, n=n, directory=directory), g)
     stats = packing.characterise(spec)
-    atoms = as_packing(packing.to_atoms(spec))
+    specimen = packing.specimen_packing(spec)
     row = {"seed": int(seed), "n": int(n), "g": float(g), "phi": stats["phi_grown"], "rattlers": stats["rattlers"],
            "spheres": stats["network_spheres"], "contacts": stats["network_contacts"], "z": stats["z_network"],
            "beta_D3": stats["beta_D3"], "fabric_anisotropy": stats["fabric_anisotropy"]}
     for rotation in ROTATIONS:
-        cell = PeriodicCell(atoms, rotation=rotation)
+        cell = PeriodicCell(specimen, rotation=rotation)
         try:
             row[rotation] = {"moduli": _moduli(cell, [float(a) for a in alphas]),
                              "modes_alpha_positive": mode_count(cell.mechanisms(1.0)),
-                             "modes_alpha_zero": mode_count(cell.mechanisms(0.0)), "solver": cell.solver}
+                             "modes_alpha_zero": mode_count(cell.mechanisms(0.0)), "solver": cell.solver.kind}
         finally:
             cell.free_memory()
     return row

@@ -42,8 +42,8 @@ Line.__doc__ = """A least-squares line y = slope x + intercept and its coefficie
 def curve(equation, alphas, xi):
     """nu of Eq. (10), (13), (15) or (16) at each alpha with internal parameter xi (alpha* = xi alpha).
 
-    >>> curve("10", [0.0, 0.5, 1.0], 1.0).round(4)  # Voigt FCC: nu = (1 - alpha*) / (4 + alpha*)
-    array([ 0.25  ,  0.1111, -0.    ])
+    >>> curve("10", [0.0, 0.5, 1.0], 1.0).round(4) + 0.0  # Voigt FCC: nu = (1 - alpha*) / (4 + alpha*); + 0.0: no -0
+    array([0.25  , 0.1111, 0.    ])
     """
     _check_equation(equation)
     xi = validate.real(xi, "xi", low=0, fix="alpha* = xi alpha must be >= 0; xi has no upper bound here (the fits "

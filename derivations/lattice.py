@@ -1,26 +1,31 @@
-"""FCC, BCC and SC elementary cells and n x n x n arrays of equal spheres (Section 2, Fig. 1).
+"""FCC, BCC and SC elementary cells and n x n x n arrays of equal spheres (Section 2, Fig. 1), as ``Crystal`` packings.
 
 Built on ``ase.build.bulk(..., cubic=True)``: the cubic cell is repeated and
 cut to the closed cube [0, n a]^3, so that a sphere sits on every face, edge
 and corner of the array, as in the paper, whose walls pass through the
 centres of the outermost spheres.  Every centre is an integer multiple of
 the grid step a/2, which lets ``exact_positions`` turn ase's floats into
-exact sympy coordinates.
+exact sympy coordinates. A ``Crystal`` is a ``spheres.Packing`` that also
+knows its lattice (its kind, its grid, its faces): what the exact backend,
+the material element's face weights and the mirror octant ask of it.
 
 >>> from derivations import lattice
 >>> [len(lattice.cell(kind)) for kind in lattice.KINDS]
 [14, 9, 8]
 """
+import functools
 import math
 import numbers
+from dataclasses import dataclass
 
 import numpy as np
 import sympy
-from ase.build import bulk
 
-__all__ = ["KINDS", "MAX_SPHERES", "array", "radii_of", "cell", "check_cells", "check_kind", "check_radius", "check_spheres", "exact_positions", "face_masks",
-           "grid_coordinates", "grid_step", "lattice_constant", "lattice_points", "sphere_count",
-           "spheres_per_unit_cell", "unit_cell"]
+from .spheres import CONTACT_TOLERANCE, Packing, Walls, wall_masks
+
+__all__ = ["KINDS", "MAX_SPHERES", "Crystal", "array", "cell", "check_cells", "check_crystal", "check_kind",
+           "check_radius", "exact_positions", "face_masks", "grid_coordinates", "grid_step", "lattice_constant",
+           "lattice_points", "sphere_count", "spheres_per_unit_cell", "unit_cell"]
 
 KINDS = ("fcc", "bcc", "sc")
 
@@ -83,57 +88,6 @@ def check_cells(n):
     return int(n)
 
 
-def check_spheres(atoms):
-    """Return ``atoms`` if it is a usable set of spheres, else a ValueError saying what is wrong and how to fix it.
-
-    Usable: an ase ``Atoms`` with at least one sphere, finite centres, a
-    positive finite radius ``info["R"]``, per-sphere ``radii`` (if any) finite
-    and positive, and ``info["kind"]`` one of ``KINDS``, "random" (a random
-    specimen, which also records its contact tolerance ``info["tol"]``) or
-    "packing" (any packing, unequal radii allowed: ``radii`` and ``tol``
-    required, ``R`` its mean radius, the length scale of the dofs' report).
-
-    >>> len(check_spheres(cell("sc")))
-    8
-    >>> check_spheres(cell("sc")[[]])
-    Traceback (most recent call last):
-    ...
-    ValueError: the sphere set is empty: there is nothing to solve
-    """
-    from ase import Atoms
-
-    if not isinstance(atoms, Atoms):
-        raise ValueError(f"expected the spheres as ase Atoms (from derivations.lattice or derivations.packing), "
-                         f"got {type(atoms).__name__}")
-    if len(atoms) == 0:
-        raise ValueError("the sphere set is empty: there is nothing to solve")
-    if "R" not in atoms.info:
-        raise ValueError("atoms.info has no sphere radius 'R': build the spheres with derivations.lattice "
-                         "or derivations.packing, or set atoms.info['R']")
-    check_radius(atoms.info["R"])
-    bad = np.argwhere(~np.isfinite(atoms.positions))
-    if bad.size:
-        raise ValueError(f"sphere {int(bad[0][0])} has a centre that is not finite: {atoms.positions[bad[0][0]].tolist()}")
-    radii = atoms.arrays.get("radii")
-    if radii is not None and not (np.all(np.isfinite(radii)) and np.all(radii > 0)):
-        k = int(np.argmax(~(np.isfinite(radii) & (radii > 0))))
-        raise ValueError(f"sphere {k} has radius {radii[k]!r}: radii must be finite and positive")
-    kind = atoms.info.get("kind")
-    if kind not in KINDS + ("random", "packing"):
-        raise ValueError(f"atoms.info['kind'] = {kind!r}: one of {', '.join(map(repr, KINDS))} (a lattice), "
-                         "'random' (a specimen from derivations.packing) or 'packing' (any packing, "
-                         "derivations.packing_moduli.read_packing)")
-    if kind in ("random", "packing"):
-        tol = atoms.info.get("tol")
-        if isinstance(tol, bool) or not isinstance(tol, numbers.Real) or not 0 < tol < 0.5:
-            raise ValueError(f"a {kind} specimen records its contact tolerance atoms.info['tol'] (0 < tol < 0.5); "
-                             f"got {tol!r}: load it with derivations.packing or derivations.packing_moduli")
-    if kind == "packing" and radii is None:
-        raise ValueError("a packing (atoms.info['kind'] = 'packing') needs one radius per sphere, "
-                         "atoms.arrays['radii']: read it with derivations.packing_moduli.read_packing")
-    return atoms
-
-
 def lattice_constant(kind, *, R=1.0):
     """Cubic cell edge a of touching spheres of radius R: 2 sqrt2 R (FCC), 4R/sqrt3 (BCC), 2R (SC).
 
@@ -169,39 +123,41 @@ def spheres_per_unit_cell(kind):
 
 
 def unit_cell(kind, *, R=1.0):
-    """The periodic cubic cell of the infinite lattice (ase Atoms, pbc on), built by ase.build.bulk.
+    """The periodic cubic cell of the infinite lattice (a periodic ``Crystal``), built by ase.build.bulk.
 
-    >>> atoms = unit_cell("fcc")
-    >>> len(atoms), atoms.pbc.tolist()
-    (4, [True, True, True])
+    >>> crystal = unit_cell("fcc")
+    >>> len(crystal), crystal.periodic, crystal.cells
+    (4, True, None)
     """
+    from ase.build import bulk
+
     R = _number_radius(R)
     a = lattice_constant(kind, R=R)
     atoms = bulk("X", kind, a=a, cubic=True)
-    atoms.info.update(kind=kind, R=R, n=None)
-    return atoms
+    return Crystal(atoms.positions, np.full(len(atoms), R), atoms.cell[:], True, kind=kind, name=f"{kind} unit cell")
 
 
 def array(kind, n, *, R=1.0):
-    """An n x n x n array of elementary cells with spheres on every face, edge and corner (Section 2).
+    """An n x n x n array of elementary cells with spheres on every face, edge and corner (Section 2), walls through
+    the outermost centres.
 
-    >>> atoms = array("fcc", 2)
-    >>> len(atoms), atoms.info["n"], atoms.pbc.tolist()
-    (63, 2, [False, False, False])
+    >>> crystal = array("fcc", 2)
+    >>> len(crystal), crystal.cells, crystal.periodic
+    (63, 2, False)
     """
+    from ase.build import bulk
+
     n = _check_size(kind, n)
     R = _number_radius(R)
     a = lattice_constant(kind, R=R)
-    big = unit_cell(kind, R=R).repeat((n + 1, n + 1, n + 1))
+    big = bulk("X", kind, a=a, cubic=True).repeat((n + 1, n + 1, n + 1))
     tol = 1e-9 * a
-    keep = np.all(big.positions <= n * a + tol, axis=1)
-    atoms = big[keep]
-    atoms.set_cell([n * a] * 3)
-    atoms.set_pbc(False)
-    order = np.lexsort(np.round(atoms.positions / (a / 2)).astype(int).T[::-1])
-    atoms = atoms[order]
-    atoms.info.update(kind=kind, R=R, n=n)
-    return atoms
+    x = big.positions[np.all(big.positions <= n * a + tol, axis=1)]
+    x = x[np.lexsort(np.round(x / (a / 2)).astype(int).T[::-1])]
+    planes = np.stack([x.min(axis=0), x.max(axis=0)], axis=1)  # through the outermost centres
+    walls = Walls(planes, wall_masks(x, planes, R * CONTACT_TOLERANCE))  # the paper's walls, through the outermost centres
+    name = f"lone {kind} cell" if n == 1 else f"{kind} {n}x{n}x{n} array"
+    return Crystal(x, np.full(len(x), R), np.diag([n * a] * 3), False, walls=walls, kind=kind, cells=n, name=name)
 
 
 def _number_radius(R):
@@ -277,22 +233,16 @@ def lattice_points(kind, n):
     return pts[keep]
 
 
-def grid_coordinates(atoms):
-    """Sphere centres of a cell or array as integers in grid steps a/2 (checked to be exact).
+def grid_coordinates(crystal):
+    """Sphere centres of a crystal as integers in grid steps a/2 (``Crystal.grid``).
 
     >>> grid_coordinates(cell("sc"))[:3].tolist()
     [[0, 0, 0], [0, 0, 2], [0, 2, 0]]
     """
-    check_spheres(atoms)
-    step = grid_step(atoms.info["kind"], R=float(atoms.info["R"]))
-    scaled = atoms.positions / step
-    grid = np.rint(scaled).astype(int)
-    if not np.allclose(scaled, grid, atol=1e-6):
-        raise ValueError("sphere centres are not on the lattice grid a/2: the atoms were moved or are not a lattice")
-    return grid
+    return check_crystal(crystal, "grid_coordinates").grid
 
 
-def exact_positions(atoms, *, R=None):
+def exact_positions(crystal, *, R=None):
     """Sphere centres as an exact sympy Matrix (N x 3), in the radius R (a sympy symbol by default).
 
     >>> exact_positions(cell("fcc"))[1, :]
@@ -301,30 +251,97 @@ def exact_positions(atoms, *, R=None):
     from .symbols import R as R_symbol
 
     R = R_symbol if R is None else sympy.sympify(R)
-    step = grid_step(atoms.info["kind"], R=R)
-    return sympy.Matrix(grid_coordinates(atoms).tolist()) * step
+    crystal = check_crystal(crystal, "exact_positions")
+    return sympy.Matrix(crystal.grid.tolist()) * grid_step(crystal.kind, R=R)
 
 
-def face_masks(atoms):
-    """Boolean (N, 3, 2) array: sphere s lies on the low (0) or high (1) boundary plane of axis k.
+def face_masks(crystal):
+    """Boolean (N, 3, 2) array: sphere s lies on the low (0) or high (1) boundary plane of axis k (``Crystal.faces``).
 
     >>> masks = face_masks(cell("bcc"))
     >>> masks.shape, int(masks[:, 0, 1].sum())  # four corners on the face x = a
     ((9, 3, 2), 4)
     """
-    grid = grid_coordinates(atoms)
-    low, high = grid.min(axis=0), grid.max(axis=0)
-    return np.stack([grid == low, grid == high], axis=2)
+    return check_crystal(crystal, "face_masks").faces()
 
 
-def radii_of(atoms):
-    """One radius per sphere: ``arrays['radii']`` if the atoms have it, else ``info['R']`` for each.
+def check_crystal(crystal, what):
+    """``crystal`` if it is a ``Crystal`` (the paper's lattices), else a ValueError saying what ``what`` needs.
 
-    >>> radii_of(cell("sc")).tolist()[:2]
-    [1.0, 1.0]
+    >>> check_crystal(cell("sc"), "the exact solver").kind
+    'sc'
     """
-    check_spheres(atoms)
-    radii = atoms.arrays.get("radii")
-    if radii is None:
-        return np.full(len(atoms), float(atoms.info["R"]))
-    return np.asarray(radii, float)
+    if not isinstance(crystal, Crystal):
+        kind = type(crystal).__name__
+        raise ValueError(f"{what} needs one of the paper's crystals (lattice.cell, array or unit_cell), whose centres "
+                         f"sit on the lattice grid; got a {kind}" + (f" {crystal.name!r}" if getattr(crystal, "name", "") else ""))
+    return crystal
+
+
+@dataclass(frozen=True, eq=False)
+class Crystal(Packing):
+    """A ``spheres.Packing`` of equal touching spheres on the paper's lattice: it also knows its lattice.
+
+    ``kind`` ("fcc", "bcc", "sc"), ``cells`` (n of the n x n x n array; None
+    for the periodic unit cell). Its centres sit on the grid a/2 (``grid``),
+    its contacts are of length 2R (an overlap is refused), and its faces are
+    the planes through the outermost centres (``faces``), which its walls are.
+
+    >>> crystal = cell("bcc")
+    >>> crystal.kind, crystal.grid[4].tolist(), int(crystal.faces()[:, 0, 0].sum())
+    ('bcc', [1, 1, 1], 4)
+    """
+
+    kind: str = "sc"
+    cells: int = None
+
+    def __post_init__(self):
+        check_kind(self.kind)
+        super().__post_init__()
+        R = self.radii[0]
+        if not np.all(self.radii == R):
+            raise ValueError(f"a crystal's spheres are equal: radii {self.radii.min():g} to {self.radii.max():g}")
+        d = self.contacts.lengths
+        if len(d) and d.min() < 2 * R * (1 - self.tol):
+            k = int(np.argmin(d))
+            raise ValueError(f"spheres {self.contacts.i[k]} and {self.contacts.j[k]} overlap: centre distance "
+                             f"{d[k]:.6g} < 2R = {2 * R:.6g} (allowed: within a relative {self.tol:g} of 2R)")
+        self.grid  # noqa: B018 - the centres are checked to lie on the grid
+
+    @property
+    def step(self):
+        """The grid step a/2."""
+        return grid_step(self.kind, R=float(self.radii[0]))
+
+    @functools.cached_property
+    def grid(self):
+        """The centres as integers in grid steps a/2, (N, 3) (checked to be exact)."""
+        scaled = self.positions / self.step
+        grid = np.rint(scaled).astype(int)
+        if not np.allclose(scaled, grid, atol=1e-6):
+            raise ValueError("sphere centres are not on the lattice grid a/2: the spheres were moved or are not a lattice")
+        grid.setflags(write=False)
+        return grid
+
+    def moved(self, positions):
+        """The crystal with its spheres at ``positions`` (a mirror image, swapped axes, a displaced sphere): checked
+        again, its walls through the new outermost centres.
+
+        >>> c = cell("sc")
+        >>> mirrored = c.moved(c.positions * [-1, 1, 1] + [2, 0, 0])
+        >>> mirrored.grid[1].tolist(), bool((mirrored.walls.masks == mirrored.faces()).all())
+        ([2, 0, 2], True)
+        """
+        x = np.array(positions, float)
+        walls = self.walls
+        if not self.periodic and np.isfinite(x).all():
+            planes = np.stack([x.min(axis=0), x.max(axis=0)], axis=1)
+            walls = Walls(planes, wall_masks(x, planes, float(self.radii[0]) * CONTACT_TOLERANCE))
+        return Crystal(x, self.radii, self.cell, self.periodic, walls=walls, tol=self.tol, name=self.name,
+                       kind=self.kind, cells=self.cells)
+
+    def faces(self):
+        """(N, 3, 2): the spheres on the low (0) and high (1) plane through the outermost centres of each axis."""
+        g = self.grid
+        low, high = g.min(axis=0), g.max(axis=0)
+        return np.stack([g == low, g == high], axis=2)

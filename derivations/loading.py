@@ -26,7 +26,7 @@ from . import arrays, boundary, packing, solve, stiffness, validate
 from . import contacts as _contacts
 
 __all__ = ["ALPHAS", "NO_STRESS", "lateral_poisson_ratios", "lateral_ratios", "measured_ratios", "measured_ratios_at",
-           "solve_all", "specimen_atoms", "stressed", "sweep_wall_forces", "uniaxial_problems"]
+           "solve_all", "specimen_of", "stressed", "sweep_wall_forces", "uniaxial_problems"]
 
 #: The alphas = K_t / K_n of every sweep: 0 to 2 in steps of 0.1 (as the arrays of Section 2).
 ALPHAS = arrays.ALPHAS
@@ -34,29 +34,28 @@ ALPHAS = arrays.ALPHAS
 NO_STRESS = 1e-8
 
 
-def specimen_atoms(name, g):
-    """The mechanical network of configuration ``name`` at radius growth g (``packing.to_atoms``).
+def specimen_of(name, g):
+    """The mechanical network of configuration ``name`` at radius growth g, a packing (``packing.specimen_packing``).
 
-    >>> len(specimen_atoms("box-3430-s1", 0.02))  # 3430 spheres less 27 rattlers
+    >>> len(specimen_of("box-3430-s1", 0.02))  # 3430 spheres less 27 rattlers
     3403
     """
-    return packing.to_atoms(packing.specimen(name, g))
+    return packing.specimen_packing(packing.specimen(name, g))
 
 
-def uniaxial_problems(atoms, *, rotation="free"):
-    """Uniaxial strain along x, y and z of one specimen: three ``solve.Problem`` sharing one factorisation.
+def uniaxial_problems(specimen, *, rotation="free"):
+    """Uniaxial strain along x, y and z of one specimen (a packing): three ``solve.Problem`` sharing one factorisation.
 
-    >>> problems = uniaxial_problems(specimen_atoms("box-3430-s1", 0.02))
+    >>> problems = uniaxial_problems(specimen_of("box-3430-s1", 0.02))
     >>> len(problems), problems[2].assembly is problems[0].assembly
     (3, True)
     """
     boundary.check_rotation(rotation)
-    found = packing.atoms_contacts(atoms)
-    asm = stiffness.assemble(_contacts.network(atoms, found=found))
-    if atoms.pbc.all():
-        problems = [solve.periodic_problem(atoms, axis=k, rotation=rotation, assembly=asm) for k in range(3)]
+    asm = stiffness.assemble(_contacts.network(specimen))
+    if specimen.periodic:
+        problems = [solve.periodic_problem(specimen, axis=k, rotation=rotation, assembly=asm) for k in range(3)]
     else:
-        problems = [solve.uniaxial_problem(atoms, axis=k, rotation=rotation, assembly=asm) for k in range(3)]
+        problems = [solve.uniaxial_problem(specimen, axis=k, rotation=rotation, assembly=asm) for k in range(3)]
     return solve.share_regimes(problems)
 
 
@@ -70,7 +69,7 @@ def solve_all(problems, *, alphas=ALPHAS):
     zero-energy-mode check trips on that round-off; then the error is returned
     as the reason and the alpha = 0 solutions are None, never a NaN.
 
-    >>> z_load = uniaxial_problems(specimen_atoms("box-3430-s1", 0.02))[2:]
+    >>> z_load = uniaxial_problems(specimen_of("box-3430-s1", 0.02))[2:]
     >>> solutions, failed = solve_all(z_load, alphas=[1.0])
     >>> [round(f, 3) for f in solutions[0][0].wall_forces()], failed
     ([-1.159, -1.145, -16.277], None)

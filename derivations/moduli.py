@@ -133,21 +133,21 @@ def cell_face_forces(kind, eps, *, element="material", K_n=K_n, K_t=K_t, R=R):
     eps = check_matrix(eps, "eps", shape=(3, 3), symmetric=True)
     validate.choice(element, "element", ELEMENTS, fix="'material': face contacts at half weight; 'lone': the lone cell")
     _check_contact_law(K_n, K_t, R)
-    atoms = lattice.cell(kind)
-    found = _contacts.find_contacts(atoms)
-    normals = _contacts.exact_normals(atoms, found)
-    weights = _contacts.face_weights(atoms, found, element=element)
-    x = lattice.exact_positions(atoms, R=R)
-    on_sphere = [sympy.zeros(3, 1) for _ in range(len(atoms))]
+    crystal = lattice.cell(kind)
+    found = _contacts.find_contacts(crystal)
+    normals = _contacts.exact_normals(crystal, found)
+    weights = _contacts.face_weights(crystal, found, element=element)
+    x = lattice.exact_positions(crystal, R=R)
+    on_sphere = [sympy.zeros(3, 1) for _ in range(len(crystal))]
     for i, j, n, w in zip(found.i, found.j, normals, weights):
         relative = eps * (x[j, :] - x[i, :]).T
         f_on_i = w * contact_force(n, relative, K_n, K_t)
         on_sphere[i] += f_on_i
         on_sphere[j] -= f_on_i
-    masks = lattice.face_masks(atoms)
+    masks = lattice.face_masks(crystal)
     F = sympy.zeros(3, 3)
     for k in range(3):
-        for s in range(len(atoms)):
+        for s in range(len(crystal)):
             if masks[s, k, 1]:
                 F[k, :] += -on_sphere[s].T
     return F.applyfunc(sympy.simplify)

@@ -20,8 +20,8 @@ import numpy as np
 
 from . import boundary, contacts, lattice, response, solve, stiffness, validate
 
-__all__ = ["LEVERS", "check_overlap", "geometric_blocks", "poisson_ratio", "prestressed_assembly",
-           "prestressed_stiffness", "tangent_eigenvalues", "uniaxial_response"]
+__all__ = ["LEVERS", "check_overlap", "poisson_ratio", "prestressed_assembly", "prestressed_stiffness",
+           "tangent_eigenvalues", "uniaxial_response"]
 
 #: Lever arm of the contact point: the middle of the branch, L/2 (frame-indifferent), or the radius R
 #: (as in LAMMPS's gran/hooke/history, whose tangential velocity and torque use the radius).
@@ -41,48 +41,29 @@ def check_overlap(overlap, *, R=1.0):
     return float(overlap)
 
 
-def geometric_blocks(normals, preload_over_length):
-    """The geometric stiffness of a preload N0 along branches of length L: -(N0/L)(I - n n^T) on the relative translation.
-
-    One 12 x 12 block per contact on (u_i, R theta_i, u_j, R theta_j); the
-    rotations do not enter (the branch turns with the centres only).
-
-    >>> float(geometric_blocks(np.array([[1.0, 0.0, 0.0]]), 0.5)[0, 1, 1])  # u_iy against u_iy
-    -0.5
-    """
-    n = validate.finite_array(normals, "normals", shape=(None, 3))
-    if not np.all(np.abs(np.linalg.norm(n, axis=1) - 1) <= 1e-9):
-        raise ValueError("normals must be unit vectors (divide each by its length)")
-    preload_over_length = validate.finite_array(preload_over_length, "preload_over_length")
-    T = np.eye(3) - np.einsum("ci,cj->cij", n, n)
-    Bu = np.concatenate([-np.eye(3), np.zeros((3, 3)), np.eye(3), np.zeros((3, 3))], axis=1)
-    return -np.asarray(preload_over_length, float)[..., None, None] * np.einsum("ki,ckl,lj->cij", Bu, T, Bu)
-
-
-def prestressed_assembly(atoms, overlap, *, lever="midpoint"):
+def prestressed_assembly(crystal, overlap, *, lever="midpoint"):
     """The tangent stiffness of the cell with centre distances L = 2R - delta0 (Section 2.2), as a ``stiffness.Assembly``.
 
     The contact blocks of ``stiffness.assemble`` with the lever arm L/2 (or R),
     plus, per unit K_n, the geometric stiffness of the preload N0 = K_n delta0
-    (``geometric_blocks``), so that K = K_n A + K_t B as for any assembly.
+    (``stiffness.geometric_blocks``), so that K = K_n A + K_t B as for any assembly.
 
     >>> from derivations import lattice
     >>> asm = prestressed_assembly(lattice.cell("bcc"), 0.0)
     >>> float(abs(asm.A - prestressed_assembly(lattice.cell("bcc"), 0.0, lever="radius").A).max())
     0.0
     """
-    lattice.check_spheres(atoms)
-    R = float(atoms.info["R"])
+    R = float(lattice.check_crystal(crystal, "the pre-compressed cell").radii[0])
     overlap = check_overlap(overlap, R=R)
     if lever not in LEVERS:
         raise ValueError(f"lever = {lever!r}: allowed are {', '.join(map(repr, LEVERS))}")
-    net = contacts.network(atoms)
+    net = contacts.network(crystal)
     L = 2 * R - overlap
     arm = (L / 2) / R if lever == "midpoint" else 1.0
-    return stiffness.assemble(net, lever=arm, extra=geometric_blocks(net.normals, overlap / L))
+    return stiffness.assemble(net, lever=arm, geometric=overlap / L)
 
 
-def prestressed_stiffness(atoms, overlap, *, K_n=1.0, K_t=1.0, lever="midpoint"):
+def prestressed_stiffness(crystal, overlap, *, K_n=1.0, K_t=1.0, lever="midpoint"):
     """(K, positions): the dense tangent stiffness (6N x 6N, dofs u and R theta) at K_n, K_t, and the shortened centres.
 
     >>> from derivations import lattice
@@ -92,10 +73,10 @@ def prestressed_stiffness(atoms, overlap, *, K_n=1.0, K_t=1.0, lever="midpoint")
     """
     K_n = validate.real(K_n, "K_n", low=0, low_open=True)
     K_t = validate.real(K_t, "K_t", low=0)
-    asm = prestressed_assembly(atoms, overlap, lever=lever)
-    R = float(atoms.info["R"])
+    asm = prestressed_assembly(crystal, overlap, lever=lever)
+    R = float(crystal.radii[0])
     K = (K_n * asm.A + K_t * asm.B).toarray()
-    return K, atoms.positions * ((2 * R - overlap) / (2 * R))
+    return K, crystal.positions * ((2 * R - overlap) / (2 * R))
 
 
 def uniaxial_response(kind, overlap, alpha, *, rotation="free", R=1.0, axis=0, lever="midpoint", n=1):
@@ -113,12 +94,12 @@ def uniaxial_response(kind, overlap, alpha, *, rotation="free", R=1.0, axis=0, l
     """
     alpha = stiffness.check_alpha(alpha)
     axis = boundary.check_axis(axis)
-    atoms = lattice.array(kind, n, R=R)
+    crystal = lattice.array(kind, n, R=R)
     overlap = check_overlap(overlap, R=R)
-    asm = prestressed_assembly(atoms, overlap, lever=lever)
+    asm = prestressed_assembly(crystal, overlap, lever=lever)
     displacement = [0.0, 0.0, 0.0]
     displacement[axis] = -1.0
-    bc = boundary.walls(atoms, displacement, rotation=rotation)
+    bc = boundary.walls(crystal, displacement, rotation=rotation)
     problem = solve.Problem(asm, bc)
     try:
         dF = np.array(response.wall_forces(problem.solve(alpha)))
@@ -127,10 +108,10 @@ def uniaxial_response(kind, overlap, alpha, *, rotation="free", R=1.0, axis=0, l
     # preload: every contact pushes with N0 = K_n delta0, -N0 n on sphere i and +N0 n on sphere j;
     # the walls' reactions balance those forces
     f0 = overlap * asm.normals
-    push = np.zeros((len(atoms), 3))
+    push = np.zeros((len(crystal), 3))
     np.add.at(push, asm.contacts.i, -f0)
     np.add.at(push, asm.contacts.j, f0)
-    reactions0 = np.zeros(6 * len(atoms))
+    reactions0 = np.zeros(6 * len(crystal))
     reactions0.reshape(-1, 6)[:, :3] = -push
     F0 = np.array(response.wall_sum(reactions0, bc))
     a0 = n * lattice.lattice_constant(kind, R=R) * (2 * R - overlap) / (2 * R)
@@ -144,9 +125,9 @@ def tangent_eigenvalues(kind, overlap, alpha, *, rotation="free", R=1.0, n=1):
     >>> bool(eig.min() > -1e-12), int((abs(eig) < 1e-12).sum())  # no buckling; the 11 mechanisms of Chapter 3
     (True, 11)
     """
-    atoms = lattice.array(kind, n, R=R)
-    K, _ = prestressed_stiffness(atoms, check_overlap(overlap, R=R), K_n=1.0, K_t=stiffness.check_alpha(alpha))
-    free = boundary.walls(atoms, [0, 0, 0], rotation=rotation).free
+    crystal = lattice.array(kind, n, R=R)
+    K, _ = prestressed_stiffness(crystal, check_overlap(overlap, R=R), K_n=1.0, K_t=stiffness.check_alpha(alpha))
+    free = boundary.walls(crystal, [0, 0, 0], rotation=rotation).free
     return np.linalg.eigvalsh(K[np.ix_(free, free)])
 
 

@@ -2,7 +2,7 @@
 
 Wall forces, Poisson's ratio, the internal parameters xi (exact) and zeta
 (numerical, Eqs. (4)* and (6)*), the boundary's work, rotations. A solution
-of either solver (``solve.ExactSolution``, ``solve.ArraySolution``) carries
+of either solver (``solve.ExactSolution``, ``solve.SparseSolution``) carries
 its ``boundary``, which says where the walls are; the exact solution's
 values are sympy expressions in K_n, K_t, the sparse one's floats at K_n = 1.
 
@@ -25,7 +25,7 @@ _EQ4STAR_C = {"fcc": 3.0, "bcc": 2.0}
 
 
 class Solution:
-    """What both kinds of solution answer, as methods (``solve.ExactSolution``, ``solve.ArraySolution``).
+    """What both kinds of solution answer, as methods (``solve.ExactSolution``, ``solve.SparseSolution``).
 
     A subclass has ``boundary``, ``network``, ``q`` and ``reactions``.
 
@@ -44,11 +44,11 @@ class Solution:
 
 
 def wall_sum(values, boundary):
-    """The one wall-force sum: per axis k, ``values`` (one per dof) summed over the wall spheres' dof k, times the factor.
+    """The one wall-force sum: per axis k, ``values`` (one per dof) summed over the wall spheres' dof k, times ``wall_force_scale``.
 
     ``values``: a dict {dof: value} (exact) or an array of 6N floats.
     ``boundary``: its ``wall_mask`` (N, 3) names the spheres on the wall of
-    each axis and ``factor`` scales to the whole wall (-4 for an octant).
+    each axis and ``wall_force_scale`` scales to the whole wall (-4 for an octant).
 
     >>> from derivations import boundary, lattice
     >>> b = boundary.walls(lattice.cell("sc"), [-1, 0, 0])
@@ -58,14 +58,14 @@ def wall_sum(values, boundary):
     if not hasattr(boundary, "wall_mask") or boundary.wall_mask is None:
         raise ValueError(f"boundary: expected a boundary.Boundary with walls (boundary.walls, octant), got {boundary!r}"[:200])
     if isinstance(values, dict):
-        return tuple(sympy.factor(boundary.factor * sum((values[6 * int(s) + k] for s in np.where(boundary.wall_mask[:, k])[0]),
+        return tuple(sympy.factor(boundary.wall_force_scale * sum((values[6 * int(s) + k] for s in np.where(boundary.wall_mask[:, k])[0]),
                                                         sympy.Integer(0)))
                      for k in range(3))
     r = validate.finite_array(values, "values")
     if r.shape != (6 * boundary.n_spheres,):
         raise ValueError(f"values has shape {r.shape}: one value per dof of the boundary's spheres, ({6 * boundary.n_spheres},)")
     r = r.reshape(-1, 6)
-    return tuple(boundary.factor * float(r[boundary.wall_mask[:, k], k].sum()) for k in range(3))
+    return tuple(boundary.wall_force_scale * float(r[boundary.wall_mask[:, k], k].sum()) for k in range(3))
 
 
 def wall_forces(solution):

@@ -2,16 +2,17 @@
 
 The paper monitored friction work in its DEM runs and found none. A linear
 response cannot slip, but it can say up to which load it may be trusted: the
-initial contact forces K_n (2R - d) of the grown radii (the compression the
-radius growth put in; they enter only this check, not the stiffness: no
-geometric stiffness, and the grown state is not brought to equilibrium) plus
-the increments of a solution must stay inside Coulomb's cone.
+initial contact forces K_n (2R - d) of the grown radii (the linear law's
+preload, ``laws.Linear``: the compression the radius growth put in; they enter
+only this check, not the stiffness: no geometric stiffness, and the grown
+state is not brought to equilibrium) plus the increments of a solution must
+stay inside Coulomb's cone.
 """
 import math
 
 import numpy as np
 
-from . import packing, validate
+from . import contacts, laws, validate
 from .loading import uniaxial_problems
 
 __all__ = ["FRICTION", "contact_increments", "initial_normal_forces", "slip_check", "slip_free_displacement"]
@@ -21,16 +22,17 @@ __all__ = ["FRICTION", "contact_increments", "initial_normal_forces", "slip_chec
 FRICTION = 0.5
 
 
-def initial_normal_forces(atoms, contacts):
+def initial_normal_forces(specimen):
     """K_n (2R - d) of every contact (K_n = 1): the compression of the grown radii, zero for a touching pair.
 
-    >>> from types import SimpleNamespace
-    >>> atoms = SimpleNamespace(info={"R": 1.01})
-    >>> initial_normal_forces(atoms, SimpleNamespace(branch=np.array([[2.0, 0, 0], [0, 2.03, 0]]))).round(12)
+    The normal forces of the book's linear law at the specimen's geometry (``laws.Linear``).
+
+    >>> from derivations.spheres import packing
+    >>> pair = packing([[0, 0, 0], [2.0, 0, 0], [0, 2.02, 0]], 1.01, periodic=False)
+    >>> initial_normal_forces(pair).round(12)
     array([0.02, 0.  ])
     """
-    d = np.linalg.norm(contacts.branch, axis=1)
-    return np.clip(2 * float(atoms.info["R"]) - d, 0.0, None)
+    return laws.Linear(1.0).normal(contacts.network(specimen))[1]
 
 
 def contact_increments(solution):
@@ -86,27 +88,22 @@ def slip_free_displacement(dn, dt, f0, *, friction=FRICTION):
     return float(limits.min()), int(critical.sum())
 
 
-def slip_check(atoms, *, rotation="free", friction=FRICTION, alpha=1.0):
+def slip_check(specimen, *, rotation="free", friction=FRICTION, alpha=1.0):
     """The slip check of one specimen under the z load: the strain up to which no compressed contact slips or opens.
 
     Also the number of touching contacts (f0 = 0, within the contact
     tolerance) and of those that would slip or open at once; with any of
     those, ``slip_free_strain`` is 0.
 
-    >>> from derivations.loading import specimen_atoms
-    >>> check = slip_check(specimen_atoms("box-3430-s1", 0.02))
+    >>> from derivations.loading import specimen_of
+    >>> check = slip_check(specimen_of("box-3430-s1", 0.02))
     >>> f"{check['slip_free_strain']:.2e}", check["touching"]
     ('3.23e-05', 0)
     """
     validate.real(friction, "friction", low=0, low_open=True, fix="a Coulomb friction coefficient, e.g. 0.5")
-    from ase import Atoms
-
-    if not isinstance(atoms, Atoms) or atoms.info.get("kind") != "random":
-        kind = atoms.info.get("kind") if isinstance(atoms, Atoms) else type(atoms).__name__
-        raise ValueError(f"slip_check takes the atoms of a random specimen (loading.specimen_atoms), not {kind!r}: "
-                         "the initial forces are those of the grown radii")
-    f0 = initial_normal_forces(atoms, packing.atoms_contacts(atoms))
-    problem = uniaxial_problems(atoms, rotation=rotation)[2]
+    contacts.check_packing(specimen, "slip_check takes a random specimen (loading.specimen_of)")
+    f0 = initial_normal_forces(specimen)
+    problem = uniaxial_problems(specimen, rotation=rotation)[2]
     try:
         dn, dt = contact_increments(problem.solve(alpha))
     finally:
@@ -115,7 +112,7 @@ def slip_check(atoms, *, rotation="free", friction=FRICTION, alpha=1.0):
     slips_at_once = ~loaded & (dt > friction * dn)
     delta, critical = (slip_free_displacement(dn[loaded], dt[loaded], f0[loaded], friction=friction)
                        if loaded.any() else (math.inf, 0))  # every contact touching (g = 0): none compressed
-    height = 1.0 if atoms.pbc.all() else float(np.diff(atoms.info["wall_planes"], axis=1).ravel()[2])
+    height = 1.0 if specimen.periodic else float(np.diff(specimen.walls.planes, axis=1).ravel()[2])
     return {"strain": delta / height, "critical": critical, "loaded": int(loaded.sum()),
             "touching": int((~loaded).sum()), "touching_slip": int(slips_at_once.sum()),
             "slip_free_strain": 0.0 if slips_at_once.any() else delta / height}

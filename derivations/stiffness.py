@@ -36,7 +36,7 @@ from sympy.polys.matrices import DomainMatrix
 from . import contacts, validate
 
 __all__ = ["Assembly", "assemble", "assemble_exact", "check_alpha", "compatibility_exact", "contact_block", "contact_force",
-           "contact_matrix", "cross_matrix", "relative_displacement_operator"]
+           "contact_matrix", "cross_matrix", "geometric_blocks", "geometric_forces", "relative_displacement_operator"]
 
 
 def check_alpha(alpha):
@@ -53,18 +53,29 @@ def check_alpha(alpha):
 def contact_matrix(n, K_n, K_t):
     """The 3 x 3 contact stiffness D = K_n n n^T + K_t (I - n n^T) of one contact of unit normal n.
 
+    For numpy normals (m, 3), K_n and K_t may be one value per contact (m,).
+
     >>> contact_matrix([0.0, 0.0, 1.0], 2.0, 1.0).diagonal().tolist()
     [1.0, 1.0, 2.0]
     """
-    for name, K in (("K_n", K_n), ("K_t", K_t)):
-        if not isinstance(K, sympy.Basic) or K.is_number:
-            validate.real(K, name, low=0, fix="contact stiffnesses are finite and >= 0")
     if isinstance(n, sympy.MatrixBase):
+        for name, K in (("K_n", K_n), ("K_t", K_t)):
+            if not isinstance(K, sympy.Basic) or K.is_number:
+                validate.real(K, name, low=0, fix="contact stiffnesses are finite and >= 0")
         nn = n * n.T
         return K_n * nn + K_t * (sympy.eye(3) - nn)
     n = _unit_normals(n)
+    K = []
+    for name, value in (("K_n", K_n), ("K_t", K_t)):
+        if np.ndim(value) == 0:
+            K.append(validate.real(value, name, low=0, fix="contact stiffnesses are finite and >= 0"))
+            continue
+        value = validate.finite_array(value, name)
+        if value.shape != n.shape[:-1] or np.any(value < 0):
+            raise ValueError(f"{name}: one stiffness >= 0 per normal ({n.shape[:-1]}) is needed, got shape {value.shape}")
+        K.append(value[..., None, None])
     nn = np.einsum("...i,...j->...ij", n, n)
-    return K_n * nn + K_t * (np.eye(3) - nn)
+    return K[0] * nn + K[1] * (np.eye(3) - nn)
 
 
 def _unit_normals(n):
@@ -216,26 +227,53 @@ def assemble_exact(network):
 
 
 # ---------------------------------------------------------------- the sparse backend
+def geometric_blocks(normals, force_over_length):
+    """The geometric stiffness of normal forces N along branches of length L: -(N/L)(I - n n^T) on the relative translation.
+
+    One 12 x 12 block per contact on (u_i, R theta_i, u_j, R theta_j): a
+    compressive force N (positive) along a branch that turns by w_perp / L
+    under a transverse relative translation w changes by -(N / L)(I - n n^T) w
+    (the truss geometric stiffness, e.g. Bathe, *Finite Element Procedures*),
+    which is the second-order term of U(|l + w|) for a central potential with
+    U'(L) = -N. The rotations do not enter: the normal force acts through the
+    centres, and the branch turns with the centres only.
+
+    >>> float(geometric_blocks(np.array([[1.0, 0.0, 0.0]]), 0.5)[0, 1, 1])  # u_iy against u_iy
+    -0.5
+    """
+    n = _unit_normals(validate.finite_array(normals, "normals", shape=(None, 3)))
+    g = validate.finite_array(force_over_length, "force_over_length")
+    T = np.eye(3) - np.einsum("ci,cj->cij", n, n)
+    Bu = np.concatenate([-np.eye(3), np.zeros((3, 3)), np.eye(3), np.zeros((3, 3))], axis=1)
+    return -np.asarray(g, float)[..., None, None] * np.einsum("ki,ckl,lj->cij", Bu, T, Bu)
+
+
 @dataclass
 class Assembly:
-    """A network and its stiffness K = K_n A + K_t B (6N x 6N, CSR, one sparsity pattern for both) (``assemble``).
+    """A network and its stiffness K = A + alpha B (6N x 6N, CSR, one sparsity pattern for both) (``assemble``).
+
+    A = sum_c w_c k_n,c B_c^T n n^T B_c (+ the geometric stiffness of the
+    contact forces, ``geometric``), B = sum_c w_c k_t,c B_c^T (I - n n^T) B_c:
+    per unit K_n and K_t for the book's linear law, so that alpha = K_t / K_n;
+    for a per-contact law (``laws``) alpha is a factor on the law's tangential
+    stiffness (1: the law itself).
 
     >>> from derivations import contacts, lattice
     >>> asm = assemble(contacts.network(lattice.cell("sc")))
-    >>> asm.n_spheres, asm.stiffness(0.5).shape
-    (8, (48, 48))
+    >>> asm.n_spheres, asm.stiffness(0.5).shape, asm.geometric is None
+    (8, (48, 48), True)
     """
 
     network: object
     A: sp.csr_matrix
     B: sp.csr_matrix
     lever: object = 1.0  # the contact point's distance from each centre, in R (``relative_displacement_operator``)
-    extra: object = None  # (m, 12, 12) blocks added to A besides the springs (``assemble``), or None
+    geometric: np.ndarray = None  # (m,) w N / L of each contact's geometric stiffness in A, or None
     _restricted: dict = field(default_factory=dict, repr=False, compare=False)  # free dofs -> (A_ff, B_ff)
 
     @property
-    def atoms(self):
-        return self.network.atoms
+    def packing(self):
+        return self.network.packing
 
     @property
     def contacts(self):
@@ -254,7 +292,7 @@ class Assembly:
         return self.network.n_spheres
 
     def contact_dofs(self):
-        """(m, 12) dof indices of each contact (``contacts.Network.contact_dofs``)."""
+        """(m, 12) dof indices of each contact (``contacts.ContactNetwork.contact_dofs``)."""
         return self.network.contact_dofs()
 
     def restricted(self, free):
@@ -273,27 +311,59 @@ class Assembly:
         return self._restricted[key]
 
     def stiffness(self, alpha):
-        """K at K_n = 1, K_t = alpha (CSR, on A's pattern)."""
+        """K = A + alpha B (CSR, on A's pattern)."""
         K = self.A.copy()
         K.data = self.A.data + check_alpha(alpha) * self.B.data
         return K
 
+    def contact_forces(self, delta, translation, alpha):
+        """(m, 3) force on sphere i of each contact: the law's springs (``contact_force``) on the relative
+        displacements ``delta`` of the contact points at alpha, plus the geometric part on ``translation``, the
+        relative displacements of the centres (``geometric_forces``; not used without it).
 
-def assemble(network, *, lever=1.0, extra=None):
-    """The sparse K_n A + K_t B = sum_c w_c B_c^T D_c B_c over the contacts, vectorised (Part I Section 2; Appendix A).
+        >>> from derivations import contacts, lattice
+        >>> asm = assemble(contacts.network(lattice.cell("sc")))
+        >>> asm.contact_forces(np.tile([0.0, 0.0, 1.0], (12, 1)), None, 0.5)[0].tolist()  # contact 0 along z
+        [0.0, 0.0, 1.0]
+        """
+        net = self.network
+        f = contact_force(net.normals, delta, net.weights * net.k_n, check_alpha(alpha) * net.weights * net.k_t)
+        if self.geometric is not None and translation is not None:
+            f = f + geometric_forces(net.normals, translation, self.geometric)
+        return f
 
-    ``lever``: the contact point's distance from each centre in units of R
-    (``relative_displacement_operator``), a number or one per contact;
-    ``extra``: (m, 12, 12) blocks added to A (per unit K_n), e.g. the
-    geometric stiffness of a preload (``derivations.precompression``).
+
+def geometric_forces(normals, translation, force_over_length):
+    """(m, 3) the geometric part of each contact's force on sphere i: -(N/L)(I - n n^T) w (``geometric_blocks``).
+
+    >>> geometric_forces(np.array([[1.0, 0.0, 0.0]]), np.array([[1.0, 2.0, 0.0]]), np.array([0.5])) + 0.0  # no -0.0
+    array([[ 0., -1.,  0.]])
+    """
+    n = _unit_normals(normals)
+    w = validate.finite_array(translation, "translation")
+    g = validate.finite_array(force_over_length, "force_over_length")
+    return -g[:, None] * (w - n * np.einsum("mi,mi->m", w, n)[:, None])
+
+
+def assemble(network, *, lever=1.0, prestress=False, geometric=None):
+    """The sparse stiffness over the contacts, vectorised (Part I Section 2; Appendix A): an ``Assembly``.
+
+    A = sum_c w_c k_n,c B_c^T n n^T B_c and B = sum_c w_c k_t,c B_c^T (I - nn^T) B_c
+    from ``contact_block`` (k_n = k_t = 1 for the book's linear law per unit
+    K_n, K_t). ``lever``: the contact point's distance from each centre in
+    units of R (``relative_displacement_operator``), a number or one per
+    contact. ``prestress``: add to A the geometric stiffness of the contact
+    forces the law gave (``network.f_n``, ``geometric_blocks`` with N / L =
+    w f_n / |l|); ``geometric``: give that coefficient N / L per contact
+    instead (e.g. the preload of ``derivations.precompression``).
 
     >>> from derivations import contacts, lattice
     >>> asm = assemble(contacts.network(lattice.cell("bcc")))
     >>> asm.A.shape, bool(abs(asm.A - asm.A.T).max() < 1e-15)
     ((54, 54), True)
     """
-    if not isinstance(network, contacts.Network):
-        raise ValueError(f"expected a contacts.Network (from contacts.network(atoms)), got {type(network).__name__}")
+    if not isinstance(network, contacts.ContactNetwork):
+        raise ValueError(f"expected a contacts.ContactNetwork (from contacts.network(packing)), got {type(network).__name__}")
     n = network.normals
     try:
         lever = np.broadcast_to(validate.finite_array(lever, "lever"), (len(n),))
@@ -303,13 +373,26 @@ def assemble(network, *, lever=1.0, extra=None):
         raise ValueError(f"lever has shape {np.shape(lever)}: give one number or one per contact ({len(n)})") from None
     if not np.all(lever > 0):
         raise ValueError(f"lever = {float(lever.min())!r}: the contact point's distance from the centres (in R) must be > 0")
+    if prestress and geometric is not None:
+        raise ValueError("give prestress=True (the law's forces) or geometric= (a coefficient per contact), not both")
+    if prestress:
+        if network.f_n is None:
+            raise ValueError("prestress=True needs the contact forces a law gives (laws.apply(law, network)): this "
+                             f"network carries the {network.law!r}, with no forces")
+        geometric = network.weights * network.f_n / network.contacts.lengths
+    elif geometric is not None:
+        geometric = validate.finite_array(geometric, "geometric")
+        if geometric.shape not in ((), (len(n),)):
+            raise ValueError(f"geometric has shape {geometric.shape}: give one N / L or one per contact ({len(n)})")
+        geometric = np.broadcast_to(geometric, (len(n),)).astype(float)
     blocks_A = contact_block(n, 1.0, 0.0, weight=network.weights, lever=lever)
     blocks_B = contact_block(n, 0.0, 1.0, weight=network.weights, lever=lever)
-    if extra is not None:
-        extra = validate.finite_array(extra, "extra blocks")
-        if extra.shape != blocks_A.shape:
-            raise ValueError(f"extra blocks have shape {extra.shape}: one 12 x 12 block per contact, {blocks_A.shape}")
-        blocks_A = blocks_A + extra
+    if not np.all(network.k_n == 1):
+        blocks_A = blocks_A * network.k_n[:, None, None]
+    if not np.all(network.k_t == 1):
+        blocks_B = blocks_B * network.k_t[:, None, None]
+    if geometric is not None:
+        blocks_A = blocks_A + geometric_blocks(n, geometric)
     dofs = network.contact_dofs()
     rows = np.repeat(dofs, 12, axis=1).ravel()
     cols = np.tile(dofs, (1, 12)).ravel()
@@ -331,4 +414,4 @@ def assemble(network, *, lever=1.0, extra=None):
         data = np.bincount(position, weights=blocks.ravel(), minlength=len(unique))  # sums in the contacts' order
         return sp.csr_matrix((data, indices.copy(), indptr.copy()), shape=(size, size))
 
-    return Assembly(network, on_pattern(blocks_A), on_pattern(blocks_B), lever, extra)
+    return Assembly(network, on_pattern(blocks_A), on_pattern(blocks_B), lever, geometric)

@@ -15,8 +15,7 @@ def computed_once():
 
 @pytest.fixture(scope="module")
 def periodic_random_cell():
-    """The book's periodic specimen periodic-3430-s1 at g = 0.02 as a packing_moduli packing (3423 spheres)."""
+    """The book's periodic specimen periodic-3430-s1 at g = 0.02 as a packing (3423 spheres)."""
     from derivations import packing
-    from derivations.packing_moduli import as_packing
 
-    return as_packing(packing.to_atoms(packing.specimen("periodic-3430-s1", 0.02)))
+    return packing.specimen_packing(packing.specimen("periodic-3430-s1", 0.02))

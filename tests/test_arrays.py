@@ -79,7 +79,7 @@ MISSING = Path(tempfile.mkdtemp()) / "missing"
     (lambda: arrays.key("fcc", 1, "free", alphas=[]), "alphas = \\[\\]"),
     (lambda: arrays.key("fcc", 1, "free", alphas=[float("nan")]), "alpha = nan"),
     (lambda: arrays.boundary_planes(lattice.unit_cell("fcc")), "periodic"),
-    (lambda: arrays.boundary_planes("x"), "not str"),
+    (lambda: arrays.boundary_planes("x"), "got a str"),
     (lambda: arrays.rebuild_cache(path=MISSING / "a.json"), "missing' does not exist"),
 ])
 def test_bad_arguments_are_refused_by_name(call, named):

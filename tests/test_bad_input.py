@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 from ase import Atoms
 
-from derivations import boundary, cells, contacts, lattice, loading, precompression, response, stiffness
+from derivations import boundary, cells, contacts, lattice, loading, precompression, response, spheres, stiffness
 from derivations.solve import exact, sparse
 from derivations.symbols import delta11
 
@@ -37,29 +37,29 @@ def test_the_size_limit_is_the_largest_array_that_fits():
     assert lattice.sphere_count("fcc", 62) <= lattice.MAX_SPHERES < lattice.sphere_count("fcc", 63)
 
 
-def _moved(atoms, sphere, delta):
-    atoms = atoms.copy()
-    atoms.positions[sphere] += delta
-    return atoms
+def _moved(crystal, sphere, delta):
+    x = np.array(crystal.positions)
+    x[sphere] += delta
+    return crystal.moved(x)
 
 
 @pytest.mark.parametrize("make, message", [
-    (lambda: lattice.cell("sc")[[]], "the sphere set is empty"),
+    (lambda: spheres.packing(np.zeros((0, 3)), 1.0, periodic=False), "the packing holds no spheres"),
     (lambda: _moved(lattice.cell("sc"), 3, [nan, 0, 0]), "sphere 3 has a centre that is not finite"),
     (lambda: _moved(lattice.cell("sc"), 0, [0.5, 0, 0]), "spheres 0 and 4 overlap: centre distance 1.5 < 2R = 2"),
-    (lambda: Atoms("X2", positions=[[0, 0, 0], [2, 0, 0]]), "atoms.info has no sphere radius 'R'"),
-    (lambda: "not atoms", "expected the spheres as ase Atoms"),
+    (lambda: spheres.packing([[0, 0, 0], [2, 0, 0]], [1.0, -1.0], periodic=False), "sphere 1 has radius -1.0"),
+    (lambda: contacts.network(Atoms("X2", positions=[[0, 0, 0], [2, 0, 0]])), "expected a spheres.Packing"),
+    (lambda: contacts.network("not atoms"), "expected a spheres.Packing"),
 ])
 def test_sphere_sets(make, message):
     with pytest.raises(ValueError, match=message):
         contacts.network(make())
 
 
-def test_a_random_specimen_without_its_tolerance_is_named_not_a_key_error():
-    atoms = lattice.cell("sc")
-    atoms.info["kind"] = "random"
-    with pytest.raises(ValueError, match=r"contact tolerance atoms.info\['tol'\]"):
-        contacts.network(atoms)
+def test_a_packing_with_a_bad_contact_tolerance_is_named():
+    for tol in (0.0, 0.5, nan, True):
+        with pytest.raises(ValueError, match=f"contact tolerance tol = {tol!r} must satisfy 0 < tol < 0.5"):
+            spheres.packing([[0, 0, 0], [2, 0, 0]], 1.0, periodic=False, tol=tol)
 
 
 # ---------------------------------------------------------------- the contact law
@@ -81,7 +81,7 @@ def test_assembly_options():
         stiffness.assemble(net, lever="x")
     with pytest.raises(ValueError, match="lever = 0.0"):
         stiffness.assemble(net, lever=0.0)
-    with pytest.raises(ValueError, match="expected a contacts.Network"):
+    with pytest.raises(ValueError, match="expected a contacts.ContactNetwork"):
         stiffness.assemble(lattice.cell("sc"))
     assert stiffness.assemble(net, lever=0.5).A.shape == (48, 48)
 
@@ -93,7 +93,7 @@ def test_walls_refuse_non_finite_displacements_and_periodic_cells():
         boundary.walls(atoms, [nan, 0, 0])
     with pytest.raises(ValueError, match="give one wall displacement per axis"):
         boundary.walls(atoms, [1.0, 0.0])
-    with pytest.raises(ValueError, match="walls need a specimen with walls, but these atoms are periodic"):
+    with pytest.raises(ValueError, match="walls need a packing between walls, but this packing is periodic"):
         boundary.walls(lattice.unit_cell("fcc"), [-1.0, 0, 0])
     assert boundary.walls(atoms, [-delta11, 0, 0]).prescribed[6 * 4] == -delta11  # symbols stay allowed
 
@@ -147,11 +147,13 @@ def test_a_load_on_a_floating_sphere_names_that_sphere():
 
 
 def test_the_exact_solver_refuses_a_free_rigid_translation_at_once():
-    atoms = lattice.cell("fcc")
-    masks = boundary.wall_masks(atoms).copy()
-    masks[:, 1:, :] = False  # no walls normal to y and z
+    crystal = lattice.cell("fcc")
+    b = boundary.walls(crystal, [-delta11, 0, 0])
+    for d in [d for d in b.prescribed if d % 6 in (1, 2)]:  # no walls normal to y and z
+        del b.prescribed[d]
+    b.wall_mask[:, 1:] = False
     with pytest.raises(ValueError, match="holds no sphere along y, so the whole set is free to translate along y"):
-        exact.solve_exact(contacts.network(atoms), boundary.walls(atoms, [-delta11, 0, 0], masks=masks))
+        exact.solve_exact(contacts.network(crystal), b)
 
 
 def test_an_unstable_prestressed_array_is_an_error_not_a_number():
@@ -244,7 +246,7 @@ def test_review_findings_in_the_stages_are_refused_with_their_names():
 
     problem = sparse.uniaxial_problem(lattice.cell("sc"))
     cases = [
-        (lambda: lattice.face_masks(lattice.cell("sc")[[]]), "the sphere set is empty"),
+        (lambda: lattice.face_masks(spheres.packing([[1, 1, 1]], 1.0, periodic=False)), "one of the paper's crystals"),
         (lambda: lattice.lattice_points("bcc", 10**5), "more than the limit MAX_SPHERES"),
         (lambda: lattice.cell("sc", R=sympy.Symbol("R", positive=True)), "need a number for the radius"),
         (lambda: sparse.octant_problem(lattice.cell("sc")), "no sphere lies on the mid-plane normal to x"),
@@ -260,7 +262,7 @@ def test_review_findings_in_the_stages_are_refused_with_their_names():
         (lambda: response.wall_sum([1.0, 2.0], problem.boundary), "one value per dof"),
         (lambda: response.wall_forces("x"), "expected a solution"),
         (lambda: exact.is_zero_energy(cells.uniaxial("sc").network, {0: nan}), "must be finite"),
-        (lambda: precompression.geometric_blocks(np.array([[2.0, 0, 0]]), 0.5), "unit vectors"),
+        (lambda: stiffness.geometric_blocks(np.array([[2.0, 0, 0]]), 0.5), "length 2"),
         (lambda: precompression.prestressed_stiffness(lattice.cell("bcc"), 0.01, K_n=-1), "K_n = -1"),
         (lambda: precompression.check_overlap(0.1, R=-1), "sphere radius R = -1"),
         (lambda: tensors.sphere_moment(10**6, 0, 0), "a = 1000000 is out of range"),

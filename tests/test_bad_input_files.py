@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from derivations import arrays, dem, lattice, measurements, packing, rotations
+from derivations import arrays, dem, lattice, measurements, packing, rotations, spheres
 from derivations.validate import InvalidFile
 
 DATA = Path(packing.__file__).resolve().parents[1] / "data"
@@ -559,36 +559,33 @@ def test_an_overlap_that_touches_second_neighbours_is_refused():
 
 
 def test_unequal_radii_are_refused():
-    atoms = lattice.cell("fcc")
-    atoms.set_array("radii", np.ones(len(atoms)))
-    assert dem.lammps_input(atoms) == dem.lammps_input(lattice.cell("fcc"))  # equal radii = R: the same input
-    atoms.arrays["radii"][3] = 1.2
+    crystal = lattice.cell("fcc")
+    as_file = spheres.packing(crystal.positions, 1.0, cell=crystal.cell, periodic=False, walls=crystal.walls)
+    assert dem.lammps_input(as_file) == dem.lammps_input(crystal)  # equal radii = R: the same input
+    radii = np.ones(len(crystal))
+    radii[3] = 1.2
     with pytest.raises(ValueError, match="unequal radii 1 to 1.2"):
-        dem.lammps_input(atoms)
+        dem.lammps_input(spheres.packing(crystal.positions, radii, cell=crystal.cell, periodic=False))
 
 
 def test_spheres_that_are_not_at_rest_are_refused_with_the_reason():
     """A random specimen's pre-compressed contacts do not balance; a periodic one has no walls; a stack at rest passes."""
-    box = packing.to_atoms(packing.specimen("box-3430-s1", 0.02))
+    box = packing.specimen_packing(packing.specimen("box-3430-s1", 0.02))
     with pytest.raises(ValueError, match="not at rest: sphere [0-9]+ carries a net contact force .*random specimen"):
         dem.lammps_input(box)
-    periodic = packing.to_atoms(packing.specimen("periodic-3430-s1", 0.0))
-    with pytest.raises(ValueError, match="periodic .* a periodic specimen has none"):
+    periodic = packing.specimen_packing(packing.specimen("periodic-3430-s1", 0.0))
+    with pytest.raises(ValueError, match="periodic: .* a periodic specimen has none"):
         dem.lammps_input(periodic)
     stack = packing.Configuration("sc-8", 8, "box", 0, 4.0, 1.0 + 2.0 * np.indices((2, 2, 2)).reshape(3, 8).T)
-    atoms = packing.to_atoms(packing.Specimen(stack, 0.0))  # a 'random' set in equilibrium: accepted
+    atoms = packing.specimen_packing(packing.Specimen(stack, 0.0))  # a 'random' set in equilibrium: accepted
     assert dem.lammps_input(atoms).count("create_atoms") == 8
 
 
 def test_bad_sphere_sets_are_refused():
-    with pytest.raises(ValueError, match="sphere set is empty"):
-        dem.lammps_input(lattice.cell("fcc")[[]])
-    atoms = lattice.cell("fcc")
-    atoms.positions[2, 0] = np.nan
-    with pytest.raises(ValueError, match="sphere 2 has a centre that is not finite"):
-        dem.lammps_input(atoms)
-    with pytest.raises(ValueError, match="expected the spheres as ase Atoms"):
+    with pytest.raises(ValueError, match="the DEM input: expected a spheres.Packing"):
         dem.lammps_input(np.zeros((3, 3)))
+    with pytest.raises(ValueError, match="this packing is periodic"):
+        dem.lammps_input(lattice.unit_cell("fcc"))
 
 
 def test_write_input_is_atomic_and_names_a_missing_folder(tmp_path):

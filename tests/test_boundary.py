@@ -22,7 +22,7 @@ def test_walls_prescribe_only_the_normal_translation_of_wall_spheres():
 def test_frictionless_walls_carry_no_tangential_force():
     """With every tangential translation on the walls free, the reactions are normal: the walls' tangential load is zero."""
     sol = cells.uniaxial("fcc", rotation="free")
-    masks = lattice.face_masks(sol.network.atoms)
+    masks = lattice.face_masks(sol.network.packing)
     for s in range(sol.network.n_spheres):
         for k in range(3):
             if not masks[s, k].any():
@@ -51,11 +51,12 @@ def test_octant_keeps_an_eighth_and_halves_mirror_contacts():
     on_mid = (g[part.network.contacts.i] == 2) & (g[part.network.contacts.j] == 2)
     np.testing.assert_array_equal(part.network.weights, 0.5 ** on_mid.sum(axis=1))
     b = part.boundary
-    assert (b.factor, b.copies, b.axis) == (-4.0, 8, 0)
+    assert (b.wall_force_scale, b.copies, b.axis) == (-4.0, 8, 0)
+    np.testing.assert_array_equal(b.part_of, part.spheres)
     mid = np.where(g[:, 1] == 2)[0][0]
     assert b.prescribed[6 * mid + 1] == 0.0 and b.prescribed[6 * mid + 3] == 0.0 and b.prescribed[6 * mid + 5] == 0.0
     assert 6 * mid + 4 not in b.prescribed  # the spin about the mirror normal stays free
-    slab = atoms[lattice.grid_coordinates(atoms)[:, 0] <= 2]  # 1 x 2 x 2 cells: not a cube
+    slab = atoms.subset(np.flatnonzero(lattice.grid_coordinates(atoms)[:, 0] <= 2))  # 1 x 2 x 2 cells: not a cube
     with pytest.raises(ValueError, match="octant needs a cube array"):
         boundary.octant(slab)
 
@@ -86,10 +87,6 @@ def test_rotation_and_axis_choices():
         boundary.prohibit_rotations(boundary.Boundary(3), [7])
     with pytest.raises(ValueError, match="one wall displacement per axis"):
         boundary.walls(lattice.cell("sc"), [1.0, 0.0])
-    with pytest.raises(ValueError, match="wall masks have shape"):
-        boundary.walls(lattice.cell("sc"), [1.0, 0.0, 0.0], masks=np.zeros((2, 3, 2), bool))
-    with pytest.raises(ValueError, match="masks must be booleans"):
-        boundary.walls(lattice.cell("sc"), [1.0, 0.0, 0.0], masks=7 * np.ones((8, 3, 2), int))
     with pytest.raises(ValueError, match="3 x 3 displacement gradient"):
         boundary.affine(lattice.cell("sc"), np.zeros(3))
 

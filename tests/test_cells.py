@@ -130,5 +130,5 @@ def test_sc_shear_rotations_and_force_in_absolute_terms():
 
     sol = sc_shear()
     assert {sol.rotation(s)[2] for s in range(8)} == {-Delta / 4}
-    top = [s for s, p in enumerate(lattice.grid_coordinates(sol.network.atoms).tolist()) if p[1] == 2]
+    top = [s for s, p in enumerate(lattice.grid_coordinates(sol.network.packing).tolist()) if p[1] == 2]
     assert sympy.factor(sum(sol.reactions[6 * s] for s in top)) == 2 * Delta * K_t

@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 import sympy
 
-from derivations import contacts, lattice
+from derivations import contacts, lattice, spheres
 
 
 @pytest.mark.parametrize("kind, z", [("fcc", 12), ("bcc", 8), ("sc", 6)])
@@ -50,38 +50,59 @@ def test_face_weights_halve_face_contacts_and_quarter_edge_contacts():
 
 
 def test_overlap_is_an_error_naming_the_spheres():
-    atoms = lattice.cell("sc")
-    atoms.positions[1] += [0.0, 0.0, -0.01]
+    crystal = lattice.array("sc", 2)
+    x = np.array(crystal.positions)
+    x[1] += [0.0, 0.0, -0.01]
     with pytest.raises(ValueError, match=r"spheres \d+ and \d+ overlap"):
-        contacts.find_contacts(atoms)
+        crystal.moved(x)
 
 
 def test_gap_beyond_tolerance_is_not_a_contact():
-    atoms = lattice.cell("sc")
-    z = atoms.positions[:, 2].max()
-    atoms.positions[atoms.positions[:, 2] == z, 2] += 1e-3  # lift the top face
-    assert len(contacts.find_contacts(atoms)) == 8
+    p = lattice.cell("sc")
+    x = np.array(p.positions)
+    top = x[:, 2] == x[:, 2].max()
+    x[top, 2] += 1e-3  # lift the top face
+    lifted = spheres.packing(x, p.radii, periodic=False)
+    assert len(contacts.find_contacts(lifted)) == 8
+
+
+def _ase_pairs(p):
+    """Every ordered pair and image vector within reach, by ase's neighbour list: an independent search."""
+    from ase import Atoms
+    from ase.neighborlist import neighbor_list
+
+    atoms = Atoms("X" * len(p), positions=p.positions, cell=p.cell, pbc=p.periodic)
+    i, j, _, D = neighbor_list("ijdD", atoms, p.radii * (1 + p.tol))
+    return {(int(a), int(b), *np.round(v, 9)) for a, b, v in zip(i, j, D)}
 
 
 @pytest.mark.parametrize("name", ["periodic-3430-s1", "box-3430-s1"])
 def test_packing_contacts_are_those_of_ase_neighbour_list(name):
-    """The k-d tree route of a packing's contacts (periodic rectangular cell, or a box) finds ase's pairs and vectors."""
-    from ase.neighborlist import neighbor_list
-
+    """The one search (a k-d tree, minimum image) finds ase's pairs and vectors, each pair once."""
     from derivations import packing
-    from derivations.packing_moduli import as_packing
 
-    atoms = as_packing(packing.to_atoms(packing.specimen(name, 0.02)))
-    found = contacts.find_contacts(atoms)
-    i, j, _, D = neighbor_list("ijdD", atoms, atoms.arrays["radii"] * (1 + atoms.info["tol"]))
-    expected = {(int(a), int(b)): tuple(np.round(v, 9)) for a, b, v in zip(i, j, D)}
-    got = {(int(a), int(b)): tuple(np.round(v, 9)) for a, b, v in zip(found.i, found.j, found.branch)}
-    assert len(found) == len(i) // 2 and got.items() <= expected.items()
+    p = packing.specimen_packing(packing.specimen(name, 0.02))
+    found = contacts.find_contacts(p)
+    expected = _ase_pairs(p)
+    got = {(int(a), int(b), *np.round(v, 9)) for a, b, v in zip(found.i, found.j, found.branch)}
+    assert len(found) == len(expected) // 2 and got <= expected
 
 
-def test_a_small_periodic_cell_still_finds_every_image():
-    """A cell narrower than twice the reach (a sphere touching several images of one neighbour) goes through ase."""
-    from derivations.packing_moduli import as_packing
+@pytest.mark.parametrize("kind", lattice.KINDS)
+def test_a_small_or_tilted_periodic_cell_still_finds_every_image(kind):
+    """A cell narrower than twice the reach, or tilted, goes through the images: ase's pairs, each once."""
+    cubic = lattice.unit_cell(kind)
+    primitive = spheres.packing(cubic.positions[:1], cubic.radii[:1], periodic=True,
+                                cell=__import__("ase.build", fromlist=["bulk"]).bulk("X", kind, a=lattice.lattice_constant(kind)).cell[:])
+    for p in (cubic, primitive):
+        found = contacts.find_contacts(p)
+        expected = _ase_pairs(p)
+        got = {(int(a), int(b), *np.round(v, 9)) for a, b, v in zip(found.i, found.j, found.branch)}
+        assert len(found) == len(expected) // 2 and got <= expected
+        assert set(contacts.coordination(p, found)) == {{"fcc": 12, "bcc": 8, "sc": 6}[kind]}
 
-    packed = as_packing(lattice.unit_cell("bcc"))
-    assert len(contacts.find_contacts(packed)) == 8  # two spheres, each with 8 neighbours: 8 contacts per cell
+
+def test_the_search_keeps_the_minimum_image():
+    """Two spheres touching across the periodic boundary: one contact, its branch across the boundary."""
+    p = spheres.packing([[0.5, 5.0, 5.0], [9.5, 5.0, 5.0]], 0.5, cell=[10.0, 10.0, 10.0], periodic=True)
+    assert len(p.contacts) == 1 and p.contacts.branch.tolist() == [[-1.0, 0.0, 0.0]]

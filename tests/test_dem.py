@@ -6,7 +6,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from derivations import dem, lattice, precompression
+from derivations import dem, lattice, precompression, spheres
 from derivations.claims import ch08_dem
 
 
@@ -111,11 +111,11 @@ MISSING = Path(tempfile.mkdtemp()) / "missing"
 
 
 @pytest.mark.parametrize("call, named", [
-    (lambda: dem.lammps_input(lattice.cell("fcc")[[0]]), "1 spheres have no contacts"),
+    (lambda: dem.lammps_input(spheres.packing([[1, 1, 1]], 1.0, periodic=False)), "1 spheres have no contacts"),
     (lambda: dem.write_input(lattice.cell("fcc"), "/tmp"), "path = '/tmp' is a directory"),
     (lambda: dem.write_input(lattice.cell("fcc"), None), "path = None"),
     (lambda: dem.write_input(lattice.cell("fcc"), ""), "path = ''"),
-    (lambda: dem.default_settings("x"), "not str"),
+    (lambda: dem.default_settings("x"), "got str"),
     (lambda: dem.wall_forces("x"), "LAMMPS session.*not str"),
     (lambda: dem.contact_forces(None), "LAMMPS session.*not NoneType"),
     (lambda: dem.case_key("fcc", 1, "free", float("nan"), {}), "alpha = nan"),

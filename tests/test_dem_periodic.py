@@ -42,7 +42,7 @@ def test_the_tolerance_is_three_mean_overlaps_and_the_difference_is_of_its_size(
 
 
 def test_the_solver_sees_exactly_lammpss_contacts():
-    atoms = periodic.periodic_atoms()
+    atoms = periodic.periodic_packing()
     found = contacts.find_contacts(atoms)
     solver = sorted(map(tuple, np.sort(np.column_stack([found.i, found.j]), axis=1).tolist()))
     assert solver == sorted(map(tuple, periodic.read_periodic()["packing"]["contacts"]))

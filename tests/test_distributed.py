@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 from derivations import lattice
-from derivations.packing_moduli import PeriodicCell, as_packing, cli, write_packing
+from derivations.packing_moduli import PeriodicCell, cli, write_packing
 from derivations.solve import ConvergenceError, uniaxial_problem
 from derivations.solve.distributed import petsc_available, petsc_solve
 from derivations.solve.petsc_runner import owned_rows
@@ -28,18 +28,18 @@ def test_two_ranks_give_the_direct_tensor(periodic_random_cell, rotation):
     distributed = PeriodicCell(periodic_random_cell, rotation=rotation, solver="petsc")
     try:
         for ranks in ((1, 2) if rotation == "free" else (2,)):
-            distributed.ranks = ranks
+            distributed.solver.ranks = ranks
             C, D = distributed.tensor(0.8), direct.tensor(0.8)
             assert np.abs(C - D).max() <= 1e-8 * np.abs(D).max(), ranks
-            run = distributed.problems[0].petsc
-            assert run.ranks == ranks and 0 < max(run.iterations) < 200
+            run = distributed.diagnostics[0.8]
+            assert run.solver == "petsc" and run.ranks == ranks and 0 < run.iterations < 200
     finally:
         direct.free_memory()
 
 
 def test_the_command_line_with_petsc(capsys, tmp_path):
     path = tmp_path / "bcc.xyz"
-    write_packing(as_packing(lattice.unit_cell("bcc").repeat((3, 3, 3))), path, format="extxyz")
+    write_packing(lattice.unit_cell("bcc").repeat(3), path, format="extxyz")
     tensors = {}
     for solver in ("direct", "petsc"):
         assert cli.main([str(path), "--alpha", "0", "--json", "--quiet", "--solver", solver]) == 0  # no xi to derive

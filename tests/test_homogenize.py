@@ -7,7 +7,7 @@ import sympy
 
 from derivations import homogenize as h
 from derivations import selfconsistent_numeric as sn
-from derivations import tensors
+from derivations import lattice, tensors
 from derivations.symbols import K_n, K_t, R, alpha_star, nu, xi
 
 c1, c2, c3 = sympy.symbols("c1 c2 c3", positive=True)
@@ -208,3 +208,39 @@ def test_non_cubic_stiffness_is_an_error():
 def test_self_consistent_has_no_closed_form_nu():
     with pytest.raises(ValueError, match="self_consistent_inverse"):
         h.poisson_ratio_expression("fcc", "self-consistent")
+
+
+def test_the_stored_closed_forms_are_the_derivations():
+    """granular-moduli evaluates Eqs. (10)-(16) from stored coefficients: they are what the sympy derivation gives
+    now (a change of the derivation without a rebuild fails here), and they evaluate to the symbolic forms."""
+    import json
+
+    from derivations.homogenize import closed_forms, derive_closed_forms, poisson_ratio_expression
+    from derivations.homogenize.selfconsistent import self_consistent_inverse
+    from derivations.symbols import alpha_star, nu
+
+    assert derive_closed_forms() == json.loads(closed_forms.CLOSED_FORMS_FILE.read_text())
+    for kind in lattice.KINDS:
+        for scheme in ("voigt", "reuss"):
+            expression = poisson_ratio_expression(kind, scheme)
+            for a in (0, sympy.Rational(1, 3), 2):
+                assert closed_forms.nu_closed(kind, scheme, float(a)) == pytest.approx(float(expression.subs(alpha_star, a)),
+                                                                                       rel=1e-15, abs=1e-16)
+        inverse = self_consistent_inverse(kind)
+        for v in (sympy.Rational(-9, 10), 0, sympy.Rational(1, 5)):
+            assert closed_forms.alpha_star_closed(kind, float(v)) == pytest.approx(float(sympy.N(inverse.subs(nu, v), 30)),
+                                                                                   rel=1e-14)
+
+
+def test_a_damaged_closed_forms_file_is_refused_naming_it(tmp_path):
+    import json
+
+    from derivations.homogenize import closed_forms
+    from derivations.validate import InvalidFile
+
+    data = json.loads(closed_forms.CLOSED_FORMS_FILE.read_text())
+    data["poisson_ratio"]["sc voigt"]["numerator"][0] = "__import__('os')"
+    path = tmp_path / "closed_forms.json"
+    path.write_text(json.dumps(data))
+    with pytest.raises(InvalidFile, match=r"closed_forms.json: sc voigt: \"__import__\('os'\)\" is not a rational"):
+        closed_forms.closed_forms(path)

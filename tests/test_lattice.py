@@ -42,7 +42,8 @@ def test_array_spans_the_closed_cube_with_spheres_on_faces_edges_and_corners():
     assert np.isclose(atoms.positions.min(), 0) and np.isclose(atoms.positions.max(), 2 * a)
     corners = {tuple(p) for p in lattice.grid_coordinates(atoms) if set(p) <= {0, 4}}
     assert len(corners) == 8
-    assert not any(atoms.pbc) and atoms.info == {"kind": "fcc", "R": 1.0, "n": 2}
+    assert not atoms.periodic and (atoms.kind, atoms.R, atoms.cells) == ("fcc", 1.0, 2)
+    np.testing.assert_array_equal(atoms.walls.masks, atoms.faces())  # the walls through the outermost centres
 
 
 def test_exact_positions_are_exact_multiples_of_the_grid_step():

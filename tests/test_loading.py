@@ -8,7 +8,7 @@ from derivations import contacts, loading, measurements, packing, stiffness
 
 @pytest.fixture(scope="module")
 def specimen():
-    return loading.specimen_atoms("box-3430-s1", 0.02)
+    return loading.specimen_of("box-3430-s1", 0.02)
 
 
 @pytest.fixture(scope="module")
@@ -37,7 +37,7 @@ def test_rotation_free_at_alpha_1_gives_positive_poisson_ratio(at_alpha_1):
 def test_random_specimen_is_in_equilibrium_and_wall_forces_balance(at_alpha_1):
     """The high z wall's force equals minus the low z wall's: the spheres are in equilibrium as a whole."""
     s = at_alpha_1["free"]
-    masks = packing.atoms_wall_masks(s.problem.assembly.atoms)
+    masks = s.problem.assembly.packing.walls.masks
     r = s.reactions.reshape(-1, 6)
     high, low = r[masks[:, 2, 1], 2].sum(), r[masks[:, 2, 0], 2].sum()
     assert high == pytest.approx(-low, rel=1e-9)
@@ -54,10 +54,10 @@ def test_the_sweep_reads_each_solutions_wall_forces_from_the_response_stage(at_a
 
 def test_the_lever_arm_is_the_radius_even_for_overlapping_spheres(specimen):
     """A rigid rotation of one sphere moves its contact points by R theta x n: tangential, not d/2 theta x n."""
-    found = packing.atoms_contacts(specimen)
+    found = specimen.contacts
     lengths = np.linalg.norm(found.branch, axis=1)
-    assert lengths.min() < 2 * specimen.info["R"] * (1 - 1e-3)  # there are overlaps
-    asm = stiffness.assemble(contacts.network(specimen, found=found))
+    assert lengths.min() < 2 * specimen.R * (1 - 1e-3)  # there are overlaps
+    asm = stiffness.assemble(contacts.network(specimen))
     c = int(np.argmin(lengths))
     q = np.zeros(6 * len(specimen))
     q[6 * found.i[c] + 3: 6 * found.i[c] + 6] = [0.0, 0.0, 1e-3]  # R theta_z of sphere i
@@ -70,11 +70,11 @@ def test_the_lever_arm_is_the_radius_even_for_overlapping_spheres(specimen):
     assert energy == pytest.approx(expected, rel=1e-12)
 
 
-def test_a_random_specimen_with_a_contact_longer_than_allowed_is_refused(specimen):
-    found = packing.atoms_contacts(specimen)
-    stretched = contacts.Contacts(i=found.i, j=found.j, branch=found.branch * 1.01)
-    with pytest.raises(ValueError, match="random specimen's contacts"):
-        stiffness.assemble(contacts.network(specimen, found=stretched))
+def test_a_random_specimens_contacts_are_its_pairs_within_the_tolerance(specimen):
+    found = specimen.contacts
+    reach = (specimen.radii[found.i] + specimen.radii[found.j]) * (1 + specimen.tol)
+    assert np.all(found.lengths <= reach) and len(found) == len(packing.pairs_within(
+        specimen.positions, specimen.cell[0, 0], False, 2 * specimen.R * (1 + specimen.tol))[0])
 
 
 def test_lateral_ratios_pair_each_load_with_its_two_lateral_walls():
@@ -101,7 +101,7 @@ def test_a_jammed_frictionless_network_carries_no_stress_and_is_left_out():
     assert not use[0] and use[1:].all()
     a, nu = loading.measured_ratios(row)
     assert a[0] > 0 and np.isfinite(nu).all()
-    atoms = loading.specimen_atoms("box-3430-s1", 0.0)
+    atoms = loading.specimen_of("box-3430-s1", 0.0)
     free_translations = sum(1 for d in loading.uniaxial_problems(atoms, rotation="prohibited")[0].free if d % 6 < 3)
     assert row["contacts"] < free_translations
     # compressed: every alpha carries stress

@@ -41,7 +41,7 @@ def test_a_specimen_never_measured_is_named():
 def test_the_cached_sweep_matches_a_fresh_solve():
     """Two alphas of the stored sweep of one specimen, recomputed (direct PARDISO, not Krylov)."""
     row = M.cached("box-3430-s1", 0.02)
-    problems = loading.uniaxial_problems(loading.specimen_atoms("box-3430-s1", 0.02), rotation="free")
+    problems = loading.uniaxial_problems(loading.specimen_of("box-3430-s1", 0.02), rotation="free")
     for alpha in (0.3, 1.7):
         fresh = problems[0].solve(alpha).wall_forces()
         stored = row["forces_free"][0][row["alphas"].index(alpha)]

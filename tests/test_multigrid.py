@@ -12,7 +12,7 @@ import pytest
 import scipy.sparse as sp
 
 from derivations import contacts, lattice, stiffness
-from derivations.packing_moduli import PeriodicCell, Walls
+from derivations.packing_moduli import BetweenWalls, PeriodicCell
 from derivations.solve import ConvergenceError, multigrid_solve, periodic_problem, uniaxial_problem
 from derivations.solve.multigrid import Hierarchy, block_cg, rigid_modes
 
@@ -23,9 +23,10 @@ def test_random_periodic_packing_matches_the_direct_solver(periodic_random_cell,
     iterative = PeriodicCell(periodic_random_cell, rotation=rotation, solver="multigrid")
     try:
         for alpha in ((0.0, 0.7) if rotation == "free" else (0.7,)):  # alpha = 0: no rotation stiffness either way
-            for d, m in zip(direct.solutions(alpha), iterative.solutions(alpha)):
+            solved = iterative.solutions(alpha)
+            for d, m in zip(direct.solutions(alpha), solved):
                 assert np.abs(m.q - d.q).max() <= 1e-8 * np.abs(d.q).max()
-            assert 0 < iterative.problems[0].iterations <= 60
+            assert solved[0].diagnostics.solver == "multigrid" and 0 < solved[0].diagnostics.iterations <= 60
             C_direct, C_multigrid = direct.tensor(alpha), iterative.tensor(alpha)
             assert np.abs(C_multigrid - C_direct).max() <= 1e-10 * np.abs(C_direct).max()
         assert not iterative.mechanisms(1.0).probed and direct.mechanisms(1.0).probed
@@ -35,7 +36,7 @@ def test_random_periodic_packing_matches_the_direct_solver(periodic_random_cell,
 
 def test_modes_the_load_leaves_alone_do_not_matter():
     atoms = lattice.array("sc", 10)  # 1331 spheres between walls, checkerboard spins
-    direct, iterative = Walls(atoms), Walls(atoms, solver="multigrid")
+    direct, iterative = BetweenWalls(atoms), BetweenWalls(atoms, solver="multigrid")
     try:
         assert direct.mechanisms(0.5).count > 0
         assert np.abs(iterative.forces(0.5) - direct.forces(0.5)).max() <= 1e-9 * np.abs(direct.forces(0.5)).max()
@@ -75,7 +76,7 @@ def test_a_poor_near_null_space_costs_iterations_not_the_answer(periodic_random_
     b = np.zeros((size, 1))
     b[problem.free, 0] = problem.bA + problem.bB
     answers = []
-    for modes in (rigid_modes(problem.assembly.atoms) * free[:, None], np.kron(np.ones((size // 6, 1)), np.eye(6))[:, :3]):
+    for modes in (rigid_modes(problem.assembly.packing) * free[:, None], np.kron(np.ones((size // 6, 1)), np.eye(6))[:, :3]):
         X, iterations = block_cg(K, b, Hierarchy(K, modes), tol=1e-10, maxiter=400)
         answers.append((X, iterations))
     (good, n_good), (poor, n_poor) = answers
@@ -118,9 +119,8 @@ def test_aggregation_reused_across_alphas_gives_the_fresh_solutions(periodic_ran
     try:
         for alpha in (1.0, 0.3, 2.0):
             again = reused.solve(alpha)
-            reused_iterations = problems[0].iterations
             fresh = multigrid_solve(problems, alpha)
-            assert reused_iterations <= problems[0].iterations + 2
+            assert again[0].diagnostics.iterations <= fresh[0].diagnostics.iterations + 2
             direct = [p.solve(alpha) for p in problems]
             for a, d in zip(again, direct):
                 assert np.abs(a.q - d.q).max() <= 1e-8 * np.abs(d.q).max()

@@ -6,7 +6,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from derivations import boundary, packing
+from derivations import boundary, packing, spheres
 
 
 def constructed(positions, L, container="box", name="constructed"):
@@ -111,11 +111,11 @@ def test_clusters_found_largest_first():
 
 def test_wall_masks_from_planes():
     pos = [[1.0, 5, 5], [9.0, 5, 5], [5, 1.05, 9.0], [5, 5, 5]]
-    m = packing.wall_masks(pos, [[1, 9]] * 3, reach=0.1)
+    m = spheres.wall_masks(pos, [[1, 9]] * 3, 0.1)
     assert m[0, 0, 0] and m[1, 0, 1] and m[2, 1, 0] and m[2, 2, 1]
     assert not m[3].any() and m.sum() == 4
     with pytest.raises(ValueError, match="wall planes"):
-        packing.wall_masks(pos, [[9, 1]] * 3, reach=0.1)
+        spheres.wall_masks(pos, [[9, 1]] * 3, 0.1)
 
 
 def test_wall_reach_follows_the_growth():
@@ -148,25 +148,22 @@ def test_beta_D3_of_a_periodic_simple_cubic_array():
 # ------------------------------------------------------------------ what the solver gets
 
 
-def test_to_atoms_and_walls_of_a_random_specimen():
+def test_the_packing_and_walls_of_a_random_specimen():
     spec = packing.specimen("box-3430-s1", 0.03)
-    atoms = packing.to_atoms(spec)
-    info = atoms.info
-    assert info["kind"] == "random" and info["R"] == pytest.approx(1.03)
-    assert len(info["kept"]) + len(info["removed"]) == 3430 and len(atoms) == len(info["kept"])
-    sides = packing.boundary_spheres(atoms)
+    p = packing.specimen_packing(spec)
+    assert p.R == pytest.approx(1.03) and p.meta["g"] == 0.03 and p.meta["specimen"] == spec.name
+    assert len(p.meta["kept"]) + len(p.meta["removed"]) == 3430 and len(p) == len(p.meta["kept"])
+    sides = packing.boundary_spheres(p)
     assert len(sides) == 6 and all(len(v) > 50 for v in sides.values())
-    b = boundary.walls(atoms, (-0.01, 0, 0))
-    masks = packing.atoms_wall_masks(atoms)
+    b = boundary.walls(p, (-0.01, 0, 0))
+    masks = p.walls.masks
+    np.testing.assert_array_equal(masks, packing.specimen_wall_masks(spec)[p.meta["kept"]])
     assert len(b.prescribed) == int(masks.any(axis=2).sum())
     for s in sides[("x", "high")]:
         assert b.prescribed[6 * s] == -0.01
     for s in sides[("y", "low")]:
         assert b.prescribed[6 * s + 1] == 0
-    with pytest.raises(ValueError, match="wall masks have shape"):
-        boundary.walls(atoms, (0, 0, 0), masks=masks[:-1])
-    k = packing.atoms_contacts(atoms)
-    assert len(k) == spec_network_contacts(spec)
+    assert len(p.contacts) == spec_network_contacts(spec)
 
 
 def spec_network_contacts(spec):
@@ -174,8 +171,8 @@ def spec_network_contacts(spec):
 
 
 def test_periodic_atoms_have_no_walls():
-    atoms = packing.to_atoms(packing.specimen("periodic-3430-s1", 0.0))
-    assert atoms.pbc.all()
+    atoms = packing.specimen_packing(packing.specimen("periodic-3430-s1", 0.0))
+    assert atoms.periodic and atoms.walls is None
     with pytest.raises(ValueError, match="periodic"):
         boundary.walls(atoms, (0, 0, 0))
 
@@ -285,8 +282,8 @@ def test_a_specimen_checks_its_configuration_and_growth():
     (lambda: packing.pairs_within(STACK, 4, False, float("nan")), "cutoff = nan"),
     (lambda: packing.pairs_within(STACK, 4, True, 3.0), "cutoff = 3.0 must be below half"),
     (lambda: packing.pairs_within(STACK[:, :2], 4, False, 2.0), r"shape \(8, 2\)"),
-    (lambda: packing.wall_masks(STACK, [[1, 3]] * 3, -1), "reach = -1"),
-    (lambda: packing.wall_masks(STACK, [[1, 3]] * 3, float("nan")), "reach = nan"),
+    (lambda: spheres.wall_masks(STACK, [[1, 3]] * 3, -1), "reach = -1"),
+    (lambda: spheres.wall_masks(STACK, [[1, 3]] * 3, float("nan")), "reach = nan must be finite"),
     (lambda: packing.rattlers(3, [0], [1], wall_contacts=[1]), r"wall_contacts has shape \(1,\)"),
     (lambda: packing.rattlers(3, [0], [5]), "j\\[0\\] = 5"),
     (lambda: packing.rattlers(3, [0, 1], [1]), "one length"),
@@ -295,7 +292,7 @@ def test_a_specimen_checks_its_configuration_and_growth():
     (lambda: packing.clusters(3, [0], [9], np.ones(3, bool)), "j\\[0\\] = 9"),
     (lambda: packing.check_no_overlap(stack(), tol=-1), "tol = -1"),
     (lambda: packing.check_no_overlap("x"), "not str"),
-    (lambda: packing.characterise("x"), "not str"), (lambda: packing.to_atoms("x"), "not str"),
+    (lambda: packing.characterise("x"), "not str"), (lambda: packing.specimen_packing("x"), "not str"),
     (lambda: packing.wall_reach("x"), "not str"),
     (lambda: packing.save_configuration("x"), "not str"),
     (lambda: packing.generate(10, seed=1.5), "seed = 1.5"), (lambda: packing.generate(10, seed=-1), "seed = -1"),
@@ -311,13 +308,11 @@ def test_bad_arguments_are_refused_by_name(call, named):
         call()
 
 
-def test_lattice_atoms_are_not_a_random_specimen():
+def test_a_periodic_packing_has_no_boundary_spheres():
     from derivations import lattice
 
-    cell = lattice.cell("fcc")
-    for call in (packing.atoms_contacts, packing.atoms_wall_masks, packing.boundary_spheres):
-        with pytest.raises(ValueError, match="random specimen.*not 'fcc'|random specimen"):
-            call(cell)
+    with pytest.raises(ValueError, match="has no walls"):
+        packing.boundary_spheres(lattice.unit_cell("fcc"))
 
 
 def test_valid_edges_still_pass():

@@ -13,14 +13,16 @@ import math
 
 import numpy as np
 import pytest
+import jsonschema
 import sympy
 from ase import Atoms
 
-from derivations import arrays, lattice, moduli, packing, response
-from derivations.packing_moduli import (PeriodicCell, as_packing, equivalent_alpha, isotropic_projection,
-                                        isotropy_distance, prune, stiffness_tensors, uniaxial, universal_anisotropy,
-                                        wall_masks, xi_for_nu, xi_for_shear)
+from derivations import arrays, contacts, lattice, moduli, packing, response, spheres
+from derivations.packing_moduli import PeriodicCell, as_packing, moduli_of, stiffness_tensors, uniaxial
 from derivations.packing_moduli import cli
+from derivations.packing_moduli.results import SCHEMA
+from derivations.packing_moduli.report import (equivalent_alpha, isotropic_projection, isotropy_distance,
+                                               universal_anisotropy, xi_for_nu, xi_for_shear)
 from derivations.symbols import K_n, K_t, R
 
 ALPHAS = [0.0, 0.5, 1.0]
@@ -52,7 +54,7 @@ def test_crystals_give_part_one(kind, rotation):
 
 @pytest.mark.parametrize("kind", lattice.KINDS)
 def test_crystals_give_part_one_with_the_multigrid_solver(kind):
-    supercell = lattice.unit_cell(kind).repeat((4, 4, 4))  # enough spheres for more than one level
+    supercell = lattice.unit_cell(kind).repeat(4)  # enough spheres for more than one level
     t = stiffness_tensors(supercell, ALPHAS, solver="multigrid")
     assert t.solver == "multigrid" and not t.mechanisms["alpha>0"].probed
     for alpha, C in zip(ALPHAS, t.voigt):
@@ -123,7 +125,7 @@ def test_bidisperse_crystal_gives_its_affine_sum(rotation):
 def random_packing():
     """A small periodic random packing grown by 2 %: seeded, a few seconds to jam."""
     config = packing.generate(250, container="periodic", seed=7)
-    return as_packing(packing.to_atoms(packing.Specimen(config, 0.02)))
+    return packing.specimen_packing(packing.Specimen(config, 0.02))
 
 
 @pytest.fixture(scope="module")
@@ -157,9 +159,9 @@ def rotate_voigt(C, Q):
 
 def test_rigid_rotation_of_the_packing_rotates_the_tensor(random_packing, random_tensors):
     Q = np.array(sympy.rot_axis3(0.4) @ sympy.rot_axis1(-0.9), dtype=float)
-    turned = random_packing.copy()
-    turned.set_cell(random_packing.cell[:] @ Q.T, scale_atoms=True)
-    assert np.allclose(turned.positions, random_packing.positions @ Q.T)
+    p = random_packing
+    turned = spheres.packing(p.positions @ Q.T, p.radii, cell=p.cell @ Q.T, periodic=True, tol=p.tol)
+    np.testing.assert_allclose(turned.contacts.branch, p.contacts.branch @ Q.T, rtol=0, atol=1e-12)  # the same contacts, turned
     C = stiffness_tensors(turned, [1.0]).voigt[0]
     expected = rotate_voigt(random_tensors["free"].voigt[1], Q)
     assert np.allclose(C, expected, rtol=0, atol=1e-10 * np.abs(expected).max())
@@ -168,19 +170,19 @@ def test_rigid_rotation_of_the_packing_rotates_the_tensor(random_packing, random
 
 
 def test_rattlers_change_nothing_and_are_reported(random_packing, random_tensors):
-    extra = random_packing.copy()
+    extra = random_packing
     L = extra.cell[0, 0]
     # a small sphere floating in a gap
     free_spot = None
     for trial in np.random.default_rng(0).random((4000, 3)) * L:
         delta = extra.positions - trial
         delta -= L * np.round(delta / L)
-        if np.min(np.linalg.norm(delta, axis=1) - extra.arrays["radii"]) > 0.3:
+        if np.min(np.linalg.norm(delta, axis=1) - extra.radii) > 0.3:
             free_spot = trial
             break
     assert free_spot is not None
-    atoms = extra + Atoms("X", positions=[free_spot])
-    atoms.arrays["radii"][-1] = 0.1
+    atoms = spheres.packing(np.vstack([extra.positions, free_spot]), np.r_[extra.radii, 0.1], cell=extra.cell,
+                            periodic=True, tol=extra.tol)
     base = stiffness_tensors(random_packing, [1.0])
     t = stiffness_tensors(atoms, [1.0])
     assert len(t.removed) == len(base.removed) + 1
@@ -188,18 +190,15 @@ def test_rattlers_change_nothing_and_are_reported(random_packing, random_tensors
 
 
 def test_prune_repeats_the_rule():
-    chain = Atoms("X4", positions=[[0, 0, 0], [2, 0, 0], [4, 0, 0], [20, 20, 20]], cell=[30] * 3, pbc=True)
-    chain.arrays["radii"] = np.ones(4)
-    p = prune(as_packing(chain))
-    assert p.removed.tolist() == [0, 1, 2, 3] and len(p.atoms) == 0
+    chain = spheres.packing([[0, 0, 0], [2, 0, 0], [4, 0, 0], [20, 20, 20]], 1.0, cell=[30] * 3, periodic=True)
+    p = contacts.without_rattlers(contacts.network(chain))
+    assert p.removed.tolist() == [0, 1, 2, 3] and len(p.network.packing) == 0
     with pytest.raises(ValueError, match="every sphere is a rattler"):
-        stiffness_tensors(as_packing(chain), [1.0])
+        stiffness_tensors(chain, [1.0])
 
 
 def test_sc_supercell_checkerboard_spins_are_found_and_harmless():
-    atoms = lattice.unit_cell("sc").repeat(2)
-    atoms.info.update(lattice.unit_cell("sc").info)
-    cell = PeriodicCell(atoms, rotation="free")
+    cell = PeriodicCell(lattice.unit_cell("sc").repeat(2), rotation="free")
     try:
         modes = cell.mechanisms(1.0)
         assert modes.count > 0
@@ -215,20 +214,20 @@ def test_sc_supercell_checkerboard_spins_are_found_and_harmless():
 def test_lone_cells_reproduce_the_ledgers_xi(kind, zeta):
     """The paper's lone-cell xi (11/15 FCC, Section 2.1 and Appendix A; 0 BCC, Section 2.2): the CLI's xi_rotation,
     the alpha* at which the cell with rotation prohibited gives the free cell's nu."""
-    out = cli.moduli_of(as_packing(lattice.cell(kind)), [0.5, 1.0], rotation="both")
-    for entry in out["xi_rotation"]:
+    out = moduli_of(lattice.cell(kind), alphas=[0.5, 1.0], rotation="both")
+    for entry in out.xi_rotation:
         assert entry["from_nu"] == pytest.approx(float(zeta), abs=1e-10)
     c = {"fcc": 3, "bcc": 2}[kind]
-    for row in out["results"]:
-        if row["rotation"] == "free":
-            a = row["alpha"]
-            assert row["nu_mean"] == pytest.approx(float((1 - zeta * a) / (c + zeta * a)), abs=1e-12)
+    for row in out.results:
+        if row.rotation == "free":
+            a = row.alpha
+            assert row.nu_mean == pytest.approx(float((1 - zeta * a) / (c + zeta * a)), abs=1e-12)
 
 
 def test_arrays_between_walls_reproduce_the_cached_sweeps():
     """The whole FCC 2^3 array between walls (the tool) against the cached octant sweep; the ledger's zeta from it."""
     alphas, nu = arrays.cached("fcc", 2, "free")
-    u = uniaxial(as_packing(lattice.array("fcc", 2)), [float(a) for a in alphas])
+    u = uniaxial(lattice.array("fcc", 2), [float(a) for a in alphas])
     assert np.allclose(u.nu, np.array(nu)[None, :], rtol=0, atol=1e-10)  # x, y and z alike: a cube
     positive = np.array(alphas) > 0
     zeta = response.fit_zeta(u.nu[0][positive], np.array(alphas)[positive], "fcc")
@@ -237,20 +236,21 @@ def test_arrays_between_walls_reproduce_the_cached_sweeps():
 
 
 def test_walls_are_the_cells_faces_or_the_outer_spheres():
-    box = Atoms("X3", positions=[[1, 1, 1], [3, 1, 1], [5, 1, 1]], cell=[6, 2, 2], pbc=False)
-    box.arrays["radii"] = np.ones(3)
-    masks = wall_masks(as_packing(box))
+    box = spheres.packing([[1, 1, 1], [3, 1, 1], [5, 1, 1]], 1.0, cell=[6, 2, 2], periodic=False)
+    masks = box.walls.masks
     assert masks[:, 0, 0].tolist() == [True, False, False] and masks[:, 0, 1].tolist() == [False, False, True]
-    box.set_cell([8, 2, 2])
+    tangent = spheres.packing(box.positions, box.radii, periodic=False)  # no cell: the planes tangent to the spheres
+    np.testing.assert_array_equal(tangent.walls.masks, masks)
+    wide = spheres.packing(box.positions, box.radii, cell=[8, 2, 2], periodic=False)
     with pytest.raises(ValueError, match="no sphere touches the x high wall"):
-        wall_masks(as_packing(box))
+        uniaxial(wide, [1.0])
 
 
 def test_periodic_and_walls_refuse_each_other():
     with pytest.raises(ValueError, match="needs a periodic packing"):
-        stiffness_tensors(as_packing(lattice.cell("fcc")), [1.0])
-    with pytest.raises(ValueError, match="not periodic"):
-        uniaxial(as_packing(lattice.unit_cell("fcc")), [1.0])
+        stiffness_tensors(lattice.cell("fcc"), [1.0])
+    with pytest.raises(ValueError, match="walls need a packing between walls; this one is periodic"):
+        uniaxial(lattice.unit_cell("fcc"), [1.0])
     with pytest.raises(ValueError, match="alpha"):
         stiffness_tensors(lattice.unit_cell("fcc"), [-1.0])
 
@@ -275,9 +275,11 @@ def test_cli_usage_and_misuse(capsys, tmp_path):
     path = tmp_path / "fcc.xyz"
     from derivations.packing_moduli import write_packing
 
-    write_packing(as_packing(lattice.unit_cell("fcc")), path, format="extxyz")
+    write_packing(lattice.unit_cell("fcc"), path, format="extxyz")
     for argv, says in ([[str(path), "--kt", "1", "--alpha", "1"], "not allowed with"],
-                       [[str(path), "--kn", "0"], "--kn"], [[str(path), "--tol", "1"], "--tol"],
+                       [[str(path), "--kn", "0"], "--kn"], [[str(path), "--contact-tolerance", "1"], "--contact-tolerance"],
+                       [[str(path), "--tol", "1e-6"], "unrecognized"], [[str(path), "--young", "1"], "not a coefficient"],
+                       [[str(path), "--law", "hertz-mindlin", "--young", "1"], "needs --young E and --poisson"],
                        [[str(path), "--alph", "1"], "unrecognized"], [[str(path), "--alpha", "nan"], "--alpha"],
                        [[str(path), "--rotation", "both", "--radius", "-1"], "--radius"], [[], "required"]):
         assert cli.main(argv) == 2, argv
@@ -290,19 +292,21 @@ def test_cli_json(capsys, tmp_path):
     from derivations.packing_moduli import write_packing
 
     path = tmp_path / "bcc.xyz"
-    write_packing(as_packing(lattice.unit_cell("bcc")), path, format="extxyz")
+    write_packing(lattice.unit_cell("bcc"), path, format="extxyz")
     assert cli.main([str(path), "--kn", "2", "--kt", "1", "--json", "--quiet"]) == 0
     out = json.loads(capsys.readouterr().out)
+    jsonschema.validate(out, SCHEMA)
     row = out["results"][0]
     C = np.array(row["stiffness_voigt"])
-    assert C.shape == (6, 6) and row["alpha"] == 0.5 and out["K_n"] == 2.0
+    assert C.shape == (6, 6) and row["alpha"] == 0.5 and row["K_t"] == 1.0 and out["law"]["name"].startswith("linear K_n = 2")
     assert np.allclose(C, 2 * cubic_form(*part_one("bcc", 0.5)), rtol=0, atol=1e-12)
     assert set(row) >= {"isotropic", "anisotropy", "xi_from_nu", "xi_from_G", "zero_energy_modes", "kappa_affine"}
     assert row["zero_energy_modes"]["count"] == 3  # the BCC cell's counter-rotations of corner and centre
     path = tmp_path / "cell.xyz"
-    write_packing(as_packing(lattice.cell("sc")), path, format="extxyz")
+    write_packing(lattice.cell("sc"), path, format="extxyz")
     assert cli.main([str(path), "--alpha", "0.5", "--json", "--quiet"]) == 0
     out = json.loads(capsys.readouterr().out)
+    jsonschema.validate(out, SCHEMA)
     assert set(out["results"][0]["uniaxial"]) == {"x", "y", "z"} and out["periodic"] is False
     assert out["solver"] == "direct"  # auto: a small packing
     assert cli.main([str(path), "--alpha", "0.5", "--json", "--quiet", "--solver", "multigrid"]) == 0
@@ -317,11 +321,13 @@ def test_cli_says_when_multigrid_does_not_converge(capsys, tmp_path, monkeypatch
     from derivations.solve import ConvergenceError
 
     path = tmp_path / "fcc.xyz"
-    write_packing(as_packing(lattice.unit_cell("fcc")), path, format="extxyz")
+    write_packing(lattice.unit_cell("fcc"), path, format="extxyz")
 
     def stuck(*args, **kwargs):
         raise ConvergenceError("conjugate gradients stopped after 500 iterations")
 
-    monkeypatch.setattr(cli, "moduli_of", stuck)
+    from derivations.packing_moduli import analysis
+
+    monkeypatch.setattr(analysis, "moduli_of", stuck)
     assert cli.main([str(path), "--solver", "multigrid", "--quiet"]) == 1
     assert "--solver direct" in capsys.readouterr().err

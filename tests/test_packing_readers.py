@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from ase import Atoms
 
-from derivations import contacts, lattice, packing, validate
+from derivations import contacts, lattice, packing, spheres, validate
 from derivations.packing_moduli import readers
 
 
@@ -15,35 +15,34 @@ def cscl_crystal(repeat=2):
     and a small sphere (R = sqrt3 - 1) at each cube centre, touching its 8 corners."""
     small = math.sqrt(3) - 1
     cell = Atoms("X2", positions=[[0, 0, 0], [1, 1, 1]], cell=[2.0] * 3, pbc=True).repeat(repeat)
-    cell.arrays["radii"] = np.tile([1.0, small], repeat**3)
-    cell.info.update(kind="packing", R=float(cell.arrays["radii"].mean()), tol=1e-6)
-    return cell
+    return spheres.packing(cell.positions, np.tile([1.0, small], repeat**3), cell=cell.cell[:], periodic=True)
 
 
 @pytest.fixture(scope="module")
 def random_periodic():
-    return readers.as_packing(packing.to_atoms(packing.specimen("periodic-3430-s1", 0.02)))
+    return packing.specimen_packing(packing.specimen("periodic-3430-s1", 0.02))
 
 
 def small_box_specimen():
     """Eight spheres in a box of side 4 (a cube of a random specimen's kind, with walls)."""
     cubic = packing.Configuration("sc-8", 8, "box", 0, 4.0, 1.0 + 2.0 * np.indices((2, 2, 2)).reshape(3, 8).T)
-    return packing.to_atoms(packing.Specimen(cubic, 0.0))
+    return packing.specimen_packing(packing.Specimen(cubic, 0.0))
 
 
-def read_back(atoms, tmp_path, fmt):
-    path = readers.write_packing(atoms, tmp_path / ("p.xyz" if fmt == "extxyz" else "p.data"), format=fmt)
-    periodic = bool(atoms.pbc.all()) if fmt == "lammps-data" else None
-    return readers.read_packing(path, periodic=periodic)
+def read_back(p, tmp_path, fmt):
+    path = readers.write_packing(p, tmp_path / ("p.xyz" if fmt == "extxyz" else "p.data"), format=fmt)
+    return readers.read_packing(path, periodic=p.periodic if fmt == "lammps-data" else None, tol=p.tol)
 
 
 def assert_same_packing(a, b):
-    scale = float(np.abs(a.cell[:]).max()) or 1.0
+    scale = float(np.abs(a.cell).max()) or 1.0
     np.testing.assert_allclose(b.positions, a.positions, rtol=0, atol=1e-12 * scale)
-    np.testing.assert_allclose(b.arrays["radii"], a.arrays["radii"], rtol=1e-12, atol=0)
-    np.testing.assert_allclose(b.cell[:], a.cell[:], rtol=0, atol=1e-12 * scale)
-    assert b.pbc.tolist() == a.pbc.tolist()
-    assert b.info["kind"] == "packing" and math.isclose(b.info["R"], a.info["R"], rel_tol=1e-12)
+    np.testing.assert_allclose(b.radii, a.radii, rtol=1e-12, atol=0)
+    np.testing.assert_allclose(b.cell, a.cell, rtol=0, atol=1e-12 * scale)
+    assert b.periodic == a.periodic and math.isclose(b.R, a.R, rel_tol=1e-12)
+    if not a.periodic:
+        np.testing.assert_array_equal(b.walls.masks, a.walls.masks)
+    np.testing.assert_array_equal(np.c_[b.contacts.i, b.contacts.j], np.c_[a.contacts.i, a.contacts.j])
 
 
 # ----------------------------------------------------------------------------------------------- round trips
@@ -52,33 +51,40 @@ def assert_same_packing(a, b):
 @pytest.mark.parametrize("make", [lambda: lattice.cell("fcc"), lambda: lattice.unit_cell("bcc"), cscl_crystal],
                          ids=["fcc-cell", "bcc-unit-cell", "cscl-crystal"])
 def test_a_packing_written_reads_back_the_same(make, fmt, tmp_path):
-    original = readers.as_packing(make())
+    original = make()
     back = read_back(original, tmp_path, fmt)
     assert_same_packing(original, back)
-    lattice.check_spheres(back)
+    assert back.source == str(tmp_path / ("p.xyz" if fmt == "extxyz" else "p.data"))
 
 
 @pytest.mark.parametrize("fmt", readers.WRITE_FORMATS)
 def test_the_stored_periodic_random_specimen_reads_back_the_same(random_periodic, fmt, tmp_path):
     back = read_back(random_periodic, tmp_path, fmt)
     assert_same_packing(random_periodic, back)
-    assert back.info["tol"] == random_periodic.info["tol"]
+    assert back.tol == random_periodic.tol
+
+
+def test_a_box_specimen_written_reads_back_with_the_same_walls(tmp_path):
+    """The specimen's walls (through the jammed centres, a sphere on one within R (1 + tol) - R0) are the file's
+    container faces (a sphere on one within R (1 + tol)): the same spheres."""
+    box = packing.specimen_packing(packing.specimen("box-3430-s1", 0.02))
+    for fmt in readers.WRITE_FORMATS:
+        assert_same_packing(box, read_back(box, tmp_path, fmt))
 
 
 def test_a_triclinic_periodic_cell_reads_back_with_its_tilts(tmp_path):
-    atoms = Atoms("X2", positions=[[0, 0, 0], [1.5, 1.0, 1.0]], cell=[[3, 0, 0], [0.5, 3, 0], [0.25, -0.5, 3]], pbc=True)
-    atoms.arrays["radii"] = np.array([0.6, 0.8])
-    atoms.info.update(kind="packing", R=0.7, tol=1e-6)
+    tilted = spheres.packing([[0, 0, 0], [1.5, 1.0, 1.0]], [0.6, 0.8], cell=[[3, 0, 0], [0.5, 3, 0], [0.25, -0.5, 3]],
+                             periodic=True)
     for fmt in readers.WRITE_FORMATS:
-        back = read_back(atoms, tmp_path, fmt)
-        assert_same_packing(readers.as_packing(atoms), back)
+        back = read_back(tilted, tmp_path, fmt)
+        assert_same_packing(tilted, back)
     assert "0.5 0.25 -0.5 xy xz yz" in (tmp_path / "p.data").read_text()
 
 
 def test_contacts_of_a_bidisperse_crystal_read_back_are_at_the_sum_of_the_radii(tmp_path):
     back = read_back(cscl_crystal(), tmp_path, "lammps-data")
     found = contacts.find_contacts(back)
-    radii = back.arrays["radii"]
+    radii = back.radii
     lengths = np.linalg.norm(found.branch, axis=1)
     np.testing.assert_allclose(lengths, radii[found.i] + radii[found.j], rtol=1e-12)
     large = radii > 0.9
@@ -86,65 +92,57 @@ def test_contacts_of_a_bidisperse_crystal_read_back_are_at_the_sum_of_the_radii(
     assert len(found) == 8 * 11
     assert int((large[found.i] & large[found.j]).sum()) == 8 * 3
     assert int((large[found.i] != large[found.j]).sum()) == 8 * 8
-    contacts.check_contact_lengths(back, found)
 
 
-# -------------------------------------------------------------------------------------------- the book's atoms
+# -------------------------------------------------------------------------------------------- the book's packings
 
-def test_as_packing_keeps_a_box_specimens_container_walls_and_tolerance():
+def test_a_box_specimens_walls_are_its_container_and_its_tolerance_kept():
     specimen = small_box_specimen()
-    p = readers.as_packing(specimen)
-    assert p.pbc.tolist() == [False] * 3 and p.cell[:].tolist() == (np.eye(3) * 4.0).tolist()
-    assert p.info["tol"] == specimen.info["tol"] and p.info["made_from"] == "random"
-    np.testing.assert_array_equal(p.info["wall_masks"], specimen.info["wall_masks"])
-    assert p.arrays["radii"].tolist() == [specimen.info["R"]] * 8
-    assert "radii" not in specimen.arrays and specimen.info["kind"] == "random"  # a copy
+    assert not specimen.periodic and specimen.cell.tolist() == (np.eye(3) * 4.0).tolist()
+    assert specimen.walls.planes.tolist() == [[1.0, 3.0]] * 3  # through the jammed centres
+    assert specimen.walls.on_wall().tolist() == [3] * 8 and specimen.tol == 1e-6
 
 
-def test_as_packing_records_a_lattices_walls_through_its_outer_centres():
-    p = readers.as_packing(lattice.cell("sc"))
-    np.testing.assert_array_equal(p.info["wall_masks"], lattice.face_masks(lattice.cell("sc")))
-    assert len(contacts.find_contacts(p)) == 12
-
-
-def test_as_packing_refuses_another_tolerance_for_a_random_specimen():
-    with pytest.raises(ValueError, match=r"tol = 0.001: a random specimen keeps its own contact tolerance"):
-        readers.as_packing(small_box_specimen(), tol=1e-3)
+def test_a_lattices_walls_pass_through_its_outer_centres():
+    p = lattice.cell("sc")
+    np.testing.assert_array_equal(p.walls.masks, lattice.face_masks(p))
+    assert p.walls.planes.tolist() == [[0.0, 2.0]] * 3 and len(contacts.find_contacts(p)) == 12
 
 
 def test_as_packing_takes_plain_atoms_with_radii_or_a_radius_and_refuses_them_without():
     plain = Atoms("Cu2", positions=[[0, 0, 0], [2, 0, 0]])
-    assert readers.as_packing(plain, radius=1.0).arrays["radii"].tolist() == [1.0, 1.0]
+    assert readers.as_packing(plain, radius=1.0).radii.tolist() == [1.0, 1.0]
     with pytest.raises(ValueError, match=r"no sphere radii .* give radius=R \(--radius R\)"):
         readers.as_packing(plain)
-    with pytest.raises(ValueError, match=r"atoms: expected ase Atoms .* got list"):
+    with pytest.raises(ValueError, match=r"atoms: expected a spheres.Packing or ase Atoms with radii, got list"):
         readers.as_packing([1, 2])
-    with pytest.raises(ValueError, match=r"radius = 2.0, but the fcc spheres have R = 1.0"):
+    with pytest.raises(ValueError, match=r"radius = 2.0, but the packing's radii run from 1 to 1"):
         readers.as_packing(lattice.cell("fcc"), radius=2.0)
 
 
 # ----------------------------------------------------------------------------------------- files of other tools
 
 def test_an_extended_xyz_written_by_ase_with_a_radius_array_is_read(tmp_path):
-    atoms = lattice.unit_cell("fcc", R=0.5)
+    atoms = lattice.unit_cell("fcc", R=0.5).to_atoms()
+    del atoms.arrays["radii"]
     atoms.arrays["radius"] = np.full(4, 0.5)
     ase.io.write(tmp_path / "fcc.xyz", atoms)
     p = readers.read_packing(tmp_path / "fcc.xyz")
-    assert p.arrays["radii"].tolist() == [0.5] * 4 and p.info["radii_from"] == "column 'radius'"
+    assert p.radii.tolist() == [0.5] * 4 and p.meta["radii_from"] == "column 'radius'"
     np.testing.assert_allclose(p.positions, atoms.positions, atol=1e-8)  # ase writes 8 decimals
-    assert p.pbc.all() and len(contacts.find_contacts(p)) == 24
+    assert p.periodic and len(contacts.find_contacts(p)) == 24
 
 
 def test_a_diameter_array_is_halved_and_a_plain_xyz_needs_a_radius(tmp_path):
     atoms = Atoms("X2", positions=[[0, 0, 0], [2, 0, 0]])
     atoms.arrays["diameter"] = np.array([2.0, 2.0])
     ase.io.write(tmp_path / "d.xyz", atoms)
-    assert readers.read_packing(tmp_path / "d.xyz").arrays["radii"].tolist() == [1.0, 1.0]
+    assert readers.read_packing(tmp_path / "d.xyz").radii.tolist() == [1.0, 1.0]
     ase.io.write(tmp_path / "plain.xyz", Atoms("Ar2", positions=[[0, 0, 0], [2, 0, 0]]), format="xyz")
     with pytest.raises(validate.InvalidFile, match=r"plain.xyz: it gives no sphere radii .*\(--radius R\)"):
         readers.read_packing(tmp_path / "plain.xyz")
     p = readers.read_packing(tmp_path / "plain.xyz", radius=1.0)
-    assert p.pbc.tolist() == [False] * 3 and p.numbers.tolist() == [18, 18]
+    assert not p.periodic and p.walls.planes.tolist() == [[-1.0, 3.0], [-1.0, 1.0], [-1.0, 1.0]]  # tangent walls
 
 
 DUMP = """ITEM: TIMESTEP
@@ -172,13 +170,13 @@ def test_a_lammps_dump_gives_its_radius_column_in_ases_order_by_id(tmp_path):
     path = tmp_path / "run.dump"
     path.write_text(dump_frame(step=0, flags="ff ff ff") + dump_frame(step=100, radii=(0.5, 0.45, 0.55)))
     last = readers.read_packing(path)
-    assert last.pbc.all() and last.arrays["id"].tolist() == [1, 2, 3]
-    assert last.arrays["radii"].tolist() == [0.5, 0.45, 0.55]
-    np.testing.assert_allclose(last.cell[:], np.diag([4.0, 2.0, 2.0]))
+    assert last.periodic and last.arrays["id"].tolist() == [1, 2, 3]
+    assert last.radii.tolist() == [0.5, 0.45, 0.55]
+    np.testing.assert_allclose(last.cell, np.diag([4.0, 2.0, 2.0]))
     np.testing.assert_allclose(last.positions[:, 0], [1.1, 2.0, 3.0])  # from the box origin -2, wrapped
-    assert last.info["origin"] == [-2.0, -1.0, -1.0]
+    assert last.meta["origin"] == [-2.0, -1.0, -1.0]
     first = readers.read_packing(path, index=0)
-    assert first.pbc.tolist() == [False] * 3 and first.arrays["radii"].tolist() == [0.5, 0.4, 0.6]
+    assert not first.periodic and first.radii.tolist() == [0.5, 0.4, 0.6]
     np.testing.assert_allclose(first.positions[:, 0], [1.1, 2.0, 3.0])
     assert len(contacts.find_contacts(first)) == 2  # 1-2 at 0.9 (radii 0.5 + 0.4), 2-3 at 1.0 (0.4 + 0.6)
 
@@ -186,11 +184,12 @@ def test_a_lammps_dump_gives_its_radius_column_in_ases_order_by_id(tmp_path):
 def test_a_dump_diameter_column_is_halved(tmp_path):
     path = tmp_path / "d.lammpstrj"
     path.write_text(dump_frame(column="diameter"))
-    assert readers.read_packing(path).arrays["radii"].tolist() == [0.5, 0.4, 0.6]
+    assert readers.read_packing(path).radii.tolist() == [0.5, 0.4, 0.6]
 
 
 def test_a_lammps_data_file_of_another_atom_style_needs_a_radius(tmp_path):
-    ase.io.write(tmp_path / "sc.data", lattice.unit_cell("sc").repeat(2), format="lammps-data", atom_style="atomic")
+    ase.io.write(tmp_path / "sc.data", lattice.unit_cell("sc").to_atoms().repeat(2), format="lammps-data",
+                 atom_style="atomic")
     with pytest.raises(validate.InvalidFile, match=r"sc.data: it gives no sphere radii"):
         readers.read_packing(tmp_path / "sc.data", periodic=True)
     p = readers.read_packing(tmp_path / "sc.data", periodic=True, radius=1.0)
@@ -222,7 +221,7 @@ def sphere_data(tmp_path, rows=("1 1 2.0 1.0 0.0 0.0 0.0", "2 1 2.0 1.0 2.0 0.0 
 def test_a_sphere_style_data_file_by_hand_is_read_from_its_box_origin(tmp_path):
     p = readers.read_packing(sphere_data(tmp_path), periodic=False)
     np.testing.assert_allclose(p.positions, [[1.0, 1.0, 1.0], [3.0, 1.0, 1.0]])
-    assert p.arrays["radii"].tolist() == [1.0, 1.0] and p.info["origin"] == [-1.0, -1.0, -1.0]
+    assert p.radii.tolist() == [1.0, 1.0] and p.meta["origin"] == [-1.0, -1.0, -1.0]
     assert len(contacts.find_contacts(p)) == 1
     # without the '# sphere' comment, atom_style= says it; image flags are ignored
     path = sphere_data(tmp_path, rows=("2 1 2.0 1.0 2.0 0.0 0.0 0 0 0", "1 1 2.0 1.0 0.0 0.0 0.0 1 0 0"), comment="")
@@ -323,7 +322,7 @@ def test_a_radius_disagreeing_with_the_files_radii_is_refused_and_an_agreeing_on
     with pytest.raises(validate.InvalidFile, match=r"by-hand.data: the file gives radii \(column 'diameter', 1 to 1\) "
                                                    r"and radius = 0.5 disagrees"):
         readers.read_packing(path, periodic=False, radius=0.5)
-    assert readers.read_packing(path, periodic=False, radius=1.0).arrays["radii"].tolist() == [1.0, 1.0]
+    assert readers.read_packing(path, periodic=False, radius=1.0).radii.tolist() == [1.0, 1.0]
 
 
 def test_radii_given_as_diameters_are_refused_as_an_overlap(tmp_path):
@@ -361,15 +360,13 @@ def test_the_writer_refuses_what_a_file_cannot_hold(tmp_path):
         readers.write_packing(lattice.cell("sc"), tmp_path / "x.xyz", format="extxyz", density=2.0)
     with pytest.raises(ValueError, match=r"density = 0.0 is out of range"):
         readers.write_packing(lattice.cell("sc"), tmp_path / "x.data", format="lammps-data", density=0.0)
-    loose = readers.as_packing(Atoms("X2", positions=[[0, 0, 0], [2, 0, 0]]), radius=1.0)
-    with pytest.raises(ValueError, match=r"needs a box, and these walled spheres have no cell"):
-        readers.write_packing(loose, tmp_path / "x.data", format="lammps-data")
-    loose.set_cell([1.5, 3.0, 3.0])
-    with pytest.raises(ValueError, match=r"sphere 1 at \[2.0, 0.0, 0.0\] lies outside the box"):
-        readers.write_packing(loose, tmp_path / "x.data", format="lammps-data")
-    turned = readers.as_packing(lattice.unit_cell("sc"))
-    turned.set_cell([[0, 2, 0], [-2, 0, 0], [0, 0, 2]], scale_atoms=True)
-    with pytest.raises(ValueError, match=r"is not in LAMMPS's form .*standard_form"):
+    loose = readers.as_packing(Atoms("X2", positions=[[0, 0, 0], [2, 0, 0]]), radius=1.0)  # walls tangent to the spheres
+    box = readers.write_packing(loose, tmp_path / "loose.data", format="lammps-data").read_text()
+    assert "-1.0 3.0 xlo xhi" in box and "-1.0 1.0 zlo zhi" in box  # the box between the walls
+    with pytest.raises(ValueError, match=r"1 sphere centres lie outside the walls, e.g. sphere 1 at \[2.0, 0.0, 0.0\]"):
+        spheres.packing(loose.positions, loose.radii, cell=[1.5, 3.0, 3.0], periodic=False)
+    turned = spheres.packing([[0, 0, 0]], 1.0, cell=[[0, 2, 0], [-2, 0, 0], [0, 0, 2]], periodic=True)
+    with pytest.raises(ValueError, match=r"is not in LAMMPS's form"):
         readers.write_packing(turned, tmp_path / "x.data", format="lammps-data")
     assert not (tmp_path / "x.data").exists()
     written = readers.write_packing(lattice.cell("sc"), tmp_path / "x.data", format="lammps-data", density=2.5)
@@ -398,8 +395,9 @@ def test_a_frame_beyond_an_extended_xyz_is_refused_by_number(tmp_path):
 def test_as_packing_of_a_packing_is_a_checked_copy():
     crystal = cscl_crystal()
     again = readers.as_packing(crystal, tol=1e-4)
-    assert again is not crystal and again.info["tol"] == 1e-4 and crystal.info["tol"] == 1e-6
-    np.testing.assert_array_equal(again.arrays["radii"], crystal.arrays["radii"])
+    assert again is not crystal and again.tol == 1e-4 and crystal.tol == 1e-6
+    np.testing.assert_array_equal(again.radii, crystal.radii)
+    assert readers.as_packing(crystal) is crystal  # frozen: nothing to copy
 
 
 @pytest.mark.parametrize("cell", [[4.0, 4.0, 4.0], [[4.0, 0, 0], [1.0, 4.0, 0], [0, 0, 4.0]]], ids=["box", "tilted"])
@@ -434,9 +432,9 @@ def test_the_lammps_readers_take_a_path_of_their_own_and_refuse_bad_arguments(tm
     with pytest.raises(ValueError, match=r"atom_style = 3 must be a LAMMPS atom style name"):
         lammps_files.read_lammps_data(data, atom_style=3)
     plain = Atoms("X", positions=[[1, 1, 1]], cell=[2, 2, 2], pbc=True)
-    with pytest.raises(ValueError, match=r"per-atom 'radii' array"):
+    with pytest.raises(ValueError, match=r"packing: expected a spheres.Packing"):
         lammps_files.lammps_data_text(plain)
-    plain.arrays["radii"] = np.array([0.5])
+    plain = spheres.packing([[1, 1, 1]], 0.5, cell=[2, 2, 2], periodic=True)
     with pytest.raises(ValueError, match=r"density = 0"):
         lammps_files.lammps_data_text(plain, density=0)
     assert lammps_files.lammps_data_text(plain, density=2).splitlines()[-1] == "1 1 1.0 2.0 1.0 1.0 1.0"

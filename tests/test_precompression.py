@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 import sympy
 
-from derivations import cells, precompression, response
+from derivations import cells, precompression, response, stiffness
 from derivations.symbols import K_n, K_t
 
 
@@ -34,7 +34,7 @@ def test_geometric_stiffness_is_what_moves_nu(monkeypatch):
     """Without the -(N0/L) term the pre-compressed BCC cell stays at exactly 1/2; with it, nu = 0.5076 at 0.01 D."""
     with_term = precompression.poisson_ratio("bcc", 0.02, 0.5)
     assert round(with_term, 3) == 0.508
-    monkeypatch.setattr(precompression, "geometric_blocks", lambda normals, ratio: np.zeros((len(normals), 12, 12)))
+    monkeypatch.setattr(stiffness, "geometric_blocks", lambda normals, ratio: np.zeros((len(normals), 12, 12)))
     without = precompression.poisson_ratio("bcc", 0.02, 0.5)
     assert abs(without - 0.5) < 1e-12
     # the lever arm alone (L/2 instead of R) does not move nu
@@ -43,7 +43,7 @@ def test_geometric_stiffness_is_what_moves_nu(monkeypatch):
 
 def test_geometric_blocks_act_on_the_relative_transverse_translation_only():
     n = np.array([[0.0, 0.0, 1.0]])
-    G = precompression.geometric_blocks(n, 0.25)[0]
+    G = stiffness.geometric_blocks(n, 0.25)[0]
     assert np.allclose(G, G.T) and np.allclose(G[3:6], 0) and np.allclose(G[:, 9:12], 0)
     shear = np.r_[1.0, 0, 0, 0, 0, 0, -1.0, 0, 0, 0, 0, 0]  # u_i = e_x, u_j = -e_x: transverse to n
     stretch = np.r_[0, 0, 1.0, 0, 0, 0, 0, 0, -1.0, 0, 0, 0]  # along n

@@ -106,16 +106,14 @@ def test_wall_forces_are_finite_or_the_error_is_clear(spheres, alpha):
         assert np.all(np.isfinite(F))
 
 
-def _swap_yz(atoms):
-    swapped = atoms.copy()
-    swapped.positions = atoms.positions[:, [0, 2, 1]]
-    return swapped
+def _swap_yz(crystal):
+    return crystal.moved(crystal.positions[:, [0, 2, 1]])
 
 
-def _mirror_x(atoms):
-    mirrored = atoms.copy()
-    mirrored.positions[:, 0] = atoms.positions[:, 0].max() - atoms.positions[:, 0]
-    return mirrored
+def _mirror_x(crystal):
+    x = np.array(crystal.positions)
+    x[:, 0] = x[:, 0].max() - x[:, 0]
+    return crystal.moved(x)
 
 
 @SETTINGS
@@ -185,7 +183,7 @@ def test_the_mirror_property_can_fail():
     def rough_high_wall(spheres):
         asm = stiffness.assemble(contacts.network(spheres, gaps=gaps))
         walls = boundary.walls(spheres, [-1.0, 0.0, 0.0])
-        for s in np.where(boundary.wall_masks(spheres)[:, 0, 1])[0]:
+        for s in np.where(spheres.walls.masks[:, 0, 1])[0]:
             walls.prescribed.update({6 * int(s) + 1: 0.0, 6 * int(s) + 2: 0.0})
         return np.array(sparse.Problem(asm, walls).solve(0.5).wall_forces())
 
@@ -250,9 +248,9 @@ def test_a_damaged_specimen_file_is_refused_naming_the_file(tmp_path_factory, cu
         data = data[: int(cut * len(data))]
     damaged.write_bytes(bytes(data))
     try:
-        config = packing.configurations.read_configuration(damaged)
+        config = packing.storage.read_configuration(damaged)
     except validate.InvalidFile as error:
         assert error.path == damaged
         return
-    original = packing.configurations.read_configuration(source)
+    original = packing.storage.read_configuration(source)
     assert config.n == original.n and np.array_equal(config.positions, original.positions)

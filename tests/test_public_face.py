@@ -106,21 +106,99 @@ def test_the_claims_never_load_the_ledger():
 
 
 #: The stages in the order of the data flow; a stage module may import only modules of earlier stages.
-STAGES = ["lattice", "contacts", "stiffness", "boundary", "solve", "response"]
+STAGES = ["geometry", "spheres", "lattice", "contacts", "laws", "stiffness", "boundary", "solve", "response"]
+#: What sits on top of the stages: the experiments, the claims, the ledger and the tools.
+LATER = {"cells", "arrays", "claims", "ledger", "measurements", "homogenize", "precompression", "packing",
+         "packing_moduli", "coordination", "loading", "slip", "dem", "rotations", "fitting", "show"}
+
+
+def imported_modules(tree):
+    """The package's modules a module's code imports, at the top or inside a function: the first name after the
+    relative dots (``from .x import y`` gives x, ``from . import x, y`` gives x and y)."""
+    names = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ImportFrom) and node.level:
+            if node.module:
+                names.add(node.module.split(".")[0])
+            else:
+                names |= {a.name.split(".")[0] for a in node.names}
+        elif isinstance(node, ast.ImportFrom) and (node.module or "").startswith("derivations."):
+            names.add(node.module.split(".")[1])
+        elif isinstance(node, ast.Import):
+            names |= {a.name.split(".")[1] for a in node.names if a.name.startswith("derivations.")}
+    return names
+
+
+def stage_violations(stage, files):
+    """(file, later stages it imports) for a stage's files, function-level imports included."""
+    later = set(STAGES[STAGES.index(stage) + 1:]) | LATER
+    out = []
+    for file in files:
+        bad = (imported_modules(ast.parse(file.read_text())) & later) - {stage}
+        if stage == "solve":
+            bad -= {"response"}  # a sweep reads nu(alpha) through the response stage's one wall-force sum
+        if bad:
+            out.append((file, sorted(bad)))
+    return out
 
 
 @pytest.mark.parametrize("stage", STAGES)
 def test_a_stage_imports_only_earlier_stages(stage):
     path = ROOT / "derivations" / (stage if (ROOT / "derivations" / stage).is_dir() else f"{stage}.py")
     files = sorted(path.rglob("*.py")) if path.is_dir() else [path]
-    later = set(STAGES[STAGES.index(stage) + 1:]) | {"cells", "arrays", "claims", "ledger", "measurements",
-                                                     "homogenize", "precompression", "packing"}
-    for file in files:
-        tree = ast.parse(file.read_text())
-        top = [n for n in tree.body if isinstance(n, (ast.Import, ast.ImportFrom))]
-        names = {a.name.split(".")[0] for n in top if isinstance(n, ast.ImportFrom) and n.level for a in n.names}
-        names |= {(n.module or "").split(".")[0] for n in top if isinstance(n, ast.ImportFrom) and n.level and n.module}
-        bad = (names & later) - {stage}
-        if stage == "solve":
-            bad -= {"response"}  # a sweep reads nu(alpha) through the response stage's one wall-force sum
-        assert not bad, f"{file.relative_to(ROOT)} (stage {stage}) imports later stages {sorted(bad)}"
+    bad = stage_violations(stage, files)
+    assert not bad, f"stage {stage} imports later stages: " + "; ".join(f"{f.relative_to(ROOT)} {b}" for f, b in bad)
+
+
+def test_an_upward_import_inside_a_function_is_caught(tmp_path):
+    """Break it once: a stage that imports a later stage inside a function must fail the check above."""
+    source = (ROOT / "derivations" / "contacts.py").read_text()
+    injected = tmp_path / "contacts.py"
+    injected.write_text(source + "\n\ndef _sneaky():\n    from .solve import Problem\n    return Problem\n")
+    assert stage_violations("contacts", [injected]) == [(injected, ["solve"])]
+    assert stage_violations("contacts", [ROOT / "derivations" / "contacts.py"]) == []
+
+
+def module_graph():
+    """{module: modules of the package it imports, at the top or inside a function}, relative imports resolved to
+    submodules."""
+    names = set(MODULES) | {"derivations"}
+    graph = {}
+    for name in MODULES:
+        module = importlib.import_module(name)
+        path = Path(module.__file__)
+        package = name if path.name == "__init__.py" else name.rsplit(".", 1)[0]
+        edges = set()
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.ImportFrom):
+                if node.level:
+                    base = package.rsplit(".", node.level - 1)[0] if node.level > 1 else package
+                    target = f"{base}.{node.module}" if node.module else base
+                else:
+                    target = node.module or ""
+                if not target.startswith("derivations"):
+                    continue
+                for a in node.names:
+                    sub = f"{target}.{a.name}"
+                    edges.add(sub if sub in names else target)
+            elif isinstance(node, ast.Import):
+                edges |= {a.name for a in node.names if a.name.startswith("derivations")}
+        graph[name] = {e for e in edges if e in names and e != name}
+    return graph
+
+
+def test_no_import_circle():
+    """No module imports (at its top or inside a function) a module that imports it back, through any chain."""
+    graph = module_graph()
+    circles = []
+    for start in graph:
+        stack, seen = [(start, [start])], set()
+        while stack:
+            node, path = stack.pop()
+            for nxt in graph.get(node, ()):
+                if nxt == start and not (start.startswith(nxt + ".") or nxt.startswith(start + ".")):
+                    circles.append(" -> ".join(path + [nxt]))
+                elif nxt not in seen:
+                    seen.add(nxt)
+                    stack.append((nxt, path + [nxt]))
+    assert not circles, f"import circles: {sorted(set(circles))[:5]}"

@@ -34,7 +34,7 @@ def test_wall_sum_reads_the_mask_and_the_factor():
     values = np.zeros(48)
     values[6 * np.where(b.wall_mask[:, 0])[0]] = 1.0  # x-reactions on the four spheres of the face x = a
     assert response.wall_sum(values, b) == (4.0, 0.0, 0.0)
-    b.factor = -4.0
+    b.wall_force_scale = -4.0
     assert response.wall_sum(values, b) == (-16.0, 0.0, 0.0)
 
 

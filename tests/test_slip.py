@@ -23,9 +23,9 @@ def test_slip_free_displacement_of_one_contact():
 
 
 def test_a_jammed_specimen_slips_at_once_and_a_compressed_one_holds_to_a_small_strain():
-    jammed = slip.slip_check(loading.specimen_atoms("box-3430-s1", 0.0))
+    jammed = slip.slip_check(loading.specimen_of("box-3430-s1", 0.0))
     assert jammed["touching_slip"] > 0 and jammed["slip_free_strain"] == 0
-    compressed = slip.slip_check(loading.specimen_atoms("box-3430-s1", 0.02))
+    compressed = slip.slip_check(loading.specimen_of("box-3430-s1", 0.02))
     assert compressed["touching"] == 0 and 1e-6 < compressed["slip_free_strain"] < 1e-3
 
 
@@ -51,7 +51,7 @@ def test_contact_increments_of_unequal_length_or_nan_are_refused():
     (lambda: slip.slip_free_displacement([1.0], [-1.0], [1.0]), "dt\\[0\\] = -1.0"),
     (lambda: slip.slip_free_displacement([], [], []), "empty"),
     (lambda: slip.contact_increments("x"), "not str"),
-    (lambda: slip.slip_check("x"), "not 'str'"),
+    (lambda: slip.slip_check("x"), "got str"),
 ])
 def test_bad_arguments_are_refused_by_name(call, named):
     with pytest.raises(ValueError, match=named):
@@ -61,6 +61,6 @@ def test_bad_arguments_are_refused_by_name(call, named):
 def test_a_lattice_cell_is_not_a_random_specimen():
     from derivations import lattice
 
-    with pytest.raises(ValueError, match="random specimen.*not 'fcc'"):
-        slip.slip_check(lattice.cell("fcc"))
+    with pytest.raises(ValueError, match="slip_check takes a random specimen"):
+        slip.slip_check(lattice.unit_cell("fcc").cell)
     assert slip.slip_free_displacement([1.0], [0.0], [0.0]) == (math.inf, 0)  # the valid edge f0 = 0, dt = 0

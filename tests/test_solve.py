@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 import scipy.sparse as sp
 
-from derivations import boundary, cells, contacts, lattice, solve, stiffness
+from derivations import boundary, cells, contacts, lattice, solve, spheres, stiffness
 from derivations.solve import mechanisms, pardiso
 from derivations.symbols import K_n, K_t, delta11
 
@@ -107,14 +107,12 @@ def test_periodic_bulk_has_no_rotation_effect(kind, c):
 
 def test_bad_input_is_a_clear_error():
     atoms = lattice.cell("fcc")
-    empty = contacts.Contacts(i=np.zeros(0, int), j=np.zeros(0, int), branch=np.zeros((0, 3)))
+    apart = spheres.packing([[1, 1, 1], [5, 1, 1]], 1.0, periodic=False)
     with pytest.raises(ValueError, match="contact list is empty"):
-        stiffness.assemble(contacts.network(atoms, found=empty))
-    unequal = atoms.copy()
-    unequal.info.update(atoms.info)
-    unequal.set_array("radii", np.r_[np.ones(len(atoms) - 1), 1.1])
-    with pytest.raises(ValueError, match="unequal radii"):
-        stiffness.assemble(contacts.network(unequal))
+        stiffness.assemble(contacts.network(apart))
+    with pytest.raises(ValueError, match="a crystal's spheres are equal"):
+        lattice.Crystal(atoms.positions, np.r_[np.ones(len(atoms) - 1), 1.1], atoms.cell, False, kind="fcc", cells=1,
+                        walls=spheres.Walls(atoms.walls.planes, atoms.walls.masks))
     for axis in ("w", 3, -1, True):
         with pytest.raises(ValueError, match="strain axis"):
             solve.uniaxial_problem(atoms, axis=axis)
@@ -192,10 +190,13 @@ def test_a_zero_matrix_is_all_mechanisms_and_a_moment_at_alpha_zero_is_refused()
         solve.uniaxial_problem(atoms, forces=forces).solve(0.0)
 
 
-def test_energy_of_a_prestressed_assembly_is_refused():
+def test_the_energy_of_a_prestressed_assembly_is_the_boundarys_work():
+    """Clapeyron: the stored energy, springs and geometric terms, is half the work of the walls' reactions."""
     from derivations import precompression
 
     atoms = lattice.cell("bcc")
     s = solve.Problem(precompression.prestressed_assembly(atoms, 0.02), boundary.walls(atoms, [-1.0, 0, 0])).solve(0.5)
-    with pytest.raises(ValueError, match="pre-stressed assembly"):
-        s.energy()
+    work = 0.5 * float(s.q @ s.reactions)
+    springs = 0.5 * float(np.einsum("mi,mi->", s.problem.assembly.contact_forces(s.relative_displacements(), None, 0.5),
+                                    s.relative_displacements()))
+    assert s.energy() == pytest.approx(work, rel=1e-12) and abs(s.energy() - springs) > 1e-3 * abs(springs)

@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 import sympy
 
-from derivations import cells, contacts, lattice, response, solve, stiffness
+from derivations import cells, contacts, lattice, response, solve, spheres, stiffness
 from derivations.symbols import K_n, K_t, delta11
 
 
@@ -79,13 +79,14 @@ def test_exact_and_numeric_laws_agree():
 
 def test_assembly_options_are_checked():
     net = contacts.network(lattice.cell("sc"))
-    with pytest.raises(ValueError, match="extra blocks have shape"):
-        stiffness.assemble(net, extra=np.zeros((3, 12, 12)))
+    with pytest.raises(ValueError, match="geometric"):
+        stiffness.assemble(net, geometric=np.zeros(3))
+    with pytest.raises(ValueError, match="prestress=True needs the contact forces a law gives"):
+        stiffness.assemble(net, prestress=True)
     asm = stiffness.assemble(net)
     np.testing.assert_allclose(asm.stiffness(0.25).toarray(), (asm.A + 0.25 * asm.B).toarray())
     with pytest.raises(ValueError, match="alpha = K_t/K_n = -1"):
         asm.stiffness(-1)
-    with pytest.raises(ValueError, match=r"atoms.info\['kind'\] = 'hcp': one of 'fcc', 'bcc', 'sc'"):
-        ghost = lattice.unit_cell("fcc")
-        ghost.info["kind"] = "hcp"
-        contacts.network(ghost, found=contacts.find_contacts(lattice.unit_cell("fcc"))).grid()
+    with pytest.raises(ValueError, match="the exact backend needs one of the paper's crystals"):
+        cell = lattice.unit_cell("fcc")
+        contacts.network(spheres.packing(cell.positions, cell.radii, cell=cell.cell, periodic=True)).grid()

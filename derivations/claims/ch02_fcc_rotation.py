@@ -64,8 +64,8 @@ def fcc_face_area():
 
 @lru_cache(maxsize=None)
 def _lone_cell_contacts():
-    atoms = lattice.cell("fcc")
-    return [tuple(g) for g in lattice.grid_coordinates(atoms).tolist()], contacts.find_contacts(atoms)
+    crystal = lattice.cell("fcc")
+    return [tuple(g) for g in crystal.grid.tolist()], contacts.find_contacts(crystal)
 
 
 def _corners(grid):
@@ -102,11 +102,11 @@ def fcc_gaps():
     >>> len(fcc_gaps())
     8
     """
-    atoms = lattice.cell("fcc")
-    grid = lattice.grid_coordinates(atoms).tolist()
+    crystal = lattice.cell("fcc")
+    grid = crystal.grid.tolist()
     corners = {s for s, g in enumerate(grid) if set(g) <= {0, 2}}
     face_x = {s for s, g in enumerate(grid) if g[0] in (0, 2) and g[1] == g[2] == 1}
-    found = contacts.find_contacts(atoms)
+    found = contacts.find_contacts(crystal)
     return tuple((int(i), int(j)) for i, j in zip(found.i, found.j) if {int(i), int(j)} & corners and {int(i), int(j)} & face_x)
 
 
@@ -123,7 +123,7 @@ def fcc_solution(*, element, rotation, gaps=False):
     ``element``: 'lone' or 'material'; ``rotation``: 'free' or 'prohibited';
     ``gaps``: True to open the eight gaps of ``fcc_gaps``.
 
-    >>> len(fcc_solution(element="lone", rotation="prohibited").network.atoms)
+    >>> len(fcc_solution(element="lone", rotation="prohibited").network.packing)
     14
     """
     if gaps not in (True, False):

@@ -91,7 +91,7 @@ def sc_turns(*, gaps=()):
     Delta/4
     """
     solution = sc_shear(gaps=gaps)
-    return {s: -solution.rotation(s)[2] for s in range(len(solution.network.atoms))}
+    return {s: -solution.rotation(s)[2] for s in range(solution.network.n_spheres)}
 
 
 def sc_slides(*, gaps=(), normal="y"):

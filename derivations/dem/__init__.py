@@ -44,20 +44,20 @@ import argparse
 import sys
 
 from .. import lattice, validate
-from .inputs import LATTICE_CONTACT_TOLERANCE, SETTINGS, check_settings, default_settings, lammps_input, write_input
+from .inputs import SETTINGS, check_settings, default_settings, lammps_input, write_input
 from .runs import (ALPHAS, CACHE, CASES, NEW_CACHE, REBUILD, RESULT_FIELDS, cached, case_key, contact_forces, read_cache,
                    rebuild_cache, run, run_case, wall_forces)
 from .periodic import (NEW_PERIODIC_CACHE, PERIODIC_ALPHAS, PERIODIC_CACHE, PERIODIC_REBUILD, PERIODIC_ROTATIONS,
-                       PERIODIC_SETTINGS, TOLERANCE_FACTOR, periodic_atoms, periodic_comparison, periodic_difference,
+                       PERIODIC_SETTINGS, TOLERANCE_FACTOR, periodic_packing, periodic_comparison, periodic_difference,
                        periodic_linear, periodic_measured, periodic_settings, periodic_tolerance, read_periodic,
                        rebuild_periodic, relax_periodic, strain_periodic)
 
 __all__ = ["CACHE", "NEW_CACHE", "SETTINGS", "RESULT_FIELDS", "default_settings", "check_settings", "lammps_input",
            "write_input", "wall_forces", "contact_forces", "run", "ALPHAS", "CASES", "case_key", "run_case",
-           "rebuild_cache", "read_cache", "cached", "main", "LATTICE_CONTACT_TOLERANCE", "REBUILD",
+           "rebuild_cache", "read_cache", "cached", "main", "REBUILD",
            "PERIODIC_CACHE", "NEW_PERIODIC_CACHE", "PERIODIC_REBUILD", "PERIODIC_SETTINGS", "PERIODIC_ALPHAS",
            "PERIODIC_ROTATIONS", "TOLERANCE_FACTOR", "periodic_settings", "relax_periodic", "strain_periodic",
-           "rebuild_periodic", "read_periodic", "periodic_atoms", "periodic_measured", "periodic_linear",
+           "rebuild_periodic", "read_periodic", "periodic_packing", "periodic_measured", "periodic_linear",
            "periodic_tolerance", "periodic_difference", "periodic_comparison"]
 
 

@@ -8,12 +8,13 @@ import difflib
 import math
 
 import numpy as np
-from scipy.spatial import cKDTree
-
-from .. import boundary, lattice, validate
 
 
-__all__ = ["LATTICE_CONTACT_TOLERANCE", "SETTINGS", "check_settings", "default_settings", "lammps_input", "write_input"]
+from .. import boundary, contacts, lattice, validate
+from ..spheres import neighbour_pairs
+
+
+__all__ = ["SETTINGS", "check_settings", "default_settings", "lammps_input", "write_input"]
 
 #: Every setting of the writer and its allowed range: (kind, low, high, low open, high open, what it is).
 SETTINGS = {
@@ -30,38 +31,27 @@ SETTINGS = {
     "axis": ("integer", 0, 2, False, False, "the strain axis, 0 (x), 1 (y) or 2 (z)"),
 }
 
-#: Relative contact tolerance of a lattice's spheres (touching at 2R), as the linear solver finds them.
-LATTICE_CONTACT_TOLERANCE = 1e-6
+def _check_spheres(packing):
+    """The sphere set the writer accepts: equal spheres with walls (a crystal or a box specimen): (R, wall masks)."""
+    contacts.check_packing(packing, "the DEM input")
+    R = float(packing.radii[0])
+    if not np.allclose(packing.radii, R, rtol=1e-12, atol=0):
+        raise ValueError(f"unequal radii {packing.radii.min():g} to {packing.radii.max():g}: the DEM input draws every "
+                         "sphere with the one diameter 2R + overlap, as the linear solver assumes equal spheres; give "
+                         "spheres of one radius")
+    if packing.periodic:
+        raise ValueError("this packing is periodic: the DEM test loads a sphere set between walls, and a periodic "
+                         "specimen has none; use a cell or array of derivations.lattice")
+    return R, packing.walls.masks
 
 
-def _check_spheres(atoms):
-    """The sphere set the writer accepts: equal spheres with finite centres and walls (a lattice or a box specimen)."""
-    lattice.check_spheres(atoms)
-    R = float(atoms.info["R"])
-    radii = atoms.arrays.get("radii")
-    if radii is not None:
-        radii = validate.finite_array(radii, "atoms.arrays['radii']", shape=(len(atoms),))
-        if not np.allclose(radii, R, rtol=1e-12, atol=0):
-            raise ValueError(f"unequal radii {radii.min():g} to {radii.max():g} (info['R'] = {R:g}): the DEM input "
-                             "draws every sphere with the one diameter 2R + overlap, as the linear solver assumes "
-                             "equal spheres; give spheres of one radius")
-    if atoms.pbc.any():
-        raise ValueError(f"these spheres are periodic (pbc = {atoms.pbc.tolist()}): the DEM test loads a sphere set "
-                         "between walls, and a periodic specimen has none; use a cell or array of derivations.lattice")
-    masks = boundary.wall_masks(atoms)
-    empty = [f"{'xyz'[k]} {side}" for k in range(3) for s, side in enumerate(("low", "high")) if not masks[:, k, s].any()]
-    if empty:
-        raise ValueError(f"no sphere lies on the wall {', '.join(empty)}: the DEM test needs spheres on all six walls")
-    return R, masks
-
-
-def _check_at_rest(atoms, ij, d, R, s):
+def _check_at_rest(packing, ij, d, R, s):
     """Refuse a sphere set whose spheres are not at rest under the pre-compression (the forces read at step 0)."""
-    _, masks = _check_spheres(atoms)
-    positions = atoms.positions
+    _, masks = _check_spheres(packing)
+    positions = packing.positions
     normal = (positions[ij[:, 1]] - positions[ij[:, 0]]) / d[:, None] if len(ij) else np.zeros((0, 3))
     push = (s["K_n"] * (2 * R + s["overlap"] - d))[:, None] * normal  # on sphere j, away from i
-    net = np.zeros((len(atoms), 3))
+    net = np.zeros((len(packing), 3))
     np.add.at(net, ij[:, 1], push)
     np.add.at(net, ij[:, 0], -push)
     for k in range(3):
@@ -77,8 +67,8 @@ def _check_at_rest(atoms, ij, d, R, s):
                          "of derivations.lattice (a random specimen's contacts do not balance)")
 
 
-def check_settings(atoms, **settings):
-    """The writer's settings for ``atoms``: the defaults updated with ``settings``, each checked against its range.
+def check_settings(packing, **settings):
+    """The writer's settings for ``packing``: the defaults updated with ``settings``, each checked against its range.
 
     Each of ``SETTINGS`` is checked against its range (an unknown name is
     refused, with the nearest known one); the increment must be smaller than
@@ -95,8 +85,8 @@ def check_settings(atoms, **settings):
     ...
     ValueError: unknown setting 'dampng_ratio' (did you mean 'damping_ratio'?): allowed are K_n, alpha, axis, damping_ratio, increment, load_steps, mu, overlap, relax_steps, steps_per_period, viscous
     """
-    R, _ = _check_spheres(atoms)
-    s = default_settings(atoms)
+    R, _ = _check_spheres(packing)
+    s = default_settings(packing)
     for name in settings:
         if name not in s:
             near = difflib.get_close_matches(name, list(s), n=1)
@@ -108,15 +98,13 @@ def check_settings(atoms, **settings):
             s[name] = validate.integer(s[name], name, low=low, high=high, fix=what)
         else:
             s[name] = validate.real(s[name], name, low=low, high=high, low_open=low_open, high_open=high_open, fix=what)
-    tol = float(atoms.info["tol"]) if atoms.info.get("kind") == "random" else LATTICE_CONTACT_TOLERANCE
-    tree = cKDTree(atoms.positions)
-    ij = tree.query_pairs(2 * R + s["overlap"], output_type="ndarray")
-    d = np.linalg.norm(atoms.positions[ij[:, 1]] - atoms.positions[ij[:, 0]], axis=1) if len(ij) else np.zeros(0)
-    contact = d <= 2 * R * (1 + tol)
+    i, j, branch = neighbour_pairs(packing.positions, R + s["overlap"] / 2)  # the pairs the overlap could close
+    ij, d = np.stack([i, j], axis=1), np.linalg.norm(branch, axis=1)
+    contact = d <= 2 * R * (1 + packing.tol)
     if not contact.any():
-        raise ValueError(f"the {len(atoms)} spheres have no contacts: the DEM test loads a connected sphere set "
+        raise ValueError(f"the {len(packing)} spheres have no contacts: the DEM test loads a connected sphere set "
                          "(e.g. lattice.cell('fcc'), not a single sphere)")
-    _check_at_rest(atoms, ij[contact], d[contact], R, s)
+    _check_at_rest(packing, ij[contact], d[contact], R, s)
     if (~contact).any():
         k = int(np.argmin(np.where(contact, np.inf, d)))
         raise ValueError(f"overlap = {s['overlap']!r} brings {int((~contact).sum())} pairs into contact that are not "
@@ -137,7 +125,7 @@ def check_settings(atoms, **settings):
     return s
 
 
-def default_settings(atoms):
+def default_settings(packing):
     """The loading and damping used in the book: overlap 1e-5 D, increment 1e-7 D, K_n = 1, mass 1, dt = T/100.
 
     T = 2 pi sqrt(m / K_n); with dt = T/50 the rotations of the FCC 2x2x2 array (moment of inertia 2/5 m R^2)
@@ -147,20 +135,14 @@ def default_settings(atoms):
     >>> s["overlap"], s["increment"], s["steps_per_period"]
     (2e-05, 2e-07, 100)
     """
-    from ase import Atoms
-
-    if not isinstance(atoms, Atoms):
-        raise ValueError(f"default_settings takes the ase Atoms of a sphere set (e.g. lattice.cell('fcc')), "
-                         f"not {type(atoms).__name__}")
-    R = validate.real(atoms.info.get("R"), "atoms.info['R']", low=0, low_open=True,
-                      fix="build the spheres with derivations.lattice or derivations.packing")
+    R = float(contacts.check_packing(packing, "default_settings (a sphere set, e.g. lattice.cell('fcc'))").radii[0])
     return {
         "K_n": 1.0, "alpha": 0.5, "mu": 1.0e4, "overlap": 1e-5 * 2 * R, "increment": 1e-7 * 2 * R,
         "load_steps": 2000, "relax_steps": 6000, "steps_per_period": 100, "damping_ratio": 0.3, "viscous": 0.02, "axis": 0,
     }
 
 
-def lammps_input(atoms, *, rotation="free", **settings):
+def lammps_input(packing, *, rotation="free", **settings):
     """The LAMMPS input (a string) of the uniaxial-strain test of a sphere set between frictionless walls.
 
     >>> lines = lammps_input(lattice.cell("fcc"), alpha=0.25).splitlines()
@@ -172,8 +154,8 @@ def lammps_input(atoms, *, rotation="free", **settings):
     'fix integrate all nve'
     """
     boundary.check_rotation(rotation)
-    s = check_settings(atoms, **settings)
-    R, masks = _check_spheres(atoms)
+    s = check_settings(packing, **settings)
+    R, masks = _check_spheres(packing)
     K_n, alpha, mu, overlap, increment = s["K_n"], s["alpha"], s["mu"], s["overlap"], s["increment"]
     load_steps, relax_steps = s["load_steps"], s["relax_steps"]
     K_t = alpha * K_n
@@ -183,14 +165,14 @@ def lammps_input(atoms, *, rotation="free", **settings):
     eta_n = 2 * s["damping_ratio"] * math.sqrt(K_n * mass / 2)  # fraction of critical damping of a two-sphere contact
     velocity = increment / (load_steps * dt)
     axis = "xyz"[s["axis"]]
-    lo, hi = atoms.positions.min(axis=0) - 2 * R, atoms.positions.max(axis=0) + 2 * R
+    lo, hi = packing.positions.min(axis=0) - 2 * R, packing.positions.max(axis=0) + 2 * R
     lines = [
         "# uniaxial strain of a sphere set between frictionless walls (derivations.dem)",
         "units lj", "atom_style sphere", "dimension 3", "boundary f f f", "atom_modify map array",
         f"region box block {lo[0]:.12g} {hi[0]:.12g} {lo[1]:.12g} {hi[1]:.12g} {lo[2]:.12g} {hi[2]:.12g}",
         "create_box 1 box",
     ]
-    lines += [f"create_atoms 1 single {x:.15g} {y:.15g} {z:.15g}" for x, y, z in atoms.positions]
+    lines += [f"create_atoms 1 single {x:.15g} {y:.15g} {z:.15g}" for x, y, z in packing.positions]
     lines += [
         f"set type 1 diameter {2 * R + overlap:.15g}",
         f"set type 1 density {mass / (math.pi / 6 * (2 * R + overlap) ** 3):.15g}",
@@ -230,7 +212,7 @@ def lammps_input(atoms, *, rotation="free", **settings):
     return "\n".join(lines) + "\n"
 
 
-def write_input(atoms, path, *, rotation="free", **settings):
+def write_input(packing, path, *, rotation="free", **settings):
     """Write the LAMMPS input of ``lammps_input`` to ``path`` (atomically): run it with ``mpirun -np N lmp -in path``.
 
     >>> import tempfile
@@ -241,7 +223,7 @@ def write_input(atoms, path, *, rotation="free", **settings):
     ('in.fcc', 14)
     """
     path = validate.file_target(path)
-    text = lammps_input(atoms, rotation=rotation, **settings)
+    text = lammps_input(packing, rotation=rotation, **settings)
     validate.write_atomically(path, text)
     return path
 

@@ -14,7 +14,7 @@ runs. Rebuilding the whole cache (``python -m derivations.dem
 (12 s of CPU; 4 s of it spheropack), and gives the same file byte for byte.
 
 The comparison and its tolerance. The linear solver is given the relaxed
-packing as ase Atoms (``periodic_atoms``: ``info['kind'] = 'packing'``,
+packing as a ``spheres.Packing`` (``periodic_packing``,
 radii R, ``tol`` = 1e-9, so its contacts d <= (R_i + R_j)(1 + tol) are
 exactly LAMMPS's overlapping pairs, 1068 of them, which the cache's check on
 load confirms). It leaves out three effects of the preload that LAMMPS
@@ -43,14 +43,14 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import boundary, stiffness, validate
+from .. import boundary, spheres, stiffness, validate
 from ..validate import InvalidFile
 from .periodic_lammps import (PERIODIC_SETTINGS, periodic_pairs, periodic_settings, relax_periodic, rounded,
                               strain_periodic)
 
 __all__ = ["PERIODIC_CACHE", "NEW_PERIODIC_CACHE", "PERIODIC_REBUILD", "PERIODIC_SETTINGS", "PERIODIC_ALPHAS",
            "PERIODIC_ROTATIONS", "TOLERANCE_FACTOR", "periodic_settings", "relax_periodic", "strain_periodic",
-           "rebuild_periodic", "read_periodic", "periodic_atoms", "periodic_measured", "periodic_linear",
+           "rebuild_periodic", "read_periodic", "periodic_packing", "periodic_measured", "periodic_linear",
            "periodic_tolerance", "periodic_difference", "periodic_comparison"]
 
 PERIODIC_CACHE = Path(__file__).parents[1] / "data" / "cache" / "dem_periodic.json"
@@ -246,25 +246,21 @@ def _checked(rotation, alpha, path):
     return data, alpha
 
 
-def periodic_atoms(*, path=PERIODIC_CACHE):
-    """The relaxed packing of the cache as ase Atoms for the linear solver (``info['kind'] = 'packing'``).
+def periodic_packing(*, path=PERIODIC_CACHE):
+    """The relaxed packing of the cache as a ``spheres.Packing`` for the linear solver.
 
-    Radii R each, ``info['R']`` = R, ``info['tol']`` = the contact tolerance
-    (its contacts are exactly LAMMPS's), the periodic cube as the cell, pbc True.
+    Radii R each, the contact tolerance of the cache (its contacts are exactly
+    LAMMPS's), the periodic cube as the cell.
 
-    >>> atoms = periodic_atoms()
-    >>> len(atoms), atoms.info["kind"], atoms.info["R"], atoms.pbc.tolist()
-    (300, 'packing', 1.01, [True, True, True])
+    >>> p = periodic_packing()
+    >>> len(p), p.R, p.periodic
+    (300, 1.01, True)
     """
-    from ase import Atoms
-
     data = read_periodic(path=path)
     p = data["packing"]
-    atoms = Atoms("X" * len(p["positions"]), positions=p["positions"], cell=[p["L"]] * 3, pbc=True)
-    atoms.arrays["radii"] = np.full(len(atoms), float(p["R"]))
-    atoms.info.update(kind="packing", R=float(p["R"]), tol=float(data["inputs"]["contact_tolerance"]),
-                      source=str(path))
-    return atoms
+    return spheres.packing(p["positions"], float(p["R"]), cell=[p["L"]] * 3, periodic=True,
+                           tol=float(data["inputs"]["contact_tolerance"]), name="the periodic DEM packing",
+                           source=str(path))
 
 
 def periodic_measured(rotation, alpha, *, path=PERIODIC_CACHE):
@@ -288,7 +284,7 @@ def periodic_linear(rotation, alpha, *, path=PERIODIC_CACHE):
     from ..packing_moduli import stiffness_tensors
 
     data, alpha = _checked(rotation, alpha, path)
-    return stiffness_tensors(periodic_atoms(path=path), [alpha], rotation=rotation).voigt[0] * data["inputs"]["K_n"]
+    return stiffness_tensors(periodic_packing(path=path), [alpha], rotation=rotation).voigt[0] * data["inputs"]["K_n"]
 
 
 def periodic_tolerance(*, path=PERIODIC_CACHE):
@@ -328,7 +324,7 @@ def periodic_comparison(*, path=PERIODIC_CACHE):
 
     data = read_periodic(path=path)
     tolerance = periodic_tolerance(path=path)
-    atoms = periodic_atoms(path=path)
+    atoms = periodic_packing(path=path)
     rows = []
     for rotation in data["inputs"]["rotations"]:
         for alpha in data["inputs"]["alphas"]:

@@ -69,9 +69,9 @@ import difflib
 import math
 
 import numpy as np
-from scipy.spatial import cKDTree
 
 from .. import boundary, stiffness, validate
+from ..spheres import neighbour_pairs
 from .runs import lammps_session
 
 __all__ = ["PERIODIC_SETTINGS", "periodic_settings", "periodic_pairs", "rounded", "relax_periodic", "strain_periodic"]
@@ -150,7 +150,7 @@ def _wrap(positions, L):
 
 
 def periodic_pairs(positions, L, reach):
-    """(ij, d): the pairs [i, j] (i < j, sorted) with centre distance d < reach in the periodic cube of edge L.
+    """(ij, d): the pairs [i, j] (i < j, sorted) with centre distance d <= reach in the periodic cube of edge L.
 
     The distances by the minimum image; the same pairs for LAMMPS's contacts,
     the cache's check on load and the comparison's tolerance.
@@ -162,12 +162,8 @@ def periodic_pairs(positions, L, reach):
     positions = validate.finite_array(positions, "positions", shape=(None, 3), fix="one centre (x, y, z) per sphere")
     L = validate.real(L, "L", low=0, low_open=True, fix="the edge of the periodic cube")
     reach = validate.real(reach, "reach", low=0, fix="the largest centre distance of a pair")
-    tree = cKDTree(_wrap(positions, L), boxsize=L)
-    ij = tree.query_pairs(reach, output_type="ndarray")
-    ij = ij[np.lexsort((ij[:, 1], ij[:, 0]))] if len(ij) else np.zeros((0, 2), int)
-    dx = positions[ij[:, 1]] - positions[ij[:, 0]]
-    dx -= L * np.round(dx / L)
-    return ij, np.linalg.norm(dx, axis=1)
+    i, j, branch = neighbour_pairs(_wrap(positions, L), reach / 2, cell=np.eye(3) * L, periodic=True)  # the one search
+    return np.stack([i, j], axis=1), np.linalg.norm(branch, axis=1)
 
 
 def _setup(lmp, positions, L, R, s, *, alpha, rotation):

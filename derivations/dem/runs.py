@@ -105,7 +105,7 @@ def contact_forces(lmp):
     return pairs, np.column_stack([np.abs(np.einsum("ci,ci->c", f, n)), np.linalg.norm(ft, axis=1)])
 
 
-def run(atoms, *, rotation="free", **settings):
+def run(packing, *, rotation="free", **settings):
     """Run the uniaxial-strain test in LAMMPS; return wall forces before/after, nu, the largest |F_t|/|F_n| and KE.
 
     Skipped as a doctest (it runs LAMMPS, about half a second); ``cached`` reads the stored result:
@@ -113,8 +113,8 @@ def run(atoms, *, rotation="free", **settings):
     >>> round(run(lattice.cell("fcc"), alpha=0.5)["nu"], 6)  # doctest: +SKIP
     0.188122
     """
-    text = lammps_input(atoms, rotation=rotation, **settings)
-    s = check_settings(atoms, **settings)
+    text = lammps_input(packing, rotation=rotation, **settings)
+    s = check_settings(packing, **settings)
     lmp = lammps_session()
     try:
         lines = text.splitlines()
@@ -136,7 +136,7 @@ def run(atoms, *, rotation="free", **settings):
     nu = dF[lateral] / (dF[axis] + dF[lateral])
     ratio = float(np.max(forces[:, 1] / forces[:, 0]))
     # contacts between two spheres on the same wall normal to the loading axis (e.g. corner - face centre)
-    masks = boundary.wall_masks(atoms)[:, axis, :]
+    masks = packing.walls.masks[:, axis, :]
     on_face = np.array([any(masks[i, w] and masks[j, w] for w in (0, 1)) for i, j in pairs])
     before = {tuple(sorted(p)): f for p, f in zip(pairs0.tolist(), forces0[:, 0])}
     formed = [tuple(sorted(p)) for p in pairs.tolist() if tuple(sorted(p)) not in before]

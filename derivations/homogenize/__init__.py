@@ -47,7 +47,8 @@ __all__ = ["SCHEMES", "kappa", "G", "kappa_0", "G_0", "g", "check_scheme", "chec
            "self_consistent_domain", "self_consistent_alpha_star", "self_consistent_critical_points",
            "self_consistent_discriminant_roots", "self_consistent_is_decreasing", "FIGURE_RELATIONS",
            "bulk_modulus", "poisson_ratio_expression", "poisson_ratio", "isotropic_moduli",
-           "closed_form_is_decreasing", "is_decreasing", "EQUATIONS", "alpha_star_for"]
+           "closed_form_is_decreasing", "is_decreasing", "EQUATIONS", "alpha_star_for", "derive_closed_forms",
+           "write_closed_forms", "main"]
 
 
 
@@ -101,23 +102,20 @@ def _poisson_ratio_expression(kind, scheme):
     return sympy.factor(sympy.simplify(poisson_from_moduli(k, G_value)))
 
 
-@lru_cache(maxsize=None)
-def _closed_form_function(kind, scheme):
-    return sympy.lambdify(alpha_star, poisson_ratio_expression(kind, scheme), "math")
-
-
 def poisson_ratio(kind, scheme, alpha_star_value):
     """nu of the packing under the scheme at alpha* = xi K_t/K_n >= 0 (Eqs. 10-16), as a float.
 
     >>> round(poisson_ratio("sc", "voigt", 0.5), 6), round(poisson_ratio("sc", "self-consistent", 0.5), 6)
     (0.111111, 0.128739)
     """
+    from .closed_forms import nu_closed
+
     lattice.check_kind(kind)
     check_scheme(scheme)
     a = check_alpha_star(alpha_star_value)
     if scheme == "self-consistent":
         return self_consistent_nu(kind, a)
-    return float(_closed_form_function(kind, scheme)(a))
+    return float(nu_closed(kind, scheme, a))  # the derivation's closed form, stored (closed_forms)
 
 
 def isotropic_moduli(C, scheme):
@@ -189,7 +187,7 @@ def alpha_star_for(kind, scheme, nu_value):
     >>> round(alpha_star_for("fcc", "voigt", 0.25), 12), round(alpha_star_for("sc", "reuss", 0.1), 12)  # (1 - a)/(2 + 3a) = 0.1
     (0.0, 0.615384615385)
     """
-    import scipy.optimize
+    from .closed_forms import alpha_star_of_closed
 
     lattice.check_kind(kind)
     check_scheme(scheme)
@@ -204,5 +202,81 @@ def alpha_star_for(kind, scheme, nu_value):
                          f"{top:.6f} (alpha* from {ALPHA_STAR_SEARCH:g} down to 0)")
     if value >= top:
         return 0.0
-    return float(scipy.optimize.brentq(lambda a: poisson_ratio(kind, scheme, a) - value, 0.0, ALPHA_STAR_SEARCH,
-                                       xtol=1e-14, rtol=1e-14, maxiter=500))
+    return alpha_star_of_closed(kind, scheme, value, high=ALPHA_STAR_SEARCH)
+
+
+def _coefficients(poly):
+    """Exact coefficients, highest power first, as 'p/q' strings."""
+    return [str(c) for c in poly.all_coeffs()]
+
+
+def derive_closed_forms():
+    """The closed forms from the sympy derivation, as the dict the file holds (tens of seconds).
+
+    >>> sorted(derive_closed_forms()["poisson_ratio"])[:2]  # doctest: +SKIP
+    ['bcc reuss', 'bcc voigt']
+    """
+    import sympy
+
+    from ..symbols import alpha_star, nu
+
+    from .closed_forms import REBUILD
+
+    out = {"derived_by": REBUILD, "poisson_ratio": {}, "self_consistent": {}}
+    for kind in lattice.KINDS:
+        for scheme in ("voigt", "reuss"):
+            P, Q = sympy.fraction(sympy.cancel(poisson_ratio_expression(kind, scheme)))
+            out["poisson_ratio"][f"{kind} {scheme}"] = {"numerator": _coefficients(sympy.Poly(P, alpha_star)),
+                                                        "denominator": _coefficients(sympy.Poly(Q, alpha_star))}
+        F = self_consistent_relation(kind)
+        relation = [_coefficients(sympy.Poly(c, nu)) for c in F.all_coeffs()]
+        branches = self_consistent_branches(kind)
+        sign = 0 if len(branches) == 1 else (-1 if branches[0] == self_consistent_inverse(kind) else 1)
+        out["self_consistent"][kind] = {"relation": relation, "sign": sign,
+                                        "nu_max": repr(float(sympy.N(self_consistent_nu_max(kind), 30)))}
+    return out
+
+
+def write_closed_forms(*, path=None):
+    """Derive the closed forms and write them to ``path`` (atomically); returns the path.
+
+    >>> import tempfile, pathlib  # doctest: +SKIP
+    >>> write_closed_forms(path=pathlib.Path(tempfile.mkdtemp()) / "c.json").name  # doctest: +SKIP
+    'c.json'
+    """
+    import json
+
+    from .. import validate
+    from .closed_forms import CLOSED_FORMS_FILE
+
+    return validate.write_atomically(path or CLOSED_FORMS_FILE, json.dumps(derive_closed_forms(), indent=1,
+                                                                         sort_keys=True) + "\n")
+
+
+def main(argv=None, /):
+    """``python -m derivations.homogenize --write-closed-forms``: derive Eqs. (10)-(16)'s closed forms into
+    ``closed_forms.CLOSED_FORMS_FILE`` (beside it as ``closed_forms.new.json`` unless ``--replace``).
+
+    >>> main([])  # the usage goes to stderr
+    2
+    """
+    import argparse
+    import sys
+
+    from .closed_forms import CLOSED_FORMS_FILE
+
+    parser = argparse.ArgumentParser(prog="python -m derivations.homogenize", allow_abbrev=False,
+                                     description="derive the closed forms of Eqs. (10)-(16) that granular-moduli uses")
+    parser.add_argument("--write-closed-forms", action="store_true", help="derive them (about a minute) and write them")
+    parser.add_argument("--replace", action="store_true", help=f"write over the committed {CLOSED_FORMS_FILE.name}")
+    args = parser.parse_args(argv)
+    if not args.write_closed_forms:
+        parser.print_usage(sys.stderr)
+        print(f"{parser.prog}: nothing to do: give --write-closed-forms", file=sys.stderr)
+        return 2
+    path = CLOSED_FORMS_FILE if args.replace else CLOSED_FORMS_FILE.with_name("closed_forms.new.json")
+    write_closed_forms(path=path)
+    same = path == CLOSED_FORMS_FILE or (CLOSED_FORMS_FILE.exists() and path.read_bytes() == CLOSED_FORMS_FILE.read_bytes())
+    print(f"wrote {path}" + ("" if args.replace else f", {'identical to' if same else 'differs from'} the committed "
+                                                     f"{CLOSED_FORMS_FILE.name}: rerun with --replace to write over it"))
+    return 0

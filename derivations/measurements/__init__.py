@@ -28,7 +28,7 @@ import numpy as np
 
 from .. import fitting, packing, validate
 from ..validate import InvalidFile
-from ..loading import (ALPHAS, measured_ratios, measured_ratios_at, solve_all, specimen_atoms, sweep_wall_forces,
+from ..loading import (ALPHAS, measured_ratios, measured_ratios_at, solve_all, specimen_of, sweep_wall_forces,
                        uniaxial_problems)
 from ..rotations import clustering, max_over_rms, rotation_magnitudes
 from .files import (CACHE_FILE, CLUSTER_FACTORS, CLUSTER_FIELDS, FIG9_GROWTH, LARGE_GROWTHS, NEW_CACHE_FILE,
@@ -57,13 +57,13 @@ def measure(name, g, *, alphas=ALPHAS):
     alphas = [validate.real(a, "alpha", low=0) for a in alphas]
     if 1.0 not in alphas:
         raise ValueError(f"alphas = {alphas!r} must include alpha = 1 (the rotations are measured there)")
-    atoms = specimen_atoms(name, g)
-    contacts = packing.atoms_contacts(atoms)
-    row = {"name": name, "g": g, "spheres": len(atoms), "contacts": len(contacts), "alphas": list(alphas)}
+    specimen = specimen_of(name, g)
+    contacts = specimen.contacts
+    row = {"name": name, "g": g, "spheres": len(specimen), "contacts": len(contacts), "alphas": list(alphas)}
     unit = list(alphas).index(1.0)
     for rotation in ("free", "prohibited"):
         start = time.perf_counter()
-        problems = uniaxial_problems(atoms, rotation=rotation)
+        problems = uniaxial_problems(specimen, rotation=rotation)
         row[f"mechanisms_{rotation}"] = int(problems[0].mechanisms(1.0).count)
         solutions, failed = solve_all(problems, alphas=alphas)
         row[f"forces_{rotation}"] = sweep_wall_forces(solutions)

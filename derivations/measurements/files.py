@@ -117,7 +117,7 @@ def store_rotations(name, g, magnitudes, *, path=ROTATIONS_FILE, spheres=None):
 
 
 def stored_rotations(name, g, *, path=ROTATIONS_FILE):
-    """The stored |R theta| of a specimen's spheres (z load, alpha = 1, rotation free), in ``to_atoms`` order.
+    """The stored |R theta| of a specimen's spheres (z load, alpha = 1, rotation free), in ``packing.specimen_packing`` order.
 
     The file is checked on load: an npz archive of 1-D arrays of finite
     values >= 0 named by ``key``; where the measurement cache written with

@@ -24,8 +24,8 @@ wall contacts together, the d + 1 rule for a frictionless sphere in 3-D) is a
 rattler; the rule is applied repeatedly, because removing a rattler takes a
 contact from its neighbours. Spheres outside the largest connected cluster of
 the remaining contact network are set aside too. Rattlers and set-aside
-spheres are REMOVED from the mechanical network (``to_atoms`` leaves them
-out); they are counted and reported, never dropped silently.
+spheres are REMOVED from the mechanical network (``specimen_packing``
+leaves them out); they are counted and reported, never dropped silently.
 
     python -m derivations.packing --rebuild        # regenerate every configuration into data/specimens.new/ (minutes)
     python -m derivations.packing --statistics     # recompute the index into data/specimens/specimens.new.json
@@ -52,23 +52,22 @@ from .. import validate
 
 from .configurations import (CONFIGURATIONS, CONTAINERS, Configuration, GROWTHS, GROWTH_RATE, INDEX_FILE, INDEX_ROW,
                              LARGE_CONFIGURATIONS, SPECIMEN_DIR, STORED_ARRAYS, check_container, check_count, check_growth,
-                             check_tolerance, generate, load_configuration, read_configuration, read_index,
-                             save_configuration)
-from .specimens import (CONTACT_TOLERANCE, OVERLAP_TOLERANCE, Specimen, Z_MIN, atoms_contacts,
-                        atoms_wall_masks, boundary_spheres, characterise, check_no_overlap, clusters,
-                        contact_density_D3, fabric, fabric_anisotropy, mechanical_network, overlaps,
-                        pairs_within, rattlers, specimen, specimen_contacts, specimen_wall_masks, to_atoms,
-                        wall_masks, wall_planes, wall_reach)
+                             check_tolerance, generate)
+from .statistics import (OVERLAP_TOLERANCE, Z_MIN, clusters, contact_density_D3, fabric, fabric_anisotropy, overlaps,
+                         pairs_within, rattlers)
+from .storage import load_configuration, read_configuration, read_index, save_configuration
+from .specimens import (CONTACT_TOLERANCE, Specimen, boundary_spheres, characterise, check_no_overlap,
+                        mechanical_network, specimen, specimen_contacts, specimen_packing, specimen_wall_masks,
+                        wall_planes, wall_reach)
 
 __all__ = ["CONTAINERS", "SPECIMEN_DIR", "NEW_DIR", "NEW_INDEX_FILE", "INDEX_FILE", "GROWTH_RATE", "CONFIGURATIONS",
            "LARGE_CONFIGURATIONS", "GROWTHS",
            "STORED_ARRAYS", "INDEX_ROW", "read_configuration", "read_index", "check_count", "check_container", "check_growth", "check_tolerance", "Configuration", "generate",
            "save_configuration", "load_configuration", "CONTACT_TOLERANCE", "OVERLAP_TOLERANCE", "Z_MIN",
-           "Specimen", "specimen", "pairs_within", "overlaps", "check_no_overlap", "wall_planes", "wall_masks",
+           "Specimen", "specimen", "pairs_within", "overlaps", "check_no_overlap", "wall_planes",
            "wall_reach", "specimen_wall_masks", "specimen_contacts", "rattlers", "clusters",
            "mechanical_network", "fabric", "fabric_anisotropy", "contact_density_D3", "characterise",
-           "to_atoms", "atoms_wall_masks", "atoms_contacts", "boundary_spheres", "stored_specimens",
-           "write_index", "rebuild", "main"]
+           "specimen_packing", "boundary_spheres", "stored_specimens", "write_index", "rebuild", "main"]
 
 
 #: Where ``--rebuild`` writes its configurations and index unless told ``--replace`` (beside data/specimens/).

@@ -2,35 +2,46 @@
 
 A researcher's own packing (a DEM snapshot of spheres of any radii, read by
 ``read_packing`` from anything ``ase.io.read`` reads, or a LAMMPS data or
-dump file) enters the book's road at its top and goes down the same stages as
-the book's specimens (``ARCHITECTURE.md``):
+dump file, into a ``spheres.Packing``) enters the book's road at its top and
+goes down the same stages as the book's specimens (``ARCHITECTURE.md``),
+under the contact law it was simulated with (``derivations.laws``):
 
-- ``network``: the sphere set solved: geometry checked, walls found, rattlers removed;
-- ``tensor``: the full 6 x 6 stiffness of a periodic packing (six affine
-  strains, one factorisation for every alpha), zero-energy modes reported;
-- ``walls``: the uniaxial ratios of a packing between walls;
+- ``problems``: the packing's network under its law, rattlers removed, assembled;
+- ``tensor``: the full 6 x 6 stiffness of a periodic packing (``PeriodicCell``,
+  ``stiffness_tensors``), with or without the pre-stress;
+- ``walls``: the uniaxial ratios of a packing between walls (``BetweenWalls``, ``uniaxial``);
 - ``report``: what it means in the paper's terms: the isotropic projection
   (kappa, G, nu), how far from isotropic, the xi each of Eqs. (10)-(16) needs;
-- ``readers``: the files (extended XYZ, LAMMPS data and dump), and the export of
-  the book's own specimens;
+- ``state``: the packing's stress, pressure, coordination and overlaps;
+- ``analysis``: one run of the command (``moduli_of``), as ``results.Moduli``
+  (the one result schema: the JSON, its schema file and the text report);
+- ``fields``: the per-sphere fields for OVITO;
+- ``readers``: the files (extended XYZ, LAMMPS data and dump);
 - ``cli``: the command ``granular-moduli FILE`` (also ``python -m derivations.packing_moduli``).
 
 >>> from derivations import lattice
->>> from derivations.packing_moduli import stiffness_tensors
 >>> stiffness_tensors(lattice.unit_cell("sc"), [1.0]).voigt.shape
 (1, 6, 6)
 """
-from .readers import RADIUS_ARRAYS, WRITE_FORMATS, as_packing, read_packing, write_packing
-from .report import (check_voigt, equivalent_alpha, isotropic_projection, isotropy_distance, reuss_projection,
-                     to_mandel, universal_anisotropy, xi_for_nu, xi_for_shear)
-from .cli import main, moduli_of
-from .network import (Loads, Pruned, check_alphas, check_geometry, network_of, prune, radii_of, regime_name,
-                      wall_masks)
-from .tensor import VOIGT_LABELS, PeriodicCell, Tensors, stiffness_tensors
-from .walls import Uniaxial, Walls, lateral_ratios, uniaxial
+import importlib
 
-__all__ = ["Loads", "check_alphas", "check_geometry", "network_of", "regime_name", "VOIGT_LABELS", "PeriodicCell", "Pruned", "Tensors", "Uniaxial", "Walls", "lateral_ratios", "prune",
-           "radii_of", "stiffness_tensors", "uniaxial", "wall_masks", "check_voigt", "equivalent_alpha",
-           "isotropic_projection", "isotropy_distance", "reuss_projection", "to_mandel", "universal_anisotropy",
-           "xi_for_nu", "xi_for_shear", "RADIUS_ARRAYS", "WRITE_FORMATS", "as_packing", "read_packing",
-           "write_packing", "moduli_of", "main"]
+#: Where each public name lives: a submodule is imported when one of its names is first used (PEP 562), so that the
+#: command starts (and ``--help`` answers) without loading the solvers.
+_WHERE = {"as_packing": "readers", "read_packing": "readers", "write_packing": "readers", "PackingState": "state",
+          "PeriodicCell": "tensor", "Tensors": "tensor", "stiffness_tensors": "tensor", "BetweenWalls": "walls",
+          "Uniaxial": "walls", "uniaxial": "walls", "Moduli": "results", "Row": "results", "moduli_of": "analysis",
+          "main": "cli"}
+
+__all__ = sorted(_WHERE)
+
+
+def __getattr__(name):
+    if name in _WHERE:
+        value = getattr(importlib.import_module(f".{_WHERE[name]}", __name__), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(set(globals()) | set(_WHERE))

@@ -17,10 +17,32 @@ from ase import Atoms
 
 from .. import validate
 
-__all__ = ["RADIUS_ARRAYS", "raw_of_atoms", "read_with_ase", "readable"]
+__all__ = ["RADIUS_ARRAYS", "coordinate_precision", "raw_of_atoms", "read_with_ase", "readable"]
 
 #: Per-atom arrays that give the radii, in the order looked for ("diameter" is halved).
 RADIUS_ARRAYS = ("radii", "radius", "diameter")
+
+
+def coordinate_precision(values):
+    """How finely a file gave its coordinates: the median over them of half a unit in the last decimal that the
+    shortest repr of each parsed value needs (0.5e-6 for 1.234567; about 1e-16 x |x| for full precision).
+
+    >>> coordinate_precision([1.234567, 2.5, 10.123456])
+    5e-07
+    >>> coordinate_precision([0.1 + 0.2]) < 1e-16
+    True
+    """
+    v = np.asarray(values, float).ravel()
+    v = v[np.isfinite(v) & (v != 0)]
+    if not v.size:
+        return 0.0
+    sample = v[:: max(1, v.size // 20000)]  # a sample of a large file is enough for the median
+    halves = []
+    for x in sample.tolist():
+        mantissa, _, exponent = repr(abs(x)).partition("e")
+        decimals = len(mantissa.partition(".")[2].rstrip("0")) - int(exponent or 0)
+        halves.append(0.5 * 10.0 ** (-decimals))
+    return float(np.median(halves))
 
 
 def readable(path):
@@ -110,6 +132,7 @@ def raw_of_atoms(atoms, *, origin, where):
                 fail(f"the per-atom arrays {radii_from!r} and {other!r} give different radii: keep one of them")
     extra = {k: np.asarray(atoms.arrays[k]) for k in ("id", "type")
              if k in atoms.arrays and np.asarray(atoms.arrays[k]).dtype.kind in "iu"}  # LAMMPS ids and types
-    return dict(positions=np.asarray(atoms.positions, float) - origin, cell=np.asarray(atoms.cell[:], float),
+    return dict(positions=np.asarray(atoms.positions, float) - origin, precision=coordinate_precision(atoms.positions),
+                cell=np.asarray(atoms.cell[:], float),
                 pbc=[bool(p) for p in atoms.pbc], radii=radii, radii_from=radii_from, numbers=atoms.numbers.copy(),
                 arrays=extra, origin=np.asarray(origin, float).reshape(3))

@@ -10,10 +10,10 @@ import math
 import re
 
 import numpy as np
-from ase import Atoms
+
 
 from .. import validate
-from .files import raw_of_atoms, read_with_ase, readable
+from .files import coordinate_precision, raw_of_atoms, read_with_ase, readable
 
 __all__ = ["DATA_SUFFIXES", "DUMP_SUFFIXES", "check_atom_style", "lammps_data_text", "read_lammps_data",
            "read_lammps_dump"]
@@ -126,9 +126,9 @@ def read_lammps_data(path, *, index=-1, atom_style=None):
 
     >>> import tempfile
     >>> from pathlib import Path
-    >>> atoms = Atoms("X2", positions=[[1, 1, 1], [3, 1, 1]], cell=[4, 2, 2], pbc=True)
-    >>> atoms.arrays["radii"] = np.array([1.0, 1.0])
-    >>> path = validate.write_atomically(Path(tempfile.mkdtemp()) / "pair.data", lammps_data_text(atoms))
+    >>> from derivations.spheres import packing
+    >>> pair = packing([[1, 1, 1], [3, 1, 1]], 1.0, cell=[4, 2, 2], periodic=True)
+    >>> path = validate.write_atomically(Path(tempfile.mkdtemp()) / "pair.data", lammps_data_text(pair))
     >>> raw = read_lammps_data(path)
     >>> raw["radii"].tolist(), raw["arrays"]["id"].tolist(), raw["pbc"]
     ([1.0, 1.0], [1, 2], None)
@@ -216,7 +216,8 @@ def _sphere_rows(path, rows, first, layout):
                                        "a whole number >= 1")
     order = _id_order(path, ids.astype(np.int64))
     table = table[order]
-    return dict(positions=table[:, 4:7] - layout["origin"], cell=layout["cell"], pbc=None,
+    return dict(positions=table[:, 4:7] - layout["origin"], precision=coordinate_precision(table[:, 4:7]),
+                cell=layout["cell"], pbc=None,
                 radii=table[:, 2] / 2.0, radii_from="diameter", numbers=np.zeros(len(table), int),
                 arrays={"id": table[:, 0].astype(np.int64), "type": table[:, 1].astype(np.int64)},
                 origin=layout["origin"])
@@ -333,44 +334,39 @@ def _dump_pbc(path, flags):
     return [f == "pp" for f in flags]
 
 
-def lammps_data_text(atoms, *, density=1.0):
-    """A packing as a LAMMPS data file: ``Atoms # sphere``, ids 1..N in order, the box from the cell from 0.
+def lammps_data_text(packing, *, density=1.0):
+    """A packing as a LAMMPS data file: ``Atoms # sphere``, ids 1..N in order, the box from the cell from 0 (a packing
+    between walls without a cell: the box between its walls).
 
-    >>> atoms = Atoms("X", positions=[[1, 1, 1]], cell=[2, 2, 2], pbc=True)
-    >>> atoms.arrays["radii"] = np.array([0.5])
-    >>> lammps_data_text(atoms).splitlines()[-1]
+    >>> from derivations.spheres import packing
+    >>> lammps_data_text(packing([[1, 1, 1]], 0.5, cell=[2, 2, 2], periodic=True)).splitlines()[-1]
     '1 1 1.0 1.0 1.0 1.0 1.0'
     """
-    if not isinstance(atoms, Atoms) or "radii" not in atoms.arrays:
-        raise ValueError(f"atoms: expected a packing, ase Atoms with a per-atom 'radii' array (readers.as_packing), "
-                         f"got {type(atoms).__name__}")
+    from ..spheres import Packing
+
+    if not isinstance(packing, Packing):
+        raise ValueError(f"packing: expected a spheres.Packing (readers.as_packing), got {type(packing).__name__}")
     density = validate.real(density, "density", low=0, low_open=True, fix="the spheres' mass density")
-    cell = np.asarray(atoms.cell[:], float)
-    scale = float(np.abs(cell).max()) if np.any(cell) else 0.0
-    if scale == 0.0:
-        raise ValueError("a LAMMPS data file needs a box, and these walled spheres have no cell: set atoms.cell to "
-                         "the container (its faces are the walls), e.g. atoms.set_cell([Lx, Ly, Lz])")
+    cell = np.asarray(packing.cell, float)
+    low = np.zeros(3)
+    if not np.any(cell):  # walls tangent to the outermost spheres: the box between them
+        low, high = packing.walls.planes[:, 0], packing.walls.planes[:, 1]
+        cell = np.diag(high - low)
+    scale = float(np.abs(cell).max())
     upper = (cell[0, 1], cell[0, 2], cell[1, 2])
     if not (max(abs(u) for u in upper) <= 1e-12 * scale and np.all(np.diag(cell) > 0)):
         raise ValueError(f"cell {cell.tolist()} is not in LAMMPS's form (a along x, b in the xy plane, positive "
-                         "diagonal): rotate the packing, e.g. atoms.set_cell(atoms.cell.standard_form()[0], "
-                         "scale_atoms=True)")
-    if not atoms.pbc.any():
-        fractional = np.linalg.solve(cell.T, atoms.positions.T).T
-        outside = np.flatnonzero(~np.all((fractional >= -1e-12) & (fractional <= 1 + 1e-12), axis=1))
-        if outside.size:
-            k = int(outside[0])
-            raise ValueError(f"sphere {k} at {atoms.positions[k].tolist()} lies outside the box {np.diag(cell).tolist()}: "
-                             "LAMMPS drops atoms outside a non-periodic box; enlarge the cell to hold every centre")
-    name = " ".join(str(atoms.info.get("name") or atoms.info.get("source") or atoms.info.get("made_from") or "").split())
-    lines = [f"LAMMPS data file (atom_style sphere) of {len(atoms)} spheres{f' ({name})' if name else ''}, written by "
-             f"derivations.packing_moduli.readers; {'periodic box' if atoms.pbc.all() else 'walls: the box faces'}",
-             "", f"{len(atoms)} atoms", "1 atom types", ""]
-    lines += [f"0.0 {float(cell[k, k])!r} {a}lo {a}hi" for k, a in enumerate("xyz")]
+                         "diagonal): rotate the packing so that its first edge is along x and its second in the xy "
+                         "plane")
+    name = " ".join(str(packing.name or packing.source or "").split())
+    lines = [f"LAMMPS data file (atom_style sphere) of {len(packing)} spheres{f' ({name})' if name else ''}, written by "
+             f"derivations.packing_moduli.readers; {'periodic box' if packing.periodic else 'walls: the box faces'}",
+             "", f"{len(packing)} atoms", "1 atom types", ""]
+    lines += [f"{float(low[k])!r} {float(low[k] + cell[k, k])!r} {a}lo {a}hi" for k, a in enumerate("xyz")]
     tilt = (cell[1, 0], cell[2, 0], cell[2, 1])
     if any(tilt):
         lines.append(" ".join(repr(float(t)) for t in tilt) + " xy xz yz")
     lines += ["", "Atoms # sphere", ""]
     lines += [f"{s + 1} 1 {2 * float(r)!r} {density!r} {float(x)!r} {float(y)!r} {float(z)!r}"
-              for s, ((x, y, z), r) in enumerate(zip(atoms.positions, atoms.arrays["radii"]))]
+              for s, ((x, y, z), r) in enumerate(zip(packing.positions, packing.radii))]
     return "\n".join(lines) + "\n"

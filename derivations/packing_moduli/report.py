@@ -23,7 +23,6 @@ import math
 from functools import lru_cache
 
 import numpy as np
-import scipy.optimize
 
 from .. import homogenize, tensors, validate
 
@@ -174,4 +173,6 @@ def equivalent_alpha(curve, target, *, high=10.0, tol=1e-12):
         return 0.0
     if abs(high_value - target) <= tol:
         return high
+    import scipy.optimize  # here: loading it costs half a second, and only --rotation both needs it
+
     return float(scipy.optimize.brentq(lambda a: float(curve(a)) - target, 0.0, high, xtol=tol, rtol=max(tol, 4e-16)))

@@ -1,33 +1,28 @@
-"""The linear response of any packing: the full stiffness of a periodic cell, the uniaxial ratios between walls.
+"""The full 6 x 6 stiffness of a periodic packing: six affine strains, the fluctuations solved, the mean stress read.
 
-Both are the book's own road, boundary -> solve -> response, taken by a
-packing of any radii (``lattice.check_spheres``: a lattice, a random specimen
-or ``info['kind'] == 'packing'``):
+The six unit strains of Voigt order xx, yy, zz, yz, xz, xy (engineering shear
+strains, ``moduli.voigt_strain``) are imposed through the image
+displacements of the contacts that cross the cell (``boundary.periodic``);
+the fluctuations of every sphere (rotations free or prohibited; sphere 0
+holds the rigid translation) solve one stiffness, factorised once per alpha
+for all six loads (one factorisation for a whole sweep, ``solve.krylov_sweep``,
+with the direct solver); the mean stress (the symmetric part of
+(1/V) sum_c f_c (x) l_c, tension positive) of strain J is column J.
 
-- ``stiffness_tensors``: a periodic cell (pbc all True). The six affine
-  strains of Voigt order xx, yy, zz, yz, xz, xy (engineering shear strains,
-  ``moduli.voigt_strain``) are imposed through the image displacements of the
-  contacts that cross the cell (``boundary.periodic``); the fluctuations of
-  every sphere (rotations free or prohibited) solve one stiffness, factorised
-  once per alpha for all six loads; the mean stress (the symmetric part of
-  (1/V) sum_c f_c (x) l_c, tension positive) of strain J is column J of the
-  6 x 6 stiffness. Units: per unit K_n, so the tensor times K_n (force
-  per length) is in force per area.
-- ``uniaxial``: a packing between frictionless walls (pbc all False), strained
-  along x, y and z in turn (``solve.uniaxial_problem``); its wall forces.
+Which tensor this is. Without ``prestress``, the contact springs alone at the
+file's geometry: C = (1/V) d^2 U / de de of the springs, the small-strain
+limit of the DEM with the reference state's forces left out. With
+``prestress``, the geometric stiffness of the law's normal forces is added
+(``stiffness.geometric_blocks``), in the fluctuations and in the affine
+part: C is then the second derivative of the stored energy per volume in the
+linear strain, the elastic constants that jax-md's ``athermal_moduli``
+returns. The slope of the Cauchy stress against the strain (what a DEM strain
+probe measures) differs from it by terms of the order of the pressure. Near
+jamming the geometric part does not become small against the springs': it
+acts through the soft modes of the non-affine relaxation (chapter 12).
 
-Only the contact springs act, at the geometry given (the small-strain limit
-of the DEM; the geometric stiffness of a preload, relatively about
-overlap / (R_i + R_j), is left out). Rattlers are removed first
-(``prune``): a sphere with no contact, or one contact and no wall, carries
-no stiffness whatever it does, and removing it can leave a neighbour in the
-same state, so the rule is repeated. Every zero-energy mode left (the
-cell's rigid translations, held by sphere 0; spins of spheres with two
-opposite contacts; the checkerboard spins of a simple cubic lattice) is found
-by ``solve.mechanisms`` and reported, with the direct solver (PARDISO, the
-default). ``solver="multigrid"`` (``solve.multigrid_solve``) takes large
-packings with far less time and memory and searches for no modes; "auto"
-chooses by the free dofs (``Loads``).
+Units: those of the law's stiffness per length (the book's linear law per
+unit K_n: multiply by K_n).
 
 >>> from derivations import lattice
 >>> t = stiffness_tensors(lattice.unit_cell("sc"), [0.5])
@@ -40,7 +35,7 @@ import numpy as np
 
 from .. import boundary, moduli, stiffness
 from ..solve import krylov_sweep, sparse
-from .network import Loads, check_alphas, check_solver, check_geometry, network_of, prune, regime_name
+from .problems import PackingProblems, check_alphas, regime_name
 
 __all__ = ["VOIGT_LABELS", "PeriodicCell", "Tensors", "stiffness_tensors"]
 
@@ -50,15 +45,15 @@ VOIGT_LABELS = ("xx", "yy", "zz", "yz", "xz", "xy")
 
 @dataclass
 class Tensors:
-    """The 6 x 6 stiffness (Voigt, per unit K_n) of a periodic packing at each alpha, and what was solved.
+    """The 6 x 6 stiffness (Voigt) of a periodic packing at each alpha, and what was solved.
 
     ``voigt`` (n_alpha, 6, 6): column J is the mean stress (Voigt order) of
     the unit strain J; ``kappa_affine``: the bulk modulus of the affine
-    strain, (1/9V) sum_c |l_c|^2 (Eq. 9's beta D^2 / 9 for equal spheres);
-    ``mechanisms``: {regime: ``solve.mechanisms.Mechanisms``} of the kept
-    network (the three rigid translations are held by sphere 0 beforehand);
-    ``asymmetry``: per alpha, the antisymmetric part of the raw stresses
-    (``PeriodicCell.tensor``).
+    strain of the springs, (1/9V) sum_c w k_n |l_c|^2 (Eq. 9's beta D^2 / 9
+    for equal spheres, per unit K_n); ``mechanisms``: {regime:
+    ``solve.Mechanisms``} of the kept network; ``asymmetry``: per alpha, the
+    antisymmetric part of the raw stresses (``PeriodicCell.tensor``);
+    ``diagnostics``: per alpha, the first load's ``solve.Diagnostics``.
 
     >>> from derivations import lattice
     >>> t = stiffness_tensors(lattice.unit_cell("bcc"), [1.0])
@@ -78,14 +73,16 @@ class Tensors:
     mechanisms: dict = field(default_factory=dict)
     asymmetry: np.ndarray = None
     solver: str = "direct"
+    prestress: bool = False
+    diagnostics: list = None
 
 
-class PeriodicCell(Loads):
+class PeriodicCell(PackingProblems):
     """A periodic packing ready to solve: rattlers pruned, assembled, six strain loads sharing one factorisation.
 
-    ``tensor(alpha)`` is the 6 x 6 Voigt stiffness (per unit K_n) at one
-    alpha; the analysis (pattern, zero-energy modes) is done once and serves
-    every alpha. Call ``free_memory()`` when done (PARDISO holds the factors).
+    ``tensor(alpha)`` is the 6 x 6 Voigt stiffness at one alpha; the analysis
+    (pattern, zero-energy modes) is done once and serves every alpha. Call
+    ``free_memory()`` when done (PARDISO holds the factors).
 
     >>> from derivations import lattice
     >>> cell = PeriodicCell(lattice.unit_cell("bcc"), rotation="free")
@@ -94,26 +91,26 @@ class PeriodicCell(Loads):
     >>> cell.free_memory()
     """
 
-    def __init__(self, atoms, *, rotation="free", solver="direct"):
-        check_solver(solver)
-        check_geometry(atoms, periodic=True)
-        self.rotation = boundary.check_rotation(rotation)
-        self.pruned = prune(atoms)
-        self.network = network_of(self.pruned)
-        assembly = stiffness.assemble(self.network)
-        sub = self.pruned.atoms
-        self.problems = [sparse.Problem(assembly, boundary.periodic(sub, np.array(moduli.voigt_strain(J), float),
-                                                                    rotation=rotation)) for J in range(6)]
-        for p in self.problems[1:]:
-            p.adopt_regimes(self.problems[0])
-        self.choose_solver(solver)
-        self.volume = float(sub.get_volume())
-        lengths2 = np.einsum("mi,mi->m", self.network.contacts.branch, self.network.contacts.branch)
-        self.kappa_affine = float((self.network.weights * lengths2).sum() / (9 * self.volume))
+    def __init__(self, packing, *, rotation="free", solver="direct", law=None, prestress=False, ranks=2):
+        super().__init__(packing, periodic=True, rotation=rotation, solver=solver, law=law, prestress=prestress,
+                         ranks=ranks)
+        self.volume = self.network.packing.volume
+        net = self.network
+        lengths2 = np.einsum("mi,mi->m", net.contacts.branch, net.contacts.branch)
+        self.kappa_affine = float((net.weights * net.k_n * lengths2).sum() / (9 * self.volume))
         self.asymmetry = {}
+        self.diagnostics = {}
+
+    def loads(self):
+        sub = self.network.packing
+        problems = [sparse.Problem(self.assembly, boundary.periodic(sub, np.array(moduli.voigt_strain(J), float),
+                                                                    rotation=self.rotation)) for J in range(6)]
+        for p in problems[1:]:
+            p.adopt_regimes(problems[0])
+        return problems
 
     def tensor(self, alpha):
-        """The Voigt stiffness at alpha = K_t / K_n (K_n = 1): column J is the mean stress of the unit strain J.
+        """The Voigt stiffness at alpha: column J is the mean stress of the unit strain J.
 
         The stress is the symmetric part of (1/V) sum_c f_c (x) l_c, the
         conjugate of the symmetric strain (so C is the Hessian of the stored
@@ -130,11 +127,7 @@ class PeriodicCell(Loads):
     def tensors(self, alphas):
         """The Voigt stiffness at each alpha: alpha = 0 directly, all alpha > 0 from one factorisation (Krylov sweep).
 
-        With the multigrid solver, one multigrid solve of the six loads per alpha.
-
-        ``solve.krylov_sweep`` projects the six loads at every alpha > 0 on one
-        space built from a single factorisation of K(alpha_0) (residual below
-        1e-13 of the load at each alpha), instead of one factorisation per alpha.
+        With an iterative solver, one solve of the six loads per alpha.
 
         >>> from derivations import lattice
         >>> cell = PeriodicCell(lattice.unit_cell("fcc"))
@@ -146,7 +139,7 @@ class PeriodicCell(Loads):
         out = np.zeros((len(alphas), 6, 6))
         positive = [float(a) for a in alphas if a > 0]
         solved = {}
-        if len(positive) > 1 and self.solver == "direct":
+        if len(positive) > 1 and self.solver.kind == "direct":
             sweeps = krylov_sweep(self.problems, positive)
             for m, alpha in enumerate(positive):
                 solved[alpha] = self._columns([sweep[m] for sweep in sweeps], alpha)
@@ -165,15 +158,18 @@ class PeriodicCell(Loads):
             sigma = (sigma + sigma.T) / 2
             C[:, J] = [sigma[p, q] for p, q in moduli.VOIGT]
         self.asymmetry[float(alpha)] = worst
+        self.diagnostics[float(alpha)] = solutions[0].diagnostics
         return C
 
 
-def stiffness_tensors(atoms, alphas, *, rotation="free", solver="direct"):
-    """The full stiffness tensor (Voigt, 6 x 6, per unit K_n) of a periodic packing at each alpha = K_t / K_n.
+def stiffness_tensors(packing, alphas, *, rotation="free", solver="direct", law=None, prestress=False):
+    """The full stiffness tensor (Voigt, 6 x 6) of a periodic packing at each alpha (``PeriodicCell``).
 
-    One factorisation serves the six strains at every alpha > 0
-    (``PeriodicCell.tensors``). ``rotation``: "free" or "prohibited";
-    ``solver``: "direct", "multigrid", "petsc" or "auto" (``Loads``).
+    ``law`` None: the book's linear law per unit K_n, alpha = K_t / K_n; a
+    ``laws`` law: its stiffness, alpha a factor on its tangential part.
+    ``rotation``: "free" or "prohibited"; ``solver``: "direct", "multigrid",
+    "petsc" or "auto"; ``prestress``: with the geometric stiffness of the
+    law's contact forces (the elastic constants, ``tensor``'s docstring).
 
     >>> from derivations import lattice
     >>> C = stiffness_tensors(lattice.unit_cell("fcc"), [0.0]).voigt[0] * 2 ** 0.5  # Part I Eq. (1), R = 1
@@ -181,12 +177,13 @@ def stiffness_tensors(atoms, alphas, *, rotation="free", solver="direct"):
     [1.0, 0.5, 0.5]
     """
     alphas = check_alphas(alphas)
-    cell = PeriodicCell(atoms, rotation=rotation, solver=solver)
+    cell = PeriodicCell(packing, rotation=rotation, solver=solver, law=law, prestress=prestress)
     try:
         C = cell.tensors(alphas)
         mechanisms = {regime_name(alpha): cell.mechanisms(alpha) for alpha in alphas}
     finally:
         cell.free_memory()
-    return Tensors(alphas, C, cell.rotation, len(cell.pruned.atoms), cell.pruned.removed, len(cell.network),
+    return Tensors(alphas, C, cell.rotation, len(cell.network.packing), cell.pruned.removed, len(cell.network),
                    cell.free_dofs, cell.volume, cell.kappa_affine, mechanisms,
-                   np.array([cell.asymmetry[float(a)] for a in alphas]), cell.solver)
+                   np.array([cell.asymmetry[float(a)] for a in alphas]), cell.solver.kind, cell.prestress,
+                   [cell.diagnostics[float(a)] for a in alphas])

@@ -1,8 +1,9 @@
 """A packing between frictionless walls: uniaxial strain along x, y and z, its wall forces and Poisson's ratios.
 
-The walls are those of ``network.wall_masks``; each load moves the high wall
-of one axis inward by 1 with the other walls fixed (``solve.uniaxial_problem``,
-Section 2.1); nu of each lateral wall is F_j / (F_j + F_k) (Part I Eq. 44).
+The walls are the packing's (``spheres.Packing.walls``); each load moves the
+high wall of one axis inward by 1 with the other walls fixed
+(``solve.uniaxial_problem``, Section 2.1); nu of each lateral wall is
+F_j / (F_j + F_k) (Part I Eq. 44).
 
 >>> from derivations import lattice
 >>> [round(float(v), 12) for v in uniaxial(lattice.cell("bcc"), [1.0], rotation="prohibited").nu[:, 0]]  # Eq. (6)
@@ -12,11 +13,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .. import boundary, response, stiffness, validate
+from .. import response, stiffness, validate
 from ..solve import sparse
-from .network import Loads, check_alphas, check_solver, check_geometry, network_of, prune, regime_name, wall_masks
+from .problems import PackingProblems, check_alphas, regime_name
 
-__all__ = ["Uniaxial", "Walls", "lateral_ratios", "uniaxial"]
+__all__ = ["BetweenWalls", "Uniaxial", "lateral_ratios", "uniaxial"]
 
 
 @dataclass
@@ -58,34 +59,30 @@ def _lateral_nu(F, k):
     return out
 
 
-class Walls(Loads):
+class BetweenWalls(PackingProblems):
     """A packing between frictionless walls ready to solve: rattlers pruned, assembled, the three uniaxial loads.
 
     ``forces(alpha)`` (3 loads, 3 walls): the high-wall forces when the high
     wall of axis k moves inward by 1 (per unit K_n). ``free_memory()`` when done.
 
     >>> from derivations import lattice
-    >>> walls = Walls(lattice.cell("sc"), rotation="prohibited")
+    >>> walls = BetweenWalls(lattice.cell("sc"), rotation="prohibited")
     >>> walls.forces(0.5)[0].round(12).tolist()  # the SC cell: no lateral force, nu = 0
     [-4.0, 0.0, 0.0]
     >>> walls.free_memory()
     """
 
-    def __init__(self, atoms, *, rotation="free", solver="direct"):
-        check_solver(solver)
-        check_geometry(atoms, periodic=False)
-        self.rotation = boundary.check_rotation(rotation)
-        self.pruned = prune(atoms, masks=wall_masks(atoms))
-        self.network = network_of(self.pruned)
-        assembly = stiffness.assemble(self.network)
-        self.problems = [sparse.uniaxial_problem(self.pruned.atoms, axis=k, rotation=rotation, assembly=assembly)
-                         for k in range(3)]
-        self.choose_solver(solver)
+    def __init__(self, packing, *, rotation="free", solver="direct", law=None, prestress=False, ranks=2):
+        super().__init__(packing, periodic=False, rotation=rotation, solver=solver, law=law, prestress=prestress,
+                         ranks=ranks)
+
+    def loads(self):
+        return [sparse.uniaxial_problem(self.network.packing, axis=k, rotation=self.rotation, assembly=self.assembly)
+                for k in range(3)]
 
     def forces(self, alpha):
         alpha = stiffness.check_alpha(alpha)
         return np.array([response.wall_forces(solution) for solution in self.solutions(alpha)])
-
 
 
 def lateral_ratios(F):
@@ -98,7 +95,7 @@ def lateral_ratios(F):
     return np.array([_lateral_nu(F[k], k) for k in range(3)])
 
 
-def uniaxial(atoms, alphas, *, rotation="free", solver="direct"):
+def uniaxial(packing, alphas, *, rotation="free", solver="direct", law=None):
     """Uniaxial strain of a packing between frictionless walls along x, y and z: wall forces and nu at each alpha.
 
     >>> from derivations import lattice
@@ -106,7 +103,7 @@ def uniaxial(atoms, alphas, *, rotation="free", solver="direct"):
     0.071428571429
     """
     alphas = check_alphas(alphas)
-    walls = Walls(atoms, rotation=rotation, solver=solver)
+    walls = BetweenWalls(packing, rotation=rotation, solver=solver, law=law)
     F = np.zeros((3, len(alphas), 3))
     try:
         for a, alpha in enumerate(alphas):
@@ -115,5 +112,5 @@ def uniaxial(atoms, alphas, *, rotation="free", solver="direct"):
     finally:
         walls.free_memory()
     lateral = np.array([lateral_ratios(F[:, a]) for a in range(len(alphas))]).transpose(1, 2, 0)
-    return Uniaxial(alphas, F, lateral.mean(axis=1), lateral, walls.rotation, len(walls.pruned.atoms),
-                    walls.pruned.removed, len(walls.network), walls.free_dofs, mechanisms, walls.solver)
+    return Uniaxial(alphas, F, lateral.mean(axis=1), lateral, walls.rotation, len(walls.network.packing),
+                    walls.pruned.removed, len(walls.network), walls.free_dofs, mechanisms, walls.solver.kind)

@@ -12,6 +12,8 @@
   (``multigrid_solve``), every load at once;
 - ``distributed``: the same system solved by PETSc (CG + GAMG) under MPI
   (``petsc_solve``; optional, ``bash scripts/install-petsc.sh``);
+- ``solution``: the ``SparseSolution`` every sparse solver returns, with its ``Diagnostics``;
+- ``dispatch``: one ``Solver`` for the three sparse solvers (direct, multigrid, petsc), by name (``choice``);
 - ``mechanisms``: the one ``Mechanisms`` class both return;
 - ``pardiso``: MKL PARDISO and the BLAS threads.
 
@@ -19,11 +21,28 @@ Both take their stiffness from ``derivations.stiffness`` (one contact law) and
 their boundary from ``derivations.boundary``; ``derivations.response`` reads
 both kinds of solution.
 """
-from .exact import ExactSolution, is_zero_energy, solve_exact
-from .mechanisms import Mechanisms, find_mechanisms
-from .krylov import krylov_sweep, share_regimes
-from .multigrid import ConvergenceError, multigrid_solve
-from .sparse import ArraySolution, Problem, octant_problem, periodic_problem, uniaxial_problem
+import importlib
 
-__all__ = ["ArraySolution", "ConvergenceError", "ExactSolution", "Mechanisms", "Problem", "find_mechanisms", "is_zero_energy",
-           "krylov_sweep", "multigrid_solve", "octant_problem", "periodic_problem", "share_regimes", "solve_exact", "uniaxial_problem"]
+#: Where each public name lives: the package imports a submodule only when one of its names is first used (PEP 562),
+#: so that ``granular-moduli --help`` does not load every solver.
+_WHERE = {"ExactSolution": "exact", "is_zero_energy": "exact", "solve_exact": "exact",
+          "Mechanisms": "mechanisms", "find_mechanisms": "mechanisms",
+          "krylov_sweep": "krylov", "share_regimes": "krylov",
+          "ConvergenceError": "multigrid", "multigrid_solve": "multigrid",
+          "Problem": "sparse", "octant_problem": "sparse", "periodic_problem": "sparse", "uniaxial_problem": "sparse",
+          "Diagnostics": "solution", "SparseSolution": "solution",
+          "Solver": "dispatch", "AUTO_MULTIGRID_DOFS": "choice", "SOLVERS": "choice", "check_solver": "choice"}
+
+__all__ = sorted(_WHERE)
+
+
+def __getattr__(name):
+    if name in _WHERE:
+        value = getattr(importlib.import_module(f".{_WHERE[name]}", __name__), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(set(globals()) | set(_WHERE))

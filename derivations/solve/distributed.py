@@ -45,7 +45,7 @@ import numpy as np
 
 from .multigrid import ConvergenceError, check_tolerance, embed
 
-__all__ = ["PETSC_DIR", "PETSC_PYTHON", "PetscRun", "petsc_available", "petsc_solve"]
+__all__ = ["PETSC_DIR", "PETSC_PYTHON", "petsc_available", "petsc_solve"]
 
 PETSC_PYTHON = "/usr/bin/python3"  # Debian's interpreter, for which python3-petsc4py is built
 PETSC_DIR = "/usr/lib/petscdir/petsc3.18/x86_64-linux-gnu-real"
@@ -76,25 +76,12 @@ def petsc_available():
     return probe.returncode == 0
 
 
-class PetscRun:
-    """What the last ``petsc_solve`` of a problem reported: ranks, iterations per load, seconds (setup, total).
-
-    >>> PetscRun(2, [12, 13], (0.5, 1.5))
-    PetscRun(ranks=2, iterations=[12, 13], seconds=(0.5, 1.5))
-    """
-
-    def __init__(self, ranks, iterations, seconds):
-        self.ranks, self.iterations, self.seconds = ranks, iterations, seconds
-
-    def __repr__(self):
-        return f"PetscRun(ranks={self.ranks}, iterations={self.iterations}, seconds={self.seconds})"
-
-
 def petsc_solve(problems, alpha, *, ranks=2, tol=1e-10, maxiter=500, ksp="cg", options=()):
     """The solutions of problems on one assembly at alpha, by PETSc (``ksp`` "cg" or "minres", GAMG) on ``ranks`` MPI ranks.
 
-    Returns one ``ArraySolution`` per problem (modes not searched for); each
-    problem's ``petsc`` is a ``PetscRun``. RuntimeError if PETSc is not
+    Returns one ``SparseSolution`` per problem (modes not searched for), whose
+    ``diagnostics`` hold the ranks, the most iterations of any load and the
+    seconds (setup, total). RuntimeError if PETSc is not
     installed (``bash scripts/install-petsc.sh``) or the run fails,
     ``ConvergenceError`` if a load did not converge.
 
@@ -140,7 +127,4 @@ def petsc_solve(problems, alpha, *, ranks=2, tol=1e-10, maxiter=500, ksp="cg", o
         raise ConvergenceError(f"PETSc's {ksp} did not converge on load {k} (reason {reasons[k]}, after "
                                f"{iterations[k]} iterations): a load may excite a zero-energy mode; the direct "
                                "solver finds and names the modes")
-    out = system.solutions(X, tol, max(iterations))
-    for p in system.problems:
-        p.petsc = PetscRun(ranks, iterations, seconds)
-    return out
+    return system.solutions(X, tol, solver="petsc", iterations=max(iterations), ranks=ranks, seconds=seconds)

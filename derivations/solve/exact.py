@@ -17,8 +17,8 @@ contact and changes no force. The mechanisms are reported with it.
 
 >>> from derivations import boundary, contacts, lattice
 >>> from derivations.symbols import delta11
->>> atoms = lattice.cell("sc")
->>> sol = solve_exact(contacts.network(atoms), boundary.walls(atoms, [-delta11, 0, 0]))
+>>> crystal = lattice.cell("sc")
+>>> sol = solve_exact(contacts.network(crystal), boundary.walls(crystal, [-delta11, 0, 0]))
 >>> sol.mechanisms.count
 6
 """
@@ -147,13 +147,13 @@ def solve_exact(network, boundary):
 
     >>> from derivations import boundary, contacts, lattice
     >>> from derivations.symbols import delta11
-    >>> atoms = lattice.cell("bcc")
-    >>> sol = solve_exact(contacts.network(atoms), boundary.walls(atoms, [-delta11, 0, 0], rotation="prohibited"))
+    >>> crystal = lattice.cell("bcc")
+    >>> sol = solve_exact(contacts.network(crystal), boundary.walls(crystal, [-delta11, 0, 0], rotation="prohibited"))
     >>> sol.wall_forces()[0]
     -2*delta11*(K_n + 2*K_t)/3
     """
-    if not isinstance(network, contacts.Network):
-        raise ValueError(f"network: expected a contacts.Network (contacts.network(atoms)), got {type(network).__name__}")
+    if not isinstance(network, contacts.ContactNetwork):
+        raise ValueError(f"network: expected a contacts.ContactNetwork (contacts.network(packing)), got {type(network).__name__}")
     if not isinstance(boundary, _boundary.Boundary):
         raise ValueError(f"boundary: expected a boundary.Boundary (boundary.walls, affine), got {type(boundary).__name__}")
     if boundary.n_spheres != network.n_spheres:

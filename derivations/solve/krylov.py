@@ -78,9 +78,8 @@ def krylov_sweep(problems, alphas, *, tol=1e-13, max_dim=1000):
                 p.check_excitation(mech, b0[:, 2 * k] + a * b0[:, 2 * k + 1])
     bk = b0[reg.kept]
     if len(bk) == 0 or not np.any(bk):  # nothing to solve for
-        for p in problems:
-            p.krylov_dimension = 0
-        return [[p.solution_from(reg, a, np.zeros(len(bk))) for a in alphas] for p in problems]
+        return [[p.solution_from(reg, a, np.zeros(len(bk)), solver="krylov", krylov_dimension=0) for a in alphas]
+                for p in problems]
     # M = K(alpha_0): the mechanism search's factorisation when it lies in the range, else the geometric mean
     at = reg.factorised_at
     reg.factorise(at if at is not None and min(alphas) <= at <= max(alphas) else math.sqrt(min(alphas) * max(alphas)))
@@ -107,8 +106,7 @@ def krylov_sweep(problems, alphas, *, tol=1e-13, max_dim=1000):
         block = reg.solve_many(B @ q)
     if not worst < tol:  # NaN fails too
         raise RuntimeError(f"the Krylov sweep stalled at a residual {worst:.3g} (dimension {V.shape[1]})")
-    for p in problems:
-        p.krylov_dimension = V.shape[1]
     X = V @ Y
-    return [[p.solution_from(reg, a, X[:, k * len(alphas) + m]) for m, a in enumerate(alphas)]
+    return [[p.solution_from(reg, a, X[:, k * len(alphas) + m], solver="krylov", krylov_dimension=V.shape[1])
+             for m, a in enumerate(alphas)]
             for k, p in enumerate(problems)]

@@ -34,11 +34,10 @@ import numpy as np
 import scipy.linalg
 import scipy.sparse as sp
 
-from ..lattice import radii_of
 from ..stiffness import check_alpha
 from .mechanisms import Mechanisms
 
-__all__ = ["ConvergenceError", "Embedded", "Hierarchy", "Multigrid", "block_cg", "check_tolerance", "embed",
+__all__ = ["ConvergenceError", "IterativeSystem", "Hierarchy", "Multigrid", "block_cg", "check_tolerance", "embed",
            "multigrid_solve", "not_searched", "rigid_modes"]
 
 MAX_COARSE = 500  # the coarsest level's largest size, solved densely (pyamg may stop above it)
@@ -55,7 +54,7 @@ class ConvergenceError(RuntimeError):
     """
 
 
-def rigid_modes(atoms):
+def rigid_modes(packing):
     """The 6N x 6 rigid-body motions on the dofs (u, R_s theta) of each sphere: translations x, y, z, rotations about x, y, z.
 
     A rigid rotation omega moves sphere s by omega x r_s and turns it by omega,
@@ -67,9 +66,8 @@ def rigid_modes(atoms):
     >>> modes.shape, modes[3:6, 3].tolist()  # rotation about x: sphere 0 turns by R = 1
     ((48, 6), [1.0, 0.0, 0.0])
     """
-    positions = np.asarray(atoms.positions, float)
-    radii = radii_of(atoms)
-    n = len(atoms)
+    positions, radii = packing.positions, packing.radii
+    n = len(positions)
     modes = np.zeros((n, 6, 6))
     for k in range(3):
         axis = np.zeros(3)
@@ -263,14 +261,14 @@ def not_searched(free):
 
 
 @dataclass
-class Embedded:
+class IterativeSystem:
     """The loads of problems on one assembly at one alpha, as one system on all 6N dofs (``embed``).
 
     ``K`` (CSR, SPD where the packing has no zero-energy mode) has the held
     dofs as identity rows, ``loads`` (6N x loads) are zero there, ``modes``
     are the spheres' rigid motions on the solved dofs, ``negligible`` the
     norm below which a load is round-off. ``solutions(X, tol)`` turns the
-    solved X back into one checked ``ArraySolution`` per problem.
+    solved X back into one checked ``SparseSolution`` per problem.
 
     >>> from derivations import lattice
     >>> from derivations.solve import uniaxial_problem
@@ -287,19 +285,20 @@ class Embedded:
     modes: np.ndarray
     negligible: float
 
-    def solutions(self, X, tol, iterations=None):
+    def solutions(self, X, tol, **diagnostics):
+        """One checked solution per problem from the solved X (6N x loads), with the solver's ``diagnostics``."""
         free = self.problems[0].free
         checked = np.where(free % 6 < 3)[0] if self.alpha == 0 else None  # held rotations: translations checked
         out = []
         for k, p in enumerate(self.problems):
-            p.iterations = iterations
             allowed = max(10 * tol * float(np.linalg.norm(self.loads[:, k])), 10 * self.negligible)
-            out.append(p.solution_with(self.alpha, X[free, k], not_searched(free), checked=checked, allowed=allowed))
+            out.append(p.solution_with(self.alpha, X[free, k], not_searched(free), checked=checked, allowed=allowed,
+                                       **diagnostics))
         return out
 
 
 def embed(problems, alpha):
-    """The problems' loads at alpha as one ``Embedded`` system, each sphere one 6 x 6 block (held dofs: identity rows).
+    """The problems' loads at alpha as one ``IterativeSystem`` system, each sphere one 6 x 6 block (held dofs: identity rows).
 
     ``problems`` are ``solve.Problem`` objects with the same assembly and free
     dofs; at alpha = 0 the rotations carry no stiffness and are held at zero.
@@ -341,7 +340,7 @@ def embed(problems, alpha):
     # a load at round-off level (a crystal's strain loads cancel exactly) is no load: CG would chase the round-off
     negligible = 1e-14 * np.sqrt(size) * float(np.abs(K.diagonal()).max())
     loads[:, np.linalg.norm(loads, axis=0) <= negligible] = 0.0
-    return Embedded(problems, alpha, K, loads, rigid_modes(asm.atoms) * solved[:, None], negligible)
+    return IterativeSystem(problems, alpha, K, loads, rigid_modes(asm.packing) * solved[:, None], negligible)
 
 
 def check_tolerance(tol, maxiter):
@@ -366,7 +365,7 @@ class Multigrid:
     aggregates (``Hierarchy``); later alphas of that regime reuse its
     aggregates and prolongators (``Hierarchy.with_operator``), which costs
     CG at most an iteration or two and saves most of the setup. ``solve(alpha)``
-    returns one ``ArraySolution`` per problem, as ``multigrid_solve`` does.
+    returns one ``SparseSolution`` per problem, as ``multigrid_solve`` does.
 
     >>> from derivations import lattice
     >>> from derivations.solve import periodic_problem
@@ -389,14 +388,14 @@ class Multigrid:
         else:
             M = first.with_operator(system.K)
         X, iterations = block_cg(system.K, system.loads, M, tol=self.tol, maxiter=self.maxiter)
-        return system.solutions(X, self.tol, iterations)
+        return system.solutions(X, self.tol, solver="multigrid", iterations=iterations)
 
 
 def multigrid_solve(problems, alpha, *, tol=1e-10, maxiter=500):
     """The solutions of problems on one assembly (their loads differ) at alpha, by multigrid-preconditioned CG.
 
     ``problems`` are ``solve.Problem`` objects with the same assembly and free
-    dofs (``embed``). Returns one ``ArraySolution`` per problem (its
+    dofs (``embed``). Returns one ``SparseSolution`` per problem (its
     ``mechanisms`` not probed, ``Mechanisms.probed`` False); the relative
     residual of each load is below ``tol``; each problem's ``iterations`` says how many CG took.
     For several alphas, ``Multigrid(problems).solve(alpha)`` aggregates once.

@@ -1,9 +1,13 @@
-"""MKL PARDISO for a real symmetric positive definite matrix, and the threads it runs on.
+"""The direct solver's factorisation of a real symmetric positive definite matrix, and the threads it runs on.
 
 The one place that talks to ``pypardiso``: ``Factor`` analyses a sparsity
-pattern once, factorises numerically on it as often as needed, and solves.
-numpy's bundled OpenBLAS is held to one thread while PARDISO's OpenMP threads
-run (``one_blas_thread``): on two cores the two pools otherwise fight.
+pattern once, factorises numerically on it as often as needed, and solves,
+with MKL PARDISO. pypardiso is optional (``pip install pypardiso``): where it
+is not installed, ``Factor`` uses scipy's SuperLU in its symmetric mode
+instead (the same answers, several times slower on large packings), and
+``backend()`` says which one runs. numpy's bundled OpenBLAS is held to one
+thread while PARDISO's OpenMP threads run (``one_blas_thread``): on two cores
+the two pools otherwise fight.
 
 >>> import numpy as np, scipy.sparse as sp
 >>> f = Factor(upper(sp.csr_matrix(np.array([[2.0, 1.0], [1.0, 2.0]]))))
@@ -22,7 +26,7 @@ import numpy as np
 import scipy
 import scipy.sparse as sp
 
-__all__ = ["Factor", "FactorisationError", "one_blas_thread", "upper"]
+__all__ = ["Factor", "FactorisationError", "backend", "one_blas_thread", "upper"]
 
 
 class FactorisationError(RuntimeError):
@@ -74,6 +78,23 @@ def one_blas_thread(function):
 
 
 @lru_cache(maxsize=1)
+def backend():
+    """'pardiso' (MKL PARDISO through pypardiso) or, where pypardiso is not installed, 'superlu' (scipy's SuperLU).
+
+    >>> backend() in ("pardiso", "superlu")
+    True
+    """
+    if os.environ.get("DERIVATIONS_DIRECT_SOLVER") == "superlu":  # to test the fallback where pypardiso is installed
+        return "superlu"
+    try:
+        _locate_mkl()
+        import pypardiso  # noqa: F401
+    except (ImportError, OSError):
+        return "superlu"
+    return "pardiso"
+
+
+@lru_cache(maxsize=1)
 def _locate_mkl():
     """Locate MKL's runtime once (pypardiso otherwise searches the whole venv for each new solver)."""
     found = sorted(glob.glob(f"{sys.prefix}/lib/libmkl_rt.so*"), key=len)
@@ -94,13 +115,14 @@ def upper(M):
 
 
 class Factor:
-    """A PARDISO factorisation of a symmetric positive definite matrix given by its upper triangle ``pattern``.
+    """A factorisation of a symmetric positive definite matrix given by its upper triangle ``pattern``.
 
     ``Factor(U)`` analyses and factorises U; ``refactor(data)`` factorises new
     values on the same pattern (the analysis is kept); ``solve(b)`` solves for
-    the columns of b; ``free()`` releases PARDISO's memory. With
-    ``allow_perturbed=False`` a perturbed pivot (a singular or indefinite
-    matrix) raises ``FactorisationError``, at the first factorisation or a later one.
+    the columns of b; ``free()`` releases the solver's memory. With
+    ``allow_perturbed=False`` a perturbed or non-positive pivot (a singular or
+    indefinite matrix) raises ``FactorisationError``, at the first
+    factorisation or a later one. MKL PARDISO, or SuperLU (``backend``).
 
     >>> f = Factor(upper(sp.csr_matrix(np.diag([2.0, 4.0]))))
     >>> f.refactor([1.0, 1.0])
@@ -110,11 +132,15 @@ class Factor:
     """
 
     def __init__(self, pattern, *, allow_perturbed=True):
-        _locate_mkl()
-        import pypardiso
-
         self.pattern = pattern
         self.allow_perturbed = allow_perturbed
+        self.backend = backend()
+        self._solver = None
+        if self.backend == "superlu":
+            self._superlu()
+            return
+        import pypardiso
+
         self._solver = pypardiso.PyPardisoSolver(mtype=2)  # real symmetric positive definite
         self._solver.set_iparm(1, 1)  # use the iparm values below rather than the defaults
         self._solver.set_iparm(2, 3)  # parallel nested dissection ordering (METIS)
@@ -127,6 +153,24 @@ class Factor:
             self.free()
             raise FactorisationError(f"PARDISO could not factorise the matrix: {error}") from error
         self._check_pivots()
+
+    def _superlu(self):
+        """SuperLU of the whole symmetric matrix, symmetric mode (diagonal pivots, a symmetric ordering): its U's
+        diagonal is the D of K = L D L^T, so a pivot <= 0 means K is not positive definite."""
+        import scipy.sparse.linalg as spla
+
+        U = self.pattern
+        K = (U + U.T - sp.diags(U.diagonal())).tocsc()
+        try:
+            self._solver = spla.splu(K, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0,
+                                     options={"SymmetricMode": True})
+        except RuntimeError as error:  # "Factor is exactly singular"
+            self._solver = None
+            raise FactorisationError(f"SuperLU could not factorise the matrix: {error}") from error
+        pivots = self._solver.U.diagonal()
+        if not self.allow_perturbed and not np.all(pivots > 1e-14 * max(float(np.abs(pivots).max()), 1e-300)):
+            self._solver = None
+            raise FactorisationError("SuperLU found a pivot <= 0: the matrix is singular or not positive definite")
 
     def _check_pivots(self):
         if not self.allow_perturbed and self._solver.get_iparm(14) > 0:
@@ -141,6 +185,8 @@ class Factor:
     def refactor(self, data):
         """Factorise new values (same pattern) numerically, reusing the analysis."""
         self.pattern.data = np.asarray(data, float)
+        if self.backend == "superlu":
+            return self._superlu()
         try:
             self._phase(22)
         except Exception as error:  # noqa: BLE001 (pypardiso's own error type)
@@ -150,10 +196,12 @@ class Factor:
 
     def solve(self, b):
         """Solve for the columns of b (n x k)."""
+        if self.backend == "superlu":
+            return self._solver.solve(np.asarray(b, float))
         return self._phase(33, b)
 
     def free(self):
-        """Release PARDISO's memory (its factorisations otherwise pile up)."""
-        if self._solver is not None:
+        """Release the factorisation's memory (PARDISO's otherwise piles up)."""
+        if self._solver is not None and self.backend == "pardiso":
             self._solver.free_memory(everything=True)
-            self._solver = None
+        self._solver = None

@@ -18,18 +18,18 @@ paper's loads from the atoms in one call.
 >>> round(float(response.poisson_ratio(problem.solve(0.5))), 12)  # Eq. (6): (1 - alpha) / (2 + alpha)
 0.2
 """
-from dataclasses import dataclass
 
 import numpy as np
 
 from .. import boundary as _boundary
 from .. import contacts, response, stiffness
 from ..stiffness import check_alpha
-from .mechanisms import Mechanisms, find_mechanisms
+from .mechanisms import find_mechanisms
 from .krylov import krylov_sweep
+from .solution import Diagnostics, SparseSolution
 from .pardiso import Factor, FactorisationError, one_blas_thread, upper
 
-__all__ = ["ArraySolution", "Problem", "Regime", "octant_problem", "periodic_problem", "uniaxial_problem"]
+__all__ = ["Problem", "Regime", "octant_problem", "periodic_problem", "uniaxial_problem"]
 
 
 def _alpha_list(alphas):
@@ -135,89 +135,13 @@ class Regime:
             self.factorised_at = None
 
 
-# ---------------------------------------------------------------- the problem and its solution
-@dataclass
-class ArraySolution(response.Solution):
-    """The equilibrium at one alpha (K_n = 1, K_t = alpha; lengths in the imposed displacement).
-
-    >>> from derivations import lattice
-    >>> s = uniaxial_problem(lattice.cell("fcc"), rotation="prohibited").solve(1.0)
-    >>> round(s.poisson_ratio(), 12) + 0.0, round(s.energy(), 12)  # Eq. (4) at alpha = 1: nu = 0
-    (0.0, 3.0)
-    """
-
-    problem: object
-    alpha: float
-    q: np.ndarray  # 6N: u, R theta per sphere
-    reactions: np.ndarray  # 6N: the boundary's force on each prescribed dof (0 on free dofs)
-    mechanisms: Mechanisms
-
-    @property
-    def boundary(self):
-        return self.problem.boundary
-
-    def _springs_only(self, what):
-        if self.problem.assembly.extra is not None:
-            raise ValueError(f"the {what} of a pre-stressed assembly is not the springs' alone (its stiffness has extra "
-                             "blocks, e.g. the geometric stiffness of a preload): read the wall forces instead")
-
-    @property
-    def network(self):
-        return self.problem.assembly.network
-
-    @property
-    def rotations(self):
-        """(N, 3): R theta of every sphere."""
-        return self.q.reshape(-1, 6)[:, 3:]
-
-    @property
-    def translations(self):
-        return self.q.reshape(-1, 6)[:, :3]
-
-    def relative_displacements(self):
-        """(m, 3) Delta of every contact: j's contact point relative to i's (plus the imposed strain, periodic)."""
-        asm = self.problem.assembly
-        Bop = stiffness.relative_displacement_operator(asm.normals, lever=asm.lever)
-        delta = np.einsum("mij,mj->mi", Bop, self.q[asm.contact_dofs()])
-        if self.problem.strain is not None:
-            delta = delta + asm.contacts.branch @ self.problem.strain.T
-        return delta
-
-    def normal_displacements(self):
-        """(m,) Delta . n: positive where a contact opens (tension), Section 2.1's gaps."""
-        return np.einsum("mi,mi->m", self.relative_displacements(), self.problem.assembly.normals)
-
-    def tangential_displacements(self):
-        """(m, 3) the tangential part of Delta."""
-        d, n = self.relative_displacements(), self.problem.assembly.normals
-        return d - n * np.einsum("mi,mi->m", d, n)[:, None]
-
-    def contact_forces(self):
-        """(m, 3) force w D Delta on sphere i of each contact (positive along n when stretched)."""
-        asm = self.problem.assembly
-        f = stiffness.contact_force(asm.normals, self.relative_displacements(), 1.0, self.alpha)
-        return asm.weights[:, None] * f
-
-    def energy(self):
-        """Stored energy 1/2 sum_c w Delta^T D Delta (of the contact springs; refused for a pre-stressed assembly)."""
-        self._springs_only("energy")
-        e = 0.5 * float(np.einsum("mi,mi->", self.contact_forces(), self.relative_displacements()))
-        return e * self.problem.boundary.copies  # an octant holds 1/8 of the array's energy
-
-    def stress(self):
-        """Periodic cell: the mean stress sum_c l_c (x) f_c / V (tension positive)."""
-        self._springs_only("stress")
-        asm = self.problem.assembly
-        return np.einsum("mi,mj->ij", self.contact_forces(), asm.contacts.branch) / asm.atoms.get_volume()
-
-
 class Problem:
     """A network's sparse stiffness under a boundary: ``solve(alpha)`` for any alpha = K_t / K_n, K_n = 1.
 
     ``assembly``: a ``stiffness.Assembly``; ``boundary``: a ``boundary.Boundary``
     (walls, periodic strain or octant), which also says how its forces are
     read; ``forces``: external forces on the dofs (6N), e.g. a preload.
-    Solutions are ``ArraySolution``; read them with ``derivations.response``.
+    Solutions are ``SparseSolution``; read them with ``derivations.response``.
 
     >>> from derivations import boundary, contacts, lattice, stiffness
     >>> atoms = lattice.cell("fcc")
@@ -271,19 +195,23 @@ class Problem:
             d = int(np.argmax(~np.isfinite(self.forces)))
             raise ValueError(f"forces[{d}] (sphere {d // 6}) = {float(self.forces[d])!r}: external forces must be finite")
         self._regimes = {}
-        self.krylov_dimension = None
-        self.iterations = None  # CG iterations of the last multigrid solve (``multigrid_solve``)
 
     def _strain_loads(self, strain):
-        """-sum_c w B_c^T D_c (E l_c): the load of an imposed mean strain E on the fluctuations (periodic cell)."""
+        """-sum_c B_c^T f_c(E l_c): the load of an imposed mean strain E on the fluctuations (periodic cell), per part
+        of K = A + alpha B (the geometric stiffness, if any, acts in A on the centres' translations)."""
         asm = self.assembly
         n = asm.normals
         El = asm.contacts.branch @ np.asarray(strain, float).T
         Bop = stiffness.relative_displacement_operator(n, lever=asm.lever)
+        net = asm.network
+        zero = np.zeros(len(n))
         out = []
-        for Kn, Kt in ((1.0, 0.0), (0.0, 1.0)):
-            f = asm.weights[:, None] * stiffness.contact_force(n, El, Kn, Kt)
-            g = -np.einsum("mki,mk->mi", Bop, f)
+        for part, (kn, kt) in enumerate(((net.weights * net.k_n, zero), (zero, net.weights * net.k_t))):
+            g = -np.einsum("mki,mk->mi", Bop, stiffness.contact_force(n, El, kn, kt))
+            if part == 0 and asm.geometric is not None:  # -Bu^T f_g, Bu = (-I, 0, I, 0) on (u_i, R theta_i, u_j, ...)
+                fg = stiffness.geometric_forces(n, El, asm.geometric)
+                g[:, :3] += fg
+                g[:, 6:9] -= fg
             out.append(np.bincount(asm.contact_dofs().ravel(), weights=g.ravel(), minlength=6 * asm.n_spheres))
         return out
 
@@ -311,10 +239,11 @@ class Problem:
         if mech.count:
             self.check_excitation(mech, b)
         reg.factorise(alpha)
-        return self.solution_from(reg, alpha, reg.solve(b[reg.kept]))
+        return self.solution_from(reg, alpha, reg.solve(b[reg.kept]), solver="direct")
 
-    def solution_from(self, reg, alpha, x_kept):
-        """The whole dof vector from the kept dofs' solution: projected off the modes, checked, with reactions."""
+    def solution_from(self, reg, alpha, x_kept, **diagnostics):
+        """The whole dof vector from the kept dofs' solution: projected off the modes, checked, with reactions and
+        ``diagnostics`` (``Diagnostics``'s fields but the residual)."""
         mech = reg.mechanisms
         x_active = np.zeros(len(reg.active))
         x_active[reg.kept] = x_kept
@@ -322,11 +251,12 @@ class Problem:
             x_active -= mech.basis @ (mech.basis.T @ x_active)
         x_free = np.zeros(len(self.free))
         x_free[reg.active] = x_active
-        return self.solution_with(alpha, x_free, mech, checked=reg.active)
+        return self.solution_with(alpha, x_free, mech, checked=reg.active, **diagnostics)
 
-    def solution_with(self, alpha, x_free, mechanisms, *, checked=None, allowed=None):
+    def solution_with(self, alpha, x_free, mechanisms, *, checked=None, allowed=None, **diagnostics):
         """The solution whose free dofs are x_free: its equilibrium checked on the free dofs (``checked``: positions
-        in ``free``, all by default) to ``allowed`` (default 1e-8 of the largest force), with the reactions."""
+        in ``free``, all by default) to ``allowed`` (default 1e-8 of the largest force), with the reactions and its
+        ``Diagnostics`` (``diagnostics``: the solver and what it reports)."""
         q = np.zeros(6 * self.assembly.n_spheres)
         q[self.prescribed_dofs] = self.q_prescribed
         q[self.free] = x_free
@@ -343,7 +273,8 @@ class Problem:
                                f"(allowed {allowed:.3g})")
         reactions = np.zeros_like(q)
         reactions[self.prescribed_dofs] = K_q[self.prescribed_dofs] - self.forces[self.prescribed_dofs]
-        return ArraySolution(self, alpha, q, reactions, mechanisms)
+        info = Diagnostics(residual=worst, allowed=float(allowed), searched=mechanisms.probed, **diagnostics)
+        return SparseSolution(self, alpha, q, reactions, mechanisms, info)
 
     def sweep(self, alphas, *, method="direct"):
         """nu(alpha) for each alpha: "direct" (one factorisation per alpha) or "krylov" (one factorisation in all)."""
@@ -392,16 +323,15 @@ class Problem:
             reg.free_memory()
 
 
-def uniaxial_problem(atoms, *, axis="x", rotation="free", element="lone", gaps=(), forces=None, assembly=None,
-                     found=None):
-    """Uniaxial strain between frictionless walls through the outer centres, lateral walls fixed (Section 2.1).
+def uniaxial_problem(packing, *, axis="x", rotation="free", element="lone", gaps=(), forces=None, assembly=None):
+    """Uniaxial strain between frictionless walls (through the outer centres of a crystal), lateral walls fixed
+    (Section 2.1).
 
     The high wall of ``axis`` moves by -1 (a compression delta11 = 1); forces
     come out in units of K_n delta11. ``rotation``: "free", "prohibited" or
-    the indices of the spheres whose rotation is prohibited; ``found``: the
-    contacts (``packing.atoms_contacts`` for a random specimen); ``assembly``:
-    a ready ``stiffness.Assembly`` of these atoms (``element``, ``gaps`` and
-    ``found`` are then not used).
+    the indices of the spheres whose rotation is prohibited; ``assembly``:
+    a ready ``stiffness.Assembly`` of this packing (``element`` and ``gaps``
+    are then not used).
 
     >>> from derivations import lattice
     >>> round(uniaxial_problem(lattice.cell("bcc"), axis="y").solve(0.3).poisson_ratio(), 12)  # xi = 0: nu = 1/2
@@ -409,13 +339,13 @@ def uniaxial_problem(atoms, *, axis="x", rotation="free", element="lone", gaps=(
     """
     axis = _boundary.check_axis(axis)
     if assembly is None:
-        assembly = stiffness.assemble(contacts.network(atoms, element=element, gaps=gaps, found=found))
+        assembly = stiffness.assemble(contacts.network(packing, element=element, gaps=gaps))
     displacement = [0.0, 0.0, 0.0]
     displacement[axis] = -1.0
-    return Problem(assembly, _boundary.walls(atoms, displacement, rotation=rotation), forces=forces)
+    return Problem(assembly, _boundary.walls(packing, displacement, rotation=rotation), forces=forces)
 
 
-def periodic_problem(atoms, *, axis="x", rotation="free", found=None, assembly=None):
+def periodic_problem(packing, *, axis="x", rotation="free", assembly=None):
     """A periodic cell (bulk material) under the mean uniaxial strain eps_axis = -1, others zero.
 
     >>> from derivations import lattice
@@ -423,27 +353,26 @@ def periodic_problem(atoms, *, axis="x", rotation="free", found=None, assembly=N
     0.2
     """
     axis = _boundary.check_axis(axis)
-    if not all(atoms.pbc):
-        raise ValueError("periodic_problem needs a periodic cell (atoms.pbc all True), e.g. lattice.unit_cell")
+    contacts.check_packing(packing)
+    if not packing.periodic:
+        raise ValueError("periodic_problem needs a periodic cell (a periodic packing), e.g. lattice.unit_cell")
     if assembly is None:
-        assembly = stiffness.assemble(contacts.network(atoms, found=found))
+        assembly = stiffness.assemble(contacts.network(packing))
     E = np.zeros((3, 3))
     E[axis, axis] = -1.0
-    return Problem(assembly, _boundary.periodic(atoms, E, rotation=rotation))
+    return Problem(assembly, _boundary.periodic(packing, E, rotation=rotation))
 
 
-def octant_problem(atoms, *, axis="x", rotation="free"):
+def octant_problem(crystal, *, axis="x", rotation="free"):
     """Uniaxial strain of a cube array between walls, solved on one octant (``boundary.octant``).
 
-    ``problem.octant_of`` holds the octant's spheres as indices of the whole array.
+    The boundary's ``part_of`` holds the octant's spheres as indices of the whole array.
 
     >>> from derivations import lattice
-    >>> atoms = lattice.array("fcc", 2)
-    >>> whole, part = uniaxial_problem(atoms).solve(0.5), octant_problem(atoms).solve(0.5)
-    >>> abs(whole.poisson_ratio() - part.poisson_ratio()) < 1e-12, len(part.problem.octant_of)
+    >>> crystal = lattice.array("fcc", 2)
+    >>> whole, part = uniaxial_problem(crystal).solve(0.5), octant_problem(crystal).solve(0.5)
+    >>> abs(whole.poisson_ratio() - part.poisson_ratio()) < 1e-12, len(part.boundary.part_of)
     (True, 14)
     """
-    part = _boundary.octant(atoms, axis=axis, rotation=rotation)
-    problem = Problem(stiffness.assemble(part.network), part.boundary)
-    problem.octant_of = part.spheres
-    return problem
+    part = _boundary.octant(crystal, axis=axis, rotation=rotation)
+    return Problem(stiffness.assemble(part.network), part.boundary)
