@@ -69,28 +69,37 @@ Protocol (``HERTZ_SETTINGS`` holds every number; SI units, LAMMPS ``units si``)
 2. Time step and damping. k_ref = 2 E* sqrt(R0/2 delta_ref), the normal
    stiffness of two spheres of radius R0 carrying force_margin = 10 times the
    mean contact force at the target pressure, <F> = 4 pi p R0^2 / (phi z) with
-   phi = 0.64, z = 6; dt = T / steps_per_period with T = 2 pi sqrt(m*/k_ref)
-   for two of the smallest spheres (m* = m_min / 2), steps_per_period = 50.
-   Damping: the contacts' ``damping tsuji`` with restitution e = 0.1, a global
-   ``fix damping/cundall`` 0.7 0.7 (Cundall's local non-viscous damping, on
-   forces and torques) and a weak ``fix viscous`` gamma = 0.05 x 2 sqrt(k_ref m0)
-   (m0 the mass of a sphere of radius R0) that stops rattlers.
+   phi = 0.64, z = 6 (0.082 N; k_ref = 1.2e6 N/m); dt = T / steps_per_period
+   with T = 2 pi sqrt(m*/k_ref) for two of the smallest spheres (m* = m_min / 2),
+   steps_per_period = 50: dt = 6.7e-8 s. Damping: the contacts' ``damping
+   tsuji`` with restitution e = 0.1, a global ``fix damping/cundall`` 0.7 0.7
+   (Cundall's local non-viscous damping, on forces and torques) and a weak ``fix
+   viscous`` gamma = 0.005 x 2 sqrt(k_ref m0) (m0 the mass of a sphere of radius
+   R0) with ``fix viscous/sphere`` gamma R0^2 on the spins, which stop rattlers.
+   None of them acts at rest.
 3. Frictionless compression (session 1, ``tangential linear_nohistory 0 0``:
    no tangential force). ``fix deform`` at true strain rate -fast_rate = -200/s
-   on the three edges (``remap x``) to phi_fast = 0.60, then at -slow_rate =
-   -10/s in chunks of 200 steps until the virial pressure exceeds the target p =
-   100 kPa; then relaxation to rest at fixed box (criterion below), and Newton
-   steps on the box: affine rescaling (``change_box ... remap``; frictionless,
-   so no tangential history is lost) by the linear strain that brings p^(2/3),
-   linear in the strain for Hertz contacts, to the target (the first step's
-   slope from the mean overlap / (R_i + R_j), later steps secants), each followed
-   by relaxation to rest, until |p / p_target - 1| <= pressure_tolerance = 0.01.
-   The state is written with ``write_data`` (full precision).
+   on the three edges (``remap x``) to phi_fast = 0.62; then the barostat ``fix
+   deform/pressure`` on x, y, z (``couple xyz``, ``normalize/pressure yes``,
+   gain and ``max/rate`` barostat_rate = 5/s, ``remap x``: frictionless, so no
+   tangential history is lost) at the target p = 100 kPa, run in chunks of
+   relax_chunk = 2000 steps until, after at least barostat_min_steps = 50 000
+   steps, the virial pressure is within barostat_tolerance = 5 % of the target
+   and the largest net force is at most frictionless_tolerance = 0.3 mean
+   contact forces (the frictionless packing near jamming keeps rearranging; it
+   is not brought to rest: friction, switched on next, arrests it). Written
+   with ``write_data`` (full precision).
 4. Friction on, at fixed box (session 2, ``read_data`` of that file: every
    tangential spring starts at zero). ``tangential mindlin NULL 1.0 0.5``;
-   relaxation to rest. The result is written with ``write_data ... nocoeff``
-   to ``packing.data`` and with ``write_restart`` for the probe (the restart
-   keeps the contacts' tangential history: checked, ``restart_check``).
+   relaxation to rest (criterion 5). Then, while the pressure is not within
+   pressure_tolerance = 1 % of the target, Newton steps: an isotropic strain
+   imposed as the probe imposes it (6), by the linear strain that brings
+   p^(2/3), linear in the strain for Hertz contacts, to the target (the first
+   slope from the mean overlap / (R_i + R_j), later ones secants; at most 1e-3),
+   each followed by relaxation to rest. The result is written with
+   ``write_data ... nocoeff`` to ``packing.data`` and with ``write_restart`` for
+   the probe (a restart keeps the contacts' tangential history: checked by
+   reading a strained state back, ``probe["round_trip"]``).
 5. Rest. Checked every relax_chunk = 2000 steps with the damping fixes
    removed (``run 0``, so LAMMPS's per-sphere force and torque are the contact
    sums alone): at rest when the largest net force on a sphere and the largest
@@ -98,29 +107,30 @@ Protocol (``HERTZ_SETTINGS`` holds every number; SI units, LAMMPS ``units si``)
    force, and the kinetic energy (translation and rotation) at most
    n (force_tolerance <F>)^2 / (2 k_ref). After max_relax_steps, an error.
 6. The probe, each strain from the restart of step 4 in its own LAMMPS session
-   (two at a time, one per core; the tangential history restored from the
-   restart): the strain eps = 1e-6, + and -, imposed by ``fix deform ... remap v``
-   over load_steps = 2000 steps (``x/y/z delta 0 eps L``; the shears as tilts
-   ``yz/xz/xy delta eps L``: u_y = eps z, u_x = eps z, u_x = eps y, engineering
-   shear, a simple shear = symmetric shear + spin; the isotropic strain as
-   ``x y z delta 0 eps L``, volumetric strain (1 + eps)^3 - 1). ``remap v``
-   and the spheres' velocities set, for the loading, to the affine field of
-   the strain rate (and their angular velocities to the spin of a tilt): the
-   spheres move with the box, so the tangential springs, which integrate
-   relative velocities, load from the start (``displace_atoms`` would not load
-   them, ENVIRONMENT-NOTES). The fix viscous is off during the loading (it would
-   resist the affine motion); after it, the affine velocity and the spin are
-   taken off again and the packing relaxed to rest at fixed box.
-   The stress is LAMMPS's ``compute pressure NULL virial`` (virial only;
-   P compression positive, sigma = -P tension positive). K = -(p+ - p-) /
-   (eps_vol+ - eps_vol-) of the isotropic strain; the columns C[:, J] =
-   (sigma+ - sigma-) / (2 eps) of the six strains (Voigt order xx, yy, zz, yz,
-   xz, xy); G = C_66 (xy), and the isotropic projection of C: kappa = (C11 + C22 +
-   C33 + 2 (C12 + C13 + C23)) / 9, G_iso = (C11 + C22 + C33 - (C12 + C13 + C23) +
-   3 (C44 + C55 + C66)) / 15. Checked in each run: the state from the
-   restart at rest, the contacts before and after (none may open or close:
-   counted), max |F_t| / (mu |F_n|) over the checks of each run (slip: >= 1 - 1e-9,
-   counted).
+   (``workers`` = 2 at a time, one per core; the tangential history restored
+   from the restart): the strain eps = 1e-6, + and -, imposed by ``fix deform
+   ... remap v`` over load_steps = 2000 steps (``x/y/z delta 0 eps L``; the
+   shears as tilts ``yz/xz/xy delta eps L``: u_y = eps z, u_x = eps z, u_x = eps y,
+   engineering shear, a simple shear = symmetric shear + spin; the isotropic
+   strain as ``x y z delta 0 eps L``, volumetric strain (1 + eps)^3 - 1). For
+   the loading the spheres' velocities get the affine field of the strain rate
+   (and their angular velocities the spin of a tilt), so they move with the box
+   from the start and the tangential springs, which integrate relative
+   velocities, load with them (``displace_atoms`` would not load them,
+   ENVIRONMENT-NOTES); fix viscous is off while loading (it would resist the
+   affine motion). After it the affine velocity and the spin are taken off
+   again and the packing relaxed to rest at fixed box (5). The stress is
+   LAMMPS's ``compute pressure NULL virial`` (virial only; P compression
+   positive, sigma = -P tension positive; it equals -(1/V) sum_c d_c (x) f_c over
+   LAMMPS's contacts, ``compute pair/local``, checked on every state).
+   K = -(p+ - p-) / (eps_vol+ - eps_vol-) of the isotropic strain; the columns
+   C[:, J] = (sigma+ - sigma-) / (2 eps) of the six strains (Voigt order xx, yy,
+   zz, yz, xz, xy); G = C_66 (xy), and the isotropic projection of C: kappa =
+   (C11 + C22 + C33 + 2 (C12 + C13 + C23)) / 9, G_iso = (C11 + C22 + C33 - (C12
+   + C13 + C23) + 3 (C44 + C55 + C66)) / 15. Checked in each run: the state from
+   the restart at rest, the contacts before and after (opened or closed:
+   counted), max |F_t| / (mu |F_n|) over the checks of each run and the number
+   of contacts at slip (|F_t| >= (1 - 1e-9) mu |F_n|).
 """
 import argparse
 import difflib
@@ -164,17 +174,19 @@ HERTZ_SETTINGS = {
     "pressure": (1e5, "real", 0, None, True, "the target pressure (Pa)"),
     "pressure_tolerance": (0.01, "real", 0, 0.5, True, "the relative pressure error accepted"),
     "phi_start": (0.25, "real", 0, 0.35, True, "the solid fraction of the random placement"),
-    "phi_over": (0.67, "real", 0.5, 0.74, False, "the solid fraction of the compression, beyond jamming"),
-    "fast_rate": (200.0, "real", 0, None, True, "the compression's true strain rate (1/s)"),
-    "newton_drop": (0.1, "real", 0, 1, True, "the pressure factor a Newton step on the box aims at, at most"),
+    "phi_fast": (0.62, "real", 0.3, 0.74, False, "the solid fraction of the dynamic compression"),
+    "fast_rate": (200.0, "real", 0, None, True, "the dynamic compression's true strain rate (1/s)"),
+    "barostat_rate": (5.0, "real", 0, None, True, "the gain of fix deform/pressure (1/s; normalized: its largest rate)"),
+    "barostat_tolerance": (0.05, "real", 0, 1, True, "the relative pressure error at which the barostat stops"),
     "max_newton": (20, "integer", 1, None, False, "the Newton steps on the box after which it is an error"),
     "steps_per_period": (50, "integer", 10, None, False, "time steps per period T = 2 pi sqrt(m*/k_ref)"),
     "force_margin": (10.0, "real", 1, None, False, "the force of k_ref, in mean contact forces"),
     "restitution": (0.1, "real", 0, 1, True, "the restitution coefficient e of damping tsuji"),
     "cundall": (0.7, "real", 0, 1, False, "the coefficients of fix damping/cundall (force and torque)"),
-    "viscous": (0.005, "real", 0, None, False, "the drag of fix viscous, in units of 2 sqrt(k_ref m0)"),
+    "viscous": (0.005, "real", 0, None, False, "the drag of fix viscous (and R0^2 times it: viscous/sphere), in 2 sqrt(k_ref m0)"),
     "force_tolerance": (1e-6, "real", 0, 1, True, "the largest net force at rest, in mean contact forces"),
-    "frictionless_tolerance": (1e-4, "real", 0, 1, True, "force_tolerance of the frictionless compression's rest"),
+    "frictionless_tolerance": (0.3, "real", 0, 10, True, "the largest net force / mean force when the barostat stops"),
+    "barostat_min_steps": (50000, "integer", 0, None, False, "the barostat's steps before it may stop"),
     "relax_chunk": (2000, "integer", 1, None, False, "the steps between two checks of rest"),
     "max_relax_steps": (600000, "integer", 0, None, False, "the relaxation steps after which not at rest is an error"),
     "strain": (1e-6, "real", 0, 1e-3, True, "the strain amplitude eps of the probe"),
@@ -223,8 +235,8 @@ def hertz_settings(settings=None):
             out[name] = validate.real(out[name], name, low=low, high=high, low_open=low_open, fix=what)
     if not out["radius_low"] < out["radius_high"]:
         raise ValueError(f"radius_low = {out['radius_low']!r} must be below radius_high = {out['radius_high']!r}")
-    if not out["phi_start"] < out["phi_over"]:
-        raise ValueError(f"phi_start = {out['phi_start']!r} must be below phi_over = {out['phi_over']!r}")
+    if not out["phi_start"] < out["phi_fast"]:
+        raise ValueError(f"phi_start = {out['phi_start']!r} must be below phi_fast = {out['phi_fast']!r}")
     return out
 
 
@@ -235,17 +247,21 @@ def _moduli(s):
 
 
 def pair_coeff_line(s, *, friction):
-    """The ``pair_coeff`` command of the frictionless compression (``friction=False``) or of the frictional packing.
+    """The ``pair_coeff`` command of the frictional packing, or (``friction=False``) of the frictionless compression.
+
+    The frictionless law has no tangential force (``linear_nohistory`` with mu = 0).
 
     >>> print(pair_coeff_line(hertz_settings(), friction=True))
     pair_coeff * * hertz/material 70000000000.0 0.1 0.2 tangential mindlin NULL 1.0 0.5 damping tsuji cutoff 0.0012
     >>> print(pair_coeff_line(hertz_settings(), friction=False))
     pair_coeff * * hertz/material 70000000000.0 0.1 0.2 tangential linear_nohistory 0.0 0.0 damping tsuji cutoff 0.0012
     """
-    tangential = f"mindlin NULL 1.0 {s['mu']!r}" if friction else "linear_nohistory 0.0 0.0"
     cutoff = 2 * s["radius_high"] * s["R0"]
-    return (f"pair_coeff * * hertz/material {s['E']!r} {s['restitution']!r} {s['nu']!r} tangential {tangential} "
-            f"damping tsuji cutoff {cutoff!r}")
+    if friction:
+        law = f"{s['restitution']!r} {s['nu']!r} tangential mindlin NULL 1.0 {s['mu']!r} damping tsuji"
+    else:
+        law = f"{s['restitution']!r} {s['nu']!r} tangential linear_nohistory 0.0 0.0 damping tsuji"
+    return f"pair_coeff * * hertz/material {s['E']!r} {law} cutoff {cutoff!r}"
 
 
 def _mass(s, radius):
@@ -259,7 +275,7 @@ def time_step(s):
 
     >>> dt, k_ref, force = time_step(hertz_settings())
     >>> f"{dt:.3g} s, {k_ref:.3g} N/m, {force:.3g} N"
-    '6.38e-08 s, 1.32e+06 N/m, 0.0818 N'
+    '6.7e-08 s, 1.18e+06 N/m, 0.0818 N'
     """
     E_star, _ = _moduli(s)
     R0, R_star = s["R0"], s["R0"] / 2
@@ -334,8 +350,9 @@ def _damping(lmp, s, *, on, viscous=True):
         lmp.command(f"fix cundall all damping/cundall {s['cundall']!r} {s['cundall']!r}")
         if viscous:
             lmp.command(f"fix drag all viscous {gamma!r}")
+            lmp.command(f"fix spin all viscous/sphere {gamma * s['R0'] ** 2!r}")
     else:
-        for name in ("cundall", "drag"):
+        for name in ("cundall", "drag", "spin"):
             if lmp.has_id("fix", name):
                 lmp.command(f"unfix {name}")
 
@@ -444,41 +461,81 @@ def _squeeze(lmp, s, rate, steps):
 
 
 def _compress(lmp, s, log):
-    """Protocol step 3 in a session holding the frictionless spheres: compress, then decompress to the target, at rest."""
+    """Protocol step 3 in a session holding the frictionless spheres: compress to about the target pressure.
+
+    The log gets the steps of the dynamic compression and of the barostat.
+    """
     dt, _, _ = time_step(s)
     target = s["pressure"]
-    fast = math.ceil(math.log(s["phi_over"] / s["phi_start"]) / 3 / (s["fast_rate"] * dt))
+    fast = math.ceil(math.log(s["phi_fast"] / s["phi_start"]) / 3 / (s["fast_rate"] * dt))
     _squeeze(lmp, s, s["fast_rate"], fast)
     log["compression_steps"] = fast
-    loose = s["frictionless_tolerance"]
-    steps, state = _relax(lmp, s, f"the frictionless packing compressed to phi_over = {s['phi_over']!r}", tolerance=loose)
-    if not state["pressure"] > target:
-        raise RuntimeError(f"the packing compressed to phi_over = {s['phi_over']!r} carries {state['pressure']:.3g} Pa "
-                           f"at rest, not more than the target {target!r} Pa: raise phi_over")
-    newton = [{"strain": 0.0, "pressure": state["pressure"], "relax_steps": steps}]
-    expansion = 0.0  # the linear strain of the Newton steps from the compressed box, expansion positive
+    gain = s["barostat_rate"]
+    lmp.command(f"fix barostat all deform/pressure 1 x pressure {target!r} {gain!r} y pressure {target!r} {gain!r} "
+                f"z pressure {target!r} {gain!r} couple xyz normalize/pressure yes max/rate {gain!r} remap x")
+    steps, history = 0, []
+    while True:
+        lmp.command(f"run {s['relax_chunk']} post no")
+        steps += s["relax_chunk"]
+        state = _state(lmp, s)
+        history.append([steps, state["pressure"], state["max_net_force"] / max(state["mean_force"], 1e-300)])
+        if os.environ.get("HERTZ_DEBUG"):
+            print(f"  barostat: {steps} steps, pressure {state['pressure']:.6g}, force {history[-1][2]:.3g}, "
+                  f"{len(state['fn'])} contacts, ke {state['ke']:.3g}", file=sys.stderr)
+        if (steps >= s["barostat_min_steps"] and abs(state["pressure"] / target - 1) <= s["barostat_tolerance"]
+                and history[-1][2] <= s["frictionless_tolerance"]):
+            break
+        if steps >= s["max_relax_steps"]:
+            raise RuntimeError(f"the barostat did not bring the frictionless packing to {target!r} Pa at rest within "
+                               f"{steps} steps (pressure {state['pressure']:.4g} Pa, largest net force / mean contact "
+                               f"force {history[-1][2]:.3g}): raise max_relax_steps or frictionless_tolerance")
+    lmp.command("unfix barostat")
+    log["barostat_steps"] = steps
+    log["barostat_history"] = history
+    return state
+
+
+def _strain(lmp, s, name, eps, state):
+    """Impose strain ``name`` of amplitude eps on the packing in ``state`` (at rest) as the probe does (step 6)."""
+    dt, _, _ = time_step(s)
+    rate = eps / (s["load_steps"] * dt)
+    box = state["box"]
+    _damping(lmp, s, on=False)
+    lmp.command(f"fix cundall all damping/cundall {s['cundall']!r} {s['cundall']!r}")
+    _shift(lmp, name, rate, box, +1)
+    lmp.command(f"fix load all deform 1 {_deform(name, eps, box)} remap v")
+    lmp.command(f"run {s['load_steps']} post no")
+    lmp.command("unfix load")
+    _shift(lmp, name, rate, box, -1)
+    _damping(lmp, s, on=False)
+    _damping(lmp, s, on=True)
+
+
+def _adjust(lmp, s, state, log):
+    """Protocol step 4's Newton steps: isotropic strains of the frictional packing until at the target pressure."""
+    target = s["pressure"]
+    newton = [{"strain": 0.0, "pressure": state["pressure"]}]
+    strain = 0.0  # linear, expansion positive
     while not abs(state["pressure"] / target - 1) <= s["pressure_tolerance"]:
         if len(newton) > s["max_newton"]:
-            raise RuntimeError(f"the pressure {state['pressure']:.4g} Pa is not within {s['pressure_tolerance']!r} of "
-                               f"{target!r} Pa after {s['max_newton']} Newton steps on the box: raise max_newton")
-        goal = max(target, state["pressure"] * s["newton_drop"])
-        q, q_goal = state["pressure"] ** (2 / 3), goal ** (2 / 3)
-        slope = None  # dq/d(expansion), negative: q = p^(2/3) is linear in the strain for Hertz contacts
+            raise RuntimeError(f"the pressure {state['pressure']:.4g} Pa is not within {s['pressure_tolerance']!r} "
+                               f"of {target!r} Pa after {s['max_newton']} Newton steps: raise max_newton")
+        p = state["pressure"]
+        slope = None  # d(p^(2/3)) / d(strain) < 0: p^(2/3) is linear in the strain for Hertz contacts
         if len(newton) >= 2:
             a, b = newton[-2], newton[-1]
             slope = (b["pressure"] ** (2 / 3) - a["pressure"] ** (2 / 3)) / (b["strain"] - a["strain"])
         if slope is None or not slope < 0:
             reach = float(np.mean(state["overlap"] / state["radius"][state["pairs"]].sum(1)))
-            slope = -q / reach
-        step = (q_goal - q) / slope
-        factor = 1 + step
-        lmp.command(f"change_box all x scale {factor!r} y scale {factor!r} z scale {factor!r} remap")
-        expansion = (1 + expansion) * factor - 1
-        steps, state = _relax(lmp, s, f"the frictionless packing after Newton step {len(newton)}", tolerance=loose)
-        if not state["pressure"] > 0:
-            raise RuntimeError(f"Newton step {len(newton)} on the box unjammed the packing (pressure "
-                               f"{state['pressure']:.3g} Pa): raise newton_drop")
-        newton.append({"strain": expansion, "pressure": state["pressure"], "relax_steps": steps})
+            slope = -p ** (2 / 3) / reach
+        step = float(np.clip((target ** (2 / 3) - p ** (2 / 3)) / slope, -1e-3, 1e-3))
+        _strain(lmp, s, "iso", step, state)
+        strain = (1 + strain) * (1 + step) - 1
+        steps, state = _relax(lmp, s, f"the frictional packing after Newton step {len(newton)}")
+        newton.append({"strain": strain, "pressure": state["pressure"], "relax_steps": steps})
+        if os.environ.get("HERTZ_DEBUG"):
+            print(f"  Newton step {len(newton) - 1}: strain {strain:.6g}, pressure {state['pressure']:.6g}",
+                  file=sys.stderr)
     log["newton"] = newton
     return state
 
@@ -555,6 +612,8 @@ def make_packing(settings=None, *, data=None, restart=None):
         _begin(lmp, s, frictionless_file, friction=True)
         steps, state = _relax(lmp, s, "the frictional packing at fixed box")
         log["friction_relax_steps"] = steps
+        log["friction_relax_pressure"] = state["pressure"]
+        state = _adjust(lmp, s, state, log)
         lmp.command(f"write_data {data} nocoeff")
         lmp.command(f"write_restart {restart}")
         timings["friction_relaxation"] = time.perf_counter() - start
@@ -648,15 +707,7 @@ def _probe_run(task):
 
         watch(before)
         at_rest_before = _at_rest(before, s)
-        box = before["box"]
-        lmp.command("unfix drag")
-        _shift(lmp, name, rate, box, +1)
-        lmp.command(f"fix load all deform 1 {_deform(name, eps, box)} remap v")
-        lmp.command(f"run {s['load_steps']} post no")
-        lmp.command("unfix load")
-        _shift(lmp, name, rate, box, -1)
-        _damping(lmp, s, on=False)
-        _damping(lmp, s, on=True)
+        _strain(lmp, s, name, eps, before)
         steps, after = _relax(lmp, s, f"the probe's strain {name} {'+' if sign > 0 else '-'}{s['strain']!r}",
                               watch=watch)
         trip = None
