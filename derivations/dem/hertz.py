@@ -131,6 +131,25 @@ Protocol (``HERTZ_SETTINGS`` holds every number; SI units, LAMMPS ``units si``)
    the restart at rest, the contacts before and after (opened or closed:
    counted), max |F_t| / (mu |F_n|) over the checks of each run and the number
    of contacts at slip (|F_t| >= (1 - 1e-9) mu |F_n|).
+
+Measured (the committed cache, ``python -m derivations.dem.hertz --rebuild``,
+414 s wall clock on this 2-core machine shared with other work: placement 1 s,
+frictionless compression 185 s = 22 578 steps of deform and 106 000 of the
+barostat, friction on 48 s = 18 000 steps of relaxation and one Newton step
+(linear strain -6.9e-6, 6000 steps), probe 179 s = 14 runs of 21-26 s, two at a
+time, 4000 relaxation steps each): 3000 spheres, phi = 0.6315, 8560 contacts,
+z = 5.707 (84 rattlers; 5.871 without them), p = 99 277 Pa (sigma = (-97 949,
+-98 154, -101 728, 138, -1282, 1176) Pa), mean contact force 0.0875 N, mean
+overlap 2.2e-7 m (2.2e-4 of R_i + R_j), largest net force 4.1e-10 N (5e-9 mean
+contact forces), max |F_t| / (mu |F_n|) = 0.979 (friction arrested the barostat's
+still-rearranging packing: some contacts were mobilised). K = 193.8 MPa,
+G = C_66 = 188.3 MPa; C_44 = 190.6, C_55 = 193.4, C_11 = 442.8, C_22 = 441.4,
+C_33 = 460.3, C_12 = 65.7, C_13 = 67.2, C_23 = 67.1 MPa; kappa = 193.8 MPa
+(K - kappa = 1e-6 K: linear), G_iso = 190.8 MPa; C symmetric to 1.2e-4 of
+its largest entry. Checks: no contact opened; in 7 of the 14 runs one contact
+closed (a gap below eps (R_i + R_j)); in 3 runs 1-2 contacts reached slip (the
+contacts near slip in the reference state); the restart's round trip kept
+every tangential force to 8e-13 of the mean contact force.
 """
 import argparse
 import difflib
