@@ -706,9 +706,7 @@ def _probe_run(task):
     """One strain of the probe (protocol step 6) from the restart; the stress before and after, and the checks."""
     restart, s, name, sign, round_trip = task
     start = time.perf_counter()
-    dt, _, _ = time_step(s)
     eps = sign * s["strain"]
-    rate = eps / (s["load_steps"] * dt)
     lmp = lammps_session()
     try:
         _begin(lmp, s, restart, friction=True, restart=True)
@@ -904,7 +902,7 @@ def contact_law_check(settings=None):
                      f"timestep {dt!r}", "compute local all pair/local fx fy fz p1 p2 p3", "run 0"]:
             lmp.command(line)
         normal = float(np.linalg.norm(lmp.numpy.extract_compute("local", 2, 2)[0][:3]))
-        lmp.command(f"velocity all set 0.0 0.0 0.0")
+        lmp.command("velocity all set 0.0 0.0 0.0")
         lmp.command(f"set atom 2 vx 0.0 vy {velocity!r} vz 0.0")
         lmp.command(f"run {steps}")
         lmp.command("velocity all set 0.0 0.0 0.0")
