@@ -12,9 +12,15 @@ call ``verify(claim_id)``, which recomputes each claim and checks it.
 A claim marked ``by construction`` is compared like a reproduced one (it must agree), but its
 check cannot fail (it counts our own inputs, or compares a value with one derived from
 itself): its verdict says so and it is not counted as reproduced.
+
+A value given as text (a computed exact value, a parameter of ``given``) is read by
+``exact_text.parse``, never evaluated. The command's output into a pipe whose reader stopped
+(``| head -1``) ends it quietly with exit 0; a full disk or a closed standard output is a
+one-line error and exit 1.
 """
 import argparse
 import csv
+import errno
 import io
 import json
 import math
@@ -31,8 +37,10 @@ import sympy
 import numpy as np
 
 from .paper import CHECKED_STATUSES, CLAIMS_FILE, KINDS, STATUSES, Claim, claim, claims
+from .exact_text import parse
 from .ledger_display import STATUS_BADGES, Check, Checks, Unchecked, checks, claim_target, format_value, latex_value
 from .symbols import NAMESPACE
+from .validate import InvalidFile
 
 __all__ = ["Claim", "Check", "Checks", "Unchecked", "claims", "claim", "agrees", "check", "checks", "unchecked", "compute", "verify",
            "status_counts", "ROOT", "entries_with_values", "computed_values", "json_text", "csv_table", "chapter_title",
@@ -45,8 +53,31 @@ def _check_entry(entry, what):
     return entry
 
 
+def _exact(entry, value, what):
+    """A value compared with an exact claim as a sympy expression: text read by ``exact_text.parse`` (never
+    evaluated), anything else converted by ``sympify(strict=True)``, which reads no text (nor lists of it)."""
+    if isinstance(value, str):
+        try:
+            return parse(value)
+        except ValueError as error:
+            raise ValueError(f"{entry.id}: {what} {error}") from None
+    if isinstance(value, (bool, np.bool_)):
+        raise ValueError(f"{entry.id}: {what} {value!r} is a bool, not a number or a sympy expression")
+    try:
+        expression = sympy.sympify(value, strict=True)
+    except sympy.SympifyError:
+        expression = None
+    if not isinstance(expression, sympy.Expr):
+        raise ValueError(f"{entry.id}: {what} {value!r} ({type(value).__name__}) is not a number, a sympy expression "
+                         "or a formula as text")
+    return expression
+
+
 def _check_given(entry, given):
-    """``given`` None or a dict of symbols of the claim's stated formula, else a ValueError naming them."""
+    """``given`` None or a dict of symbols of the claim's stated formula, else a ValueError naming them.
+
+    The values are returned as sympy expressions (text read by ``exact_text.parse``).
+    """
     if given is None:
         return None
     if not isinstance(given, dict):
@@ -58,7 +89,7 @@ def _check_given(entry, given):
     if unknown:
         raise ValueError(f"{entry.id}: given names {unknown}, which the stated formula {entry.stated!r} does not have; "
                          f"its symbols are {symbols}")
-    return given
+    return {k: _exact(entry, v, f"given[{str(k)!r}] =") for k, v in given.items()}
 
 
 def agrees(entry, computed, given=None):
@@ -77,7 +108,7 @@ def agrees(entry, computed, given=None):
     if given:
         stated = stated.subs({NAMESPACE[str(k)]: v for k, v in given.items()})
     if entry.kind == "exact":
-        computed = sympy.sympify(computed)
+        computed = _exact(entry, computed, "computed value")
         if computed.atoms(sympy.Float):
             return False  # an exact claim is reproduced only by an exact value
         return sympy.simplify(computed - stated) == 0
@@ -170,7 +201,7 @@ def check(claim_id, computed, given=None):
         raise AssertionError(f"{claim_id} is marked {entry.status!r} in the ledger: mark it reproduced, by construction "
                              "or differs first")
     check_value_type(entry, computed)
-    _check_given(entry, given)
+    given = _check_given(entry, given)
     ok = agrees(entry, computed, given)
     result = Check.of(entry, computed, given)
     line = result.line()
@@ -298,9 +329,10 @@ ROOT = Path(__file__).resolve().parents[1]
 CSV_COLUMNS = ("id", "where", "statement", "kind", "stated", "computed", "tolerance", "status", "reason", "chapter")
 
 
-@lru_cache(maxsize=None)
 def chapter_title(notebook, *, root=ROOT):
     """A chapter's title: the first ``# `` heading of its notebook (None while the notebook does not exist).
+
+    A notebook that exists but cannot be read as one is a ``validate.InvalidFile`` naming it. Each is read once.
 
     >>> chapter_title("notebooks/01-cubic-cells-without-rotation.ipynb").startswith("1. ")
     True
@@ -308,16 +340,24 @@ def chapter_title(notebook, *, root=ROOT):
     True
     """
     for value, name in ((notebook, "notebook"), (root, "root")):
-        if not isinstance(value, (str, os.PathLike)) or str(value) == "":
+        if not isinstance(value, (str, os.PathLike)) or not isinstance(os.fspath(value), str) or str(value) == "":
             raise ValueError(f"{name} = {value!r} must be a path (e.g. 'notebooks/01-cubic-cells-without-rotation.ipynb')")
-    path = Path(root) / notebook
+    return _chapter_title(Path(root) / notebook)
+
+
+@lru_cache(maxsize=None)
+def _chapter_title(path):
     if not path.exists():
         return None
-    for cell in json.loads(path.read_text())["cells"]:
-        if cell["cell_type"] == "markdown":
-            for line in "".join(cell["source"]).splitlines():
-                if line.startswith("# "):
-                    return line[2:].strip()
+    try:
+        cells = json.loads(path.read_text())["cells"]
+        markdown = ["".join(cell["source"]) for cell in cells if cell["cell_type"] == "markdown"]
+    except (OSError, UnicodeDecodeError, ValueError, KeyError, TypeError) as error:
+        raise InvalidFile(path, f"cannot be read as a notebook ({type(error).__name__}: {error})") from None
+    for source in markdown:
+        for line in source.splitlines():
+            if line.startswith("# "):
+                return line[2:].strip()
     return path.stem
 
 
@@ -360,8 +400,8 @@ def csv_table(*, values=None, statuses=STATUSES):
     """
     from .claims import REGISTRY
 
-    unknown = [s for s in statuses if s not in STATUSES]
-    if isinstance(statuses, str) or unknown:
+    if isinstance(statuses, str) or not isinstance(statuses, (list, tuple, set, frozenset)) or \
+            any(s not in STATUSES for s in statuses):
         raise ValueError(f"statuses = {statuses!r}: a sequence of {STATUSES} is needed")
     values = _checked_values(values, [c.id for c in claims().values() if c.status in statuses and c.id in REGISTRY])
     out = io.StringIO()
@@ -387,30 +427,77 @@ def main(argv=None):
     ...     stop.code
     2
     """
+    if argv is not None and not (isinstance(argv, (list, tuple)) and all(isinstance(a, str) for a in argv)):
+        raise ValueError(f"argv = {argv!r} must be a list of the command's arguments as text (e.g. ['--json']), "
+                         "or None for the command line's own")
     parser = argparse.ArgumentParser(prog="python -m derivations.ledger", description=__doc__.splitlines()[0],
                                      allow_abbrev=False)
     output = parser.add_mutually_exclusive_group()
     output.add_argument("--json", action="store_true", help="print every entry with its stated and computed value")
     output.add_argument("--csv", action="store_true",
                         help="print every entry as CSV: " + ", ".join(CSV_COLUMNS))
-    args = parser.parse_args(argv)
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as stop:  # --help printed (or a usage error, on stderr): its text still has to reach stdout
+        if stop.code == 0 and sys.stdout is not None and _emit("", parser.prog) != 0:
+            raise SystemExit(1) from None
+        raise
     try:
         claims()
     except ValueError as error:  # a corrupted claims file: say which and what, exit non-zero
         print(f"{parser.prog}: error: {error}", file=sys.stderr)
         return 1
     if args.json:
-        sys.stdout.write(json_text())
-        return 0
+        return _emit(json_text(), parser.prog)
     if args.csv:
-        sys.stdout.write(csv_table())
-        return 0
+        return _emit(csv_table(), parser.prog)
     width = max(len(i) for i in claims())
-    for c in claims().values():
-        print(f"{c.id:<{width}}  {c.status:<22}  {format_value(c.value)}")
-    print()
-    print("  ".join(f"{s}: {n}" for s, n in status_counts().items()), f"(total {len(claims())})")
+    lines = [f"{c.id:<{width}}  {c.status:<22}  {format_value(c.value)}" for c in claims().values()]
+    counts = "  ".join(f"{s}: {n}" for s, n in status_counts().items())
+    return _emit("\n".join(lines) + f"\n\n{counts} (total {len(claims())})\n", parser.prog)
+
+
+#: What to do when the output cannot be written, by the error's errno.
+_WRITE_FIXES = {errno.ENOSPC: "free some space on its disk, or write it to another: > /elsewhere/ledger.txt",
+                errno.EDQUOT: "free some of the disk quota, or write it to another disk",
+                errno.EBADF: "give the command an output to write to: a file (> ledger.txt) or a pipe (| less)"}
+
+
+def _emit(text, prog):
+    """Write the command's output and flush it: its exit code.
+
+    0 when written, and when the reader of a pipe stopped reading (``| head -1``: not an error of the
+    command, as ``granular-moduli`` treats it); 1, with one line on stderr, when it cannot be written
+    (a full disk, a closed or read-only standard output, an encoding that lacks a character).
+    """
+    try:
+        if sys.stdout is None:  # Python starts with sys.stdout None when file descriptor 1 is closed
+            raise OSError(errno.EBADF, "standard output is closed")
+        sys.stdout.write(text)
+        sys.stdout.flush()
+    except BrokenPipeError:
+        _discard_stdout()
+        return 0
+    except (OSError, UnicodeEncodeError) as error:
+        _discard_stdout()
+        if isinstance(error, UnicodeEncodeError):
+            reason = (f"its encoding {error.encoding} cannot write {error.object[error.start:error.end]!r} "
+                      "(set PYTHONIOENCODING=utf-8)")
+        else:
+            reason = f"{error.strerror or error} ({_WRITE_FIXES.get(error.errno, 'write it to a file: > ledger.txt')})"
+        print(f"{prog}: error: cannot write the output to standard output: {reason}", file=sys.stderr)
+        return 1
     return 0
+
+
+def _discard_stdout():
+    """Point file descriptor 1 at /dev/null: the interpreter's last flush of stdout at exit then has nowhere to fail."""
+    try:
+        null = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(null, sys.stdout.fileno())
+        os.close(null)
+    except (AttributeError, OSError, ValueError):  # no stdout at all, or one that is not a file (a test's capture)
+        pass
 
 
 if __name__ == "__main__":
