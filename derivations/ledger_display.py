@@ -15,6 +15,7 @@ from dataclasses import dataclass
 
 import sympy
 
+from .exact_text import parse
 from .show import PlainText, latex, latex_text, plain, table_cell
 from .symbols import NAMESPACE
 
@@ -57,10 +58,11 @@ def _latex_statement(text):
                 sides = clause.split(" = ")
                 if len(sides) < 2:
                     raise ValueError(clause)
-                clauses.append(" = ".join(sympy.latex(sympy.sympify(x, locals=NAMESPACE)) for x in sides))
+                # text of the claims file: read by exact_text.parse, never by sympify (which runs it)
+                clauses.append(" = ".join(sympy.latex(parse(x, exact=False)) for x in sides))
             parts.append(r":\ ".join(clauses))
         return r";\quad ".join(parts)
-    except (sympy.SympifyError, TypeError, ValueError, SyntaxError):
+    except ValueError:
         return rf"\text{{{latex_text(text)}}}"
 
 
