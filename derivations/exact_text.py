@@ -181,8 +181,8 @@ def parse(text, *, exact=True):
 product of the exponents of a power of a power
     """
     if not isinstance(text, str):
-        raise ValueError(f"text = {text!r} must be a formula written as text (a str such as '(K_n + K_t)/(sqrt(2)*R)'), "
-                         f"not {type(text).__name__}")
+        raise ValueError(f"text = {text!r} must be a formula written as text (a str such as "
+                         f"'(K_n + K_t)/(sqrt(2)*R)'), not {type(text).__name__}")
     source = text.strip()
     builder = _Builder(source, exact)
     if not source:

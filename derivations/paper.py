@@ -218,6 +218,9 @@ def read_yaml(text, *, path="<text>"):
     """
     if not isinstance(text, str):
         raise ValueError(f"text = {text!r} must be the file's text (a str), not {type(text).__name__}")
+    if not isinstance(path, (str, os.PathLike)) or not isinstance(os.fspath(path), str):
+        raise ValueError(f"path = {path!r} must be the path the text was read from (str or pathlib.Path), "
+                         "for the messages")
     try:
         return yaml.load(text, Loader=_StrictLoader)
     except _Refused as error:
@@ -270,7 +273,8 @@ def _entry_problem(entry, position, seen):
         return f"{name}: status {status!r} is not one of {STATUSES}"
     tolerance = _real(entry["tolerance"])
     if tolerance is None or not (math.isfinite(tolerance) and tolerance >= 0):
-        return f"{name}: tolerance must be a finite number >= 0, got {entry['tolerance']!r}{_quoted(entry['tolerance'])}"
+        written = entry["tolerance"]
+        return f"{name}: tolerance must be a finite number >= 0, got {written!r}{_quoted(written)}"
     if kind == "number":
         x = _real(stated)
         if x is None or not math.isfinite(x):
@@ -309,7 +313,8 @@ def claims(path=CLAIMS_FILE):
     ValueError: path = 123 must be the path of a claims file (str or pathlib.Path), e.g. paper.CLAIMS_FILE
     """
     if not isinstance(path, (str, os.PathLike)) or not isinstance(os.fspath(path), str) or not os.fspath(path):
-        raise ValueError(f"path = {path!r} must be the path of a claims file (str or pathlib.Path), e.g. paper.CLAIMS_FILE")
+        raise ValueError(f"path = {path!r} must be the path of a claims file (str or pathlib.Path), "
+                         "e.g. paper.CLAIMS_FILE")
     return _claims(Path(path))
 
 
