@@ -200,6 +200,7 @@ product of the exponents of a power of a power
     except (RecursionError, MemoryError):
         raise ValueError(f"{_shown(source)} is nested too deeply to parse: write it more simply") from None
     value = builder.build(tree.body)[0]
-    if any(abs(n.p) >= _DIGITS_LIMIT or n.q >= _DIGITS_LIMIT for n in value.atoms(sympy.Rational)):
+    if any(abs(n.p) >= _DIGITS_LIMIT or n.q >= _DIGITS_LIMIT for n in value.atoms(sympy.Rational)) or \
+            any(abs(x) >= _DIGITS_LIMIT for x in value.atoms(sympy.Float)):
         raise ValueError(f"{_shown(source)} makes a number of more than {MAX_DIGITS} digits: write it more simply")
     return value

@@ -55,18 +55,18 @@ def _check_entry(entry, what):
 
 def _exact(entry, value, what):
     """A value compared with an exact claim as a sympy expression: text read by ``exact_text.parse`` (never
-    evaluated), anything else converted by ``sympify(strict=True)``, which reads no text (nor lists of it)."""
+    evaluated), a sympy expression as it is, a number (Python, numpy, Fraction) converted; anything else is refused,
+    not handed to ``sympify``, which reads the text inside a tuple, a dict or a set as Python even when strict."""
     if isinstance(value, str):
         try:
             return parse(value)
         except ValueError as error:
             raise ValueError(f"{entry.id}: {what} {error}") from None
-    if isinstance(value, (bool, np.bool_)):
-        raise ValueError(f"{entry.id}: {what} {value!r} is a bool, not a number or a sympy expression")
-    try:
+    expression = None
+    if isinstance(value, sympy.Basic):
+        expression = value
+    elif isinstance(value, (numbers.Number, np.number)) and not isinstance(value, (bool, np.bool_)):
         expression = sympy.sympify(value, strict=True)
-    except sympy.SympifyError:
-        expression = None
     if not isinstance(expression, sympy.Expr):
         raise ValueError(f"{entry.id}: {what} {value!r} ({type(value).__name__}) is not a number, a sympy expression "
                          "or a formula as text")
