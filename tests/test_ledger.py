@@ -512,6 +512,16 @@ def test_json_and_csv_refuse_values_that_lack_claims_and_accept_a_subset():
     (lambda: ledger.json_text(ids="count-fcc-cell"), "ids = 'count-fcc-cell'"),
     (lambda: ledger.computed_values(ids="count-fcc-cell"), "ids = 'count-fcc-cell'"),
     (lambda: ledger.chapter_title(None), "notebook = None"),
+    (lambda: ledger.chapter_title(["notebooks/01-x.ipynb"]), r"notebook = \['notebooks/01-x.ipynb'\] must be a path"),
+    (lambda: ledger.chapter_title("notebooks/x.ipynb", root={}), r"root = \{\} must be a path"),
+    (lambda: ledger.check(123, 1), "claim_id = 123 must be a claim id"),
+    (lambda: ledger.compute(["count-fcc-cell"]), r"claim_id = \['count-fcc-cell'\] must be a claim id"),
+    (lambda: ledger.csv_table(statuses=123), "statuses = 123: a sequence of"),
+    (lambda: ledger.csv_table(statuses=None), "statuses = None: a sequence of"),
+    (lambda: ledger.main(123), r"argv = 123 must be a list of the command's arguments as text"),
+    (lambda: ledger.main([b"--json"]), r"argv = \[b'--json'\] must be a list"),
+    (lambda: ledger.check("s21-eq4star", 0, {"alpha_star": [1]}), r"s21-eq4star: given\['alpha_star'\] = \[1\] \(list\)"),
+    (lambda: ledger.agrees(CLAIMS["eq3-sc-C2"], (0,)), r"eq3-sc-C2: computed value \(0,\) \(tuple\) is not a number"),
 ])
 def test_bad_arguments_are_refused_by_name(call, named):
     with pytest.raises(ValueError, match=named):
@@ -535,3 +545,79 @@ def test_the_packages_claims_must_name_existing_notebooks(tmp_path, monkeypatch)
         monkeypatch.undo()
         paper.claims.cache_clear()
     assert ledger.claim_target("count-fcc-cell") == "claim-count-fcc-cell"
+
+
+def test_a_notebook_that_cannot_be_read_is_an_invalid_file_naming_it(tmp_path):
+    (tmp_path / "notebooks").mkdir()
+    (tmp_path / "notebooks" / "01-broken.ipynb").write_text("{")
+    with pytest.raises(validate.InvalidFile, match=r"01-broken\.ipynb: cannot be read as a notebook \(JSONDecodeError"):
+        ledger.chapter_title("notebooks/01-broken.ipynb", root=tmp_path)
+
+
+# ---------------------------------------------------------------- the command's output (issue 26)
+# The table is the command itself; --json and --csv run its main() in a child whose claims registry and compute()
+# are stand-ins (importing the one takes seconds, computing every claim a minute): each form still writes its whole
+# output, a computed value for every claim, into the sink.
+FAST = ("import sys, types; from derivations import ledger; "
+        "sys.modules['derivations.claims'] = types.SimpleNamespace(REGISTRY=dict.fromkeys(ledger.claims())); "
+        "ledger.compute = lambda claim_id: (0, None); sys.exit(ledger.main(sys.argv[1:]))")
+FORMS = {"table": ["-m", "derivations.ledger"], "json": ["-c", FAST, "--json"], "csv": ["-c", FAST, "--csv"],
+         "help": ["-m", "derivations.ledger", "--help"]}
+
+
+def run_into(form, sink, tmp_path):
+    """Run one form of the command with its stdout going to ``sink``: (exit code, stderr)."""
+    import os
+    import shlex
+
+    command = [sys.executable, *FORMS[form]]
+    if sink == "a pipe whose reader has gone":
+        read, write = os.pipe()
+        os.close(read)  # before the child writes: its first write meets a broken pipe, whatever the output's size
+        try:
+            child = subprocess.run(command, stdout=write, stderr=subprocess.PIPE, text=True, cwd=ROOT, timeout=300)
+        finally:
+            os.close(write)
+        return child.returncode, child.stderr
+    if sink == "head -1":
+        script = f"set -o pipefail; {shlex.join(command)} 2>{shlex.quote(str(tmp_path / 'err'))} | head -1 >/dev/null"
+        child = subprocess.run(["bash", "-c", script], cwd=ROOT, timeout=300)
+        return child.returncode, (tmp_path / "err").read_text()
+    if sink == "/dev/full":
+        with open("/dev/full", "w") as full:
+            child = subprocess.run(command, stdout=full, stderr=subprocess.PIPE, text=True, cwd=ROOT, timeout=300)
+        return child.returncode, child.stderr
+    assert sink == "a closed stdout"
+    child = subprocess.run(["bash", "-c", f"{shlex.join(command)} >&-"], stderr=subprocess.PIPE, text=True, cwd=ROOT,
+                           timeout=300)
+    return child.returncode, child.stderr
+
+
+@pytest.mark.parametrize("form", ["table", "json", "csv", "help"])
+@pytest.mark.parametrize("sink", ["a pipe whose reader has gone", "head -1"])
+def test_output_into_a_pipe_whose_reader_stopped_ends_quietly_with_exit_0(form, sink, tmp_path):
+    code, err = run_into(form, sink, tmp_path)
+    assert (code, err) == (0, "")
+
+
+@pytest.mark.skipif(not Path("/dev/full").exists(), reason="no /dev/full here")
+@pytest.mark.parametrize("form", ["table", "json", "csv", "help"])
+def test_output_onto_a_full_disk_is_a_one_line_error_and_exit_1(form, tmp_path):
+    code, err = run_into(form, "/dev/full", tmp_path)
+    assert code == 1 and "Traceback" not in err and len(err.splitlines()) == 1, err
+    assert err.startswith("python -m derivations.ledger: error: cannot write the output to standard output: No space "
+                          "left on device (free some space")
+
+
+@pytest.mark.parametrize("form", ["table", "json", "csv"])
+def test_output_to_a_closed_stdout_is_a_one_line_error_and_exit_1(form, tmp_path):
+    code, err = run_into(form, "a closed stdout", tmp_path)
+    assert code == 1 and "Traceback" not in err and len(err.splitlines()) == 1, err
+    assert "cannot write the output to standard output: standard output is closed (give the command an output" in err
+
+
+def test_output_that_is_written_whole_exits_0(tmp_path):
+    for form in ("json", "csv"):
+        out = subprocess.run([sys.executable, *FORMS[form]], capture_output=True, text=True, cwd=ROOT, timeout=300)
+        assert out.returncode == 0 and out.stderr == ""
+        assert len(out.stdout.splitlines()) > len(CLAIMS)
