@@ -300,10 +300,11 @@ def _entry_problem(entry, position, seen):
     return None
 
 
-def claims(path=CLAIMS_FILE):
+def claims(path=CLAIMS_FILE, /):
     """All claims by id, in the order of the file, each entry validated (``validate.InvalidFile`` naming the file).
 
-    ``path``: a claims file (str or ``pathlib.Path``), by default the package's own. Each file is read once.
+    ``path``: a claims file (str or ``pathlib.Path``), by default the package's own; given by position
+    only (``claims(path)``), as the file a call reads rather than an option of it. Each file is read once.
 
     >>> len(claims()) == int(END_MARKER.fullmatch(CLAIMS_FILE.read_text().rstrip().splitlines()[-1]).group(1))
     True
