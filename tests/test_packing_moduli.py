@@ -331,3 +331,31 @@ def test_cli_says_when_multigrid_does_not_converge(capsys, tmp_path, monkeypatch
     monkeypatch.setattr(analysis, "moduli_of", stuck)
     assert cli.main([str(path), "--solver", "multigrid", "--quiet"]) == 1
     assert "--solver direct" in capsys.readouterr().err
+
+
+def test_hertz_mindlin_on_lammpss_own_packing_gives_lammpss_probe():
+    """The 3000-sphere Hertz-Mindlin glass packing made in LAMMPS (dem.hertz): with each contact's own stiffness the
+    command's kappa and G lie within 1.5 % of LAMMPS's strain probe, its pressure within 2 % of LAMMPS's virial;
+    with one mean K_n for every contact (the old command) kappa does not."""
+    from derivations import laws
+    from derivations.dem import hertz
+    from derivations.packing_moduli import read_packing
+
+    cache = hertz.read_hertz()
+    s, probe = cache["settings"], cache["probe"]
+    p = read_packing(hertz.HERTZ_DATA, periodic=True)
+    m = moduli_of(p, law=laws.hertz_mindlin(young=s["E"], poisson=s["nu"]))
+    iso = m.results[0].isotropic
+    assert iso["kappa"] == pytest.approx(probe["K"], rel=0.015) and iso["G"] == pytest.approx(probe["G_iso"], rel=0.015)
+    assert m.state["pressure"] == pytest.approx(cache["state"]["pressure"], rel=0.02)
+    assert m.state["active_contacts"] == cache["state"]["contacts"]
+    # with the pre-stress: the same to O(p / kappa), and the two-contact spheres' hinge modes reported and held
+    pre = moduli_of(p, law=laws.hertz_mindlin(young=s["E"], poisson=s["nu"]), prestress=True).results[0]
+    assert pre.isotropic["kappa"] == pytest.approx(probe["K"], rel=0.015)
+    assert pre.isotropic["G"] == pytest.approx(probe["G_iso"], rel=0.015)
+    assert "of negative stiffness" in pre.zero_energy_modes["summary"]
+    # the uniform law: the mean Hertz-Mindlin stiffness of these contacts for every contact
+    net = laws.apply(laws.hertz_mindlin(young=s["E"], poisson=s["nu"]), contacts.network(p))
+    k_n, k_t = float(net.k_n.mean()), float(net.k_t.mean())
+    uniform = moduli_of(p, law=laws.linear(K_n=k_n, K_t=k_t)).results[0].isotropic
+    assert abs(uniform["kappa"] / probe["K"] - 1) > 0.03

@@ -72,10 +72,11 @@ def krylov_sweep(problems, alphas, *, tol=1e-13, max_dim=1000):
     reg = problems[0].regime(alphas[0])
     mech = reg.mechanisms
     b0 = np.concatenate([np.stack([p.bA + p.forces[p.free], p.bB], axis=1)[reg.active] for p in problems], axis=1)
-    if mech.count:
+    strict = problems[0].strict_modes(mech)  # a pre-stressed packing's other modes are held (Problem.prestressed)
+    if strict.count:
         for k, p in enumerate(problems):
             for a in alphas:
-                p.check_excitation(mech, b0[:, 2 * k] + a * b0[:, 2 * k + 1])
+                p.check_excitation(strict, b0[:, 2 * k] + a * b0[:, 2 * k + 1])
     bk = b0[reg.kept]
     if len(bk) == 0 or not np.any(bk):  # nothing to solve for
         return [[p.solution_from(reg, a, np.zeros(len(bk)), solver="krylov", krylov_dimension=0) for a in alphas]

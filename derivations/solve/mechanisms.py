@@ -27,7 +27,7 @@ from sympy.polys.matrices import DomainMatrix
 
 from .pardiso import Factor, FactorisationError, one_blas_thread, upper
 
-__all__ = ["DENSE_LIMIT", "MECHANISM_TOLERANCE", "Mechanisms", "exact_mechanisms", "exact_null_space",
+__all__ = ["DENSE_LIMIT", "MECHANISM_TOLERANCE", "NEGATIVE_LIMIT", "Mechanisms", "exact_mechanisms", "exact_null_space",
            "find_mechanisms", "null_space"]
 
 #: Eigenvalues below this fraction of the largest diagonal entry are zero-energy modes.
@@ -58,6 +58,28 @@ class Mechanisms:
     free: np.ndarray
     trivial: str = ""
     probed: bool = True  # False: not searched for (the multigrid solver needs no factorisation and finds none)
+    stiffness: np.ndarray = None  # v^T K v / max K_ii of each basis mode (sparse solver); < 0: negative stiffness
+
+    def exact(self):
+        """The modes that are zero-energy modes to round-off (|v^T K v| <= 1e-12 of the largest diagonal stiffness),
+        as ``Mechanisms``: all of them unless a pre-stress has given some a small stiffness of either sign.
+
+        >>> import numpy as np, scipy.sparse as sp
+        >>> find_mechanisms(sp.csr_matrix(np.diag([1.0, 0.0, 1e-11])), free=np.arange(3), negative=True).exact().count
+        1
+        """
+        if self.stiffness is None:
+            return self
+        keep = np.abs(self.stiffness) <= 1e-12
+        return Mechanisms(self.basis[:, keep], self.local[:, keep], self.pivots[keep], self.free, self.trivial,
+                          self.probed, self.stiffness[keep])
+
+    @property
+    def negative(self):
+        """How many modes have negative stiffness (a pre-stressed packing's unstable modes, ``find_mechanisms``)."""
+        if self.stiffness is None:
+            return 0
+        return int(np.sum(self.stiffness < -MECHANISM_TOLERANCE))
 
     @property
     def count(self):
@@ -120,6 +142,10 @@ class Mechanisms:
             spins = len(self.spins(contacts))
             text = (f"{self.count} zero-energy modes: {spins} one-contact spheres spinning about their contact normal"
                     f", {self.count - spins} other")
+        if self.negative:
+            text += (f"; {self.negative} of them of negative stiffness (the pre-stress; the lowest "
+                     f"{float(self.stiffness.min()):.3g} of the largest diagonal stiffness), held as the others: one dof "
+                     "of each fixed")
         return text + (f"; besides, {self.trivial}" if self.trivial else "")
 
 
@@ -164,7 +190,7 @@ def exact_mechanisms(C_free, free, *, rotation_scale=1):
 
 
 # ---------------------------------------------------------------- numerical
-def _subspace_modes(K, shift, tol, scale):
+def _subspace_modes(K, shift, tol, scale, negative=False):
     """Zero modes of K by subspace iteration with a PARDISO factorisation of K + shift I.
 
     Returns (basis of the modes, factor); the factor is None when the
@@ -192,7 +218,7 @@ def _subspace_modes(K, shift, tol, scale):
             rank = g > 1e-12 * g.max()
             X = X @ (W[:, rank] / np.sqrt(g[rank]))
             lam, V = np.linalg.eigh(X.T @ (K @ X))  # Rayleigh-Ritz: upper bounds of the smallest eigenvalues
-            if not lam[0] >= -tol * scale:  # an upper bound below zero: K has a negative eigenvalue (NaN fails too)
+            if not (negative or lam[0] >= -tol * scale):  # an upper bound below zero: K has a negative eigenvalue (NaN fails too)
                 raise ValueError(f"the stiffness probed for mechanisms has an eigenvalue at most {lam[0]:.3g} (largest "
                                  f"diagonal {scale:.3g}): it is not positive semidefinite, so the equilibrium is "
                                  "unstable (a buckling mode)")
@@ -206,8 +232,12 @@ def _subspace_modes(K, shift, tol, scale):
     return (X @ V)[:, zero], factor
 
 
+#: The largest shift, as a fraction of the largest diagonal entry, with which negative modes are looked for.
+NEGATIVE_LIMIT = 1e-3
+
+
 @one_blas_thread
-def null_space(K, *, tol=MECHANISM_TOLERANCE, keep=None):
+def null_space(K, *, tol=MECHANISM_TOLERANCE, keep=None, negative=False):
     """Orthonormal basis of the null space of a symmetric positive semidefinite sparse K.
 
     Dense eigenvalues up to ``DENSE_LIMIT`` dofs; beyond, subspace iteration
@@ -216,6 +246,10 @@ def null_space(K, *, tol=MECHANISM_TOLERANCE, keep=None):
     that ``Factor`` is handed over as ``keep['factor']`` (the caller owns and
     frees it) and serves the solves that follow. Otherwise the modes are found
     by shift-invert on K + s I, s = 1e-7 of the largest diagonal entry.
+    ``negative``: K may have eigenvalues below zero (a pre-stressed packing):
+    their modes are returned with the zero ones, the shift raised (by tens, up
+    to ``NEGATIVE_LIMIT``) until K + s I is positive definite; beyond that the
+    equilibrium is unstable and a ValueError says so.
 
     >>> import scipy.sparse as sp
     >>> null_space(sp.csr_matrix(np.array([[1.0, -1.0], [-1.0, 1.0]]))).shape
@@ -229,7 +263,7 @@ def null_space(K, *, tol=MECHANISM_TOLERANCE, keep=None):
         return np.eye(n)
     if n <= DENSE_LIMIT:
         values, vectors = np.linalg.eigh(K.toarray())
-        if values[0] < -tol * scale:
+        if values[0] < -NEGATIVE_LIMIT * scale or (not negative and values[0] < -tol * scale):
             raise ValueError(f"the stiffness probed for mechanisms has a negative eigenvalue {values[0]:.3g} (largest "
                              f"diagonal {scale:.3g}): it is not positive semidefinite, so the equilibrium is unstable "
                              "(a buckling mode)")
@@ -241,9 +275,13 @@ def null_space(K, *, tol=MECHANISM_TOLERANCE, keep=None):
             return basis
         if factor is not None:
             factor.free()
-    basis, factor = _subspace_modes(K, 1e-7 * scale, tol, scale)
+    shift = 1e-7 * scale
+    basis, factor = _subspace_modes(K, shift, tol, scale, negative)
+    while factor is None and negative and shift < NEGATIVE_LIMIT * scale:
+        shift *= 10
+        basis, factor = _subspace_modes(K, shift, tol, scale, negative)
     if factor is None:
-        raise ValueError(f"the stiffness probed for mechanisms, shifted by s = {1e-7 * scale:.3g}, is not positive "
+        raise ValueError(f"the stiffness probed for mechanisms, shifted by s = {shift:.3g}, is not positive "
                          "definite (PARDISO's Cholesky factorisation fails): the stiffness has a negative eigenvalue, "
                          "so the equilibrium is unstable (a buckling mode)")
     factor.free()
@@ -255,8 +293,12 @@ def null_space(K, *, tol=MECHANISM_TOLERANCE, keep=None):
     return basis
 
 
-def find_mechanisms(K, free, *, trivial="", keep=None):
+def find_mechanisms(K, free, *, trivial="", keep=None, negative=False):
     """The zero-energy modes of K (on the free dofs ``free``), with one pivot dof per mode to hold at zero.
+
+    ``negative``: K may be indefinite (a pre-stressed packing, ``null_space``):
+    its modes of negative stiffness are found with the zero ones, and each
+    mode's stiffness v^T K v is recorded (``Mechanisms.stiffness``).
 
     >>> import scipy.sparse as sp
     >>> m = find_mechanisms(sp.csr_matrix(np.array([[1.0, -1.0], [-1.0, 1.0]])), free=np.array([3, 4]))
@@ -269,11 +311,12 @@ def find_mechanisms(K, free, *, trivial="", keep=None):
     free = np.asarray(free)
     if free.shape != (K.shape[0],):
         raise ValueError(f"free has shape {free.shape}: one global dof index per row of K, ({K.shape[0]},)")
-    N = null_space(K, keep=keep)
+    N = null_space(K, keep=keep, negative=negative)
     if N.shape[1] == 0:
-        return Mechanisms(N, N, np.zeros(0, int), free, trivial)
+        return Mechanisms(N, N, np.zeros(0, int), free, trivial, stiffness=np.zeros(0))
     _, _, piv = scipy.linalg.qr(N.T, mode="economic", pivoting=True)
     pivots = np.sort(piv[: N.shape[1]])
     local = N @ np.linalg.inv(N[pivots, :])
     local[np.abs(local) < 1e-12] = 0.0
-    return Mechanisms(N, local, pivots, free, trivial)
+    stiffness = np.einsum("ik,ik->k", N, K @ N) / float(np.abs(K.diagonal()).max())
+    return Mechanisms(N, local, pivots, free, trivial, stiffness=stiffness)

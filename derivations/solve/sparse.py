@@ -50,7 +50,7 @@ class Regime:
     (11, '27 rotation dofs carry no stiffness at alpha = 0 (set to zero)')
     """
 
-    def __init__(self, A, B, free, rotations_dropped):
+    def __init__(self, A, B, free, rotations_dropped, *, negative=False):
         self.free = np.asarray(free)
         self.rotations_dropped = rotations_dropped
         use = np.ones(len(free), bool)
@@ -64,7 +64,8 @@ class Regime:
             probe.data = A_a.data + B_a.data
         trivial = f"{int((~use).sum())} rotation dofs carry no stiffness at alpha = 0 (set to zero)" if rotations_dropped else ""
         probe_factor = {}
-        self.mechanisms = find_mechanisms(probe, self.free[self.active], trivial=trivial, keep=probe_factor)
+        self.mechanisms = find_mechanisms(probe, self.free[self.active], trivial=trivial, keep=probe_factor,
+                                          negative=negative)
         keep = np.ones(len(self.active), bool)
         keep[self.mechanisms.pivots] = False
         self.kept = np.where(keep)[0]  # positions in active
@@ -218,7 +219,8 @@ class Problem:
     def regime(self, alpha):
         key = "alpha>0" if alpha > 0 else "alpha=0"
         if key not in self._regimes:
-            self._regimes[key] = Regime(self.A_ff, self.B_ff, self.free, rotations_dropped=(alpha == 0))
+            self._regimes[key] = Regime(self.A_ff, self.B_ff, self.free, rotations_dropped=(alpha == 0),
+                                        negative=self.assembly.geometric is not None)
         return self._regimes[key]
 
     def mechanisms(self, alpha=1.0):
@@ -236,8 +238,9 @@ class Problem:
                              "rotation dof) has no equilibrium")
         b = (self.bA + alpha * self.bB + self.forces[self.free])[reg.active]
         mech = reg.mechanisms
-        if mech.count:
-            self.check_excitation(mech, b)
+        strict = self.strict_modes(mech)
+        if strict.count:
+            self.check_excitation(strict, b)
         reg.factorise(alpha)
         return self.solution_from(reg, alpha, reg.solve(b[reg.kept]), solver="direct")
 
@@ -247,11 +250,14 @@ class Problem:
         mech = reg.mechanisms
         x_active = np.zeros(len(reg.active))
         x_active[reg.kept] = x_kept
-        if mech.count:
-            x_active -= mech.basis @ (mech.basis.T @ x_active)
+        exact = self.strict_modes(mech)
+        if exact.count:
+            x_active -= exact.basis @ (exact.basis.T @ x_active)
         x_free = np.zeros(len(self.free))
         x_free[reg.active] = x_active
-        return self.solution_with(alpha, x_free, mech, checked=reg.active, **diagnostics)
+        supports = np.setdiff1d(mech.pivots, exact.pivots)  # the pre-stress's held modes: their pivots are supports
+        checked = np.delete(reg.active, supports) if len(supports) else reg.active
+        return self.solution_with(alpha, x_free, mech, checked=checked, **diagnostics)
 
     def solution_with(self, alpha, x_free, mechanisms, *, checked=None, allowed=None, **diagnostics):
         """The solution whose free dofs are x_free: its equilibrium checked on the free dofs (``checked``: positions
@@ -304,6 +310,28 @@ class Problem:
             self.free_memory()  # its own factorisations, if any, are replaced
             self._regimes = other._regimes
         self.A_ff, self.B_ff = other.A_ff, other.B_ff  # the same free blocks: one copy in memory, not one per load
+
+    @property
+    def prestressed(self):
+        """True when the assembly has a geometric stiffness (a pre-stressed packing).
+
+        The geometric stiffness turns some of the springs' zero-energy modes (a
+        sphere held by two contacts turning about the axis through them, a
+        sphere rolling on its neighbours) into modes of slightly negative or
+        positive stiffness that the load's geometric part pushes: their
+        response would be unbounded, or a buckling. The solver then holds one
+        dof of each such mode fixed (its pivot: a support on one dof of the
+        mode, whose reaction the load's push on the mode is) and neither
+        projects the solution off the modes nor refuses a load along one; the
+        modes are reported (``Mechanisms.negative``). The exact zero-energy
+        modes (``Mechanisms.exact``: a spin, which the pre-stress does not
+        touch) keep the strict check, with or without a geometric stiffness."""
+        return self.assembly.geometric is not None
+
+    def strict_modes(self, mech):
+        """The modes a load must not excite: every mode, or for a pre-stressed assembly the exact ones
+        (``Mechanisms.exact``; ``prestressed`` says why)."""
+        return mech.exact() if self.prestressed else mech
 
     def check_excitation(self, mech, b):
         """ValueError naming the mode if the load b (on the active free dofs) has a component along a mechanism."""
