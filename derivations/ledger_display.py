@@ -20,7 +20,8 @@ from .show import PlainText, latex, latex_text, plain, table_cell
 from .symbols import NAMESPACE
 
 __all__ = ["Check", "Checks", "Unchecked", "checks", "format_value", "latex_value", "latex_text", "escape_markdown",
-           "claim_target", "claim_link", "badge", "STATUS_BADGES"]
+           "claim_target", "claim_link", "badge", "STATUS_BADGES", "statement_markdown", "reason_markdown", "truth_markdown",
+           "value_markdown", "stacking_table", "reasons_markdown", "STACKING_TABLE"]
 
 # sphinx-design badge roles; "not reproducible here" is muted (grey): the theme's secondary (white on
 # light orange) fails the contrast check of an accessibility audit (axe-core color-contrast, serious)
@@ -64,6 +65,52 @@ def _latex_statement(text):
         return r";\quad ".join(parts)
     except ValueError:
         return rf"\text{{{latex_text(text)}}}"
+
+
+def statement_markdown(claim):
+    """A claim's statement as MyST: its typeset form (``statement_tex``) where the ledger gives one, else the text.
+
+    >>> from derivations.paper import claim
+    >>> statement_markdown(claim("eq3-sc-C1"))
+    'SC without rotation: $C_1 = K_n/(2R)$'
+    >>> statement_markdown(claim("count-bcc-cell"))
+    'A single BCC elementary cell holds 9 spheres (8 corner spheres and 1 body-centred sphere)'
+    """
+    return claim.statement_tex or escape_markdown(claim.statement)
+
+
+def reason_markdown(claim):
+    """A claim's reason as MyST: its typeset form (``reason_tex``) where the ledger gives one, else the text.
+
+    >>> from derivations.paper import claim
+    >>> print(reason_markdown(claim("eq7-bcc-C2")))
+    checked at the $\\xi$ read off $F_{11}$ ($0$), a force $C_2$ is not computed from
+    """
+    return claim.reason_tex or escape_markdown(claim.reason)
+
+
+def truth_markdown(value):
+    """Whether a statement holds, in words: a claim stated as true is shown as "holds", never as ``true``.
+
+    >>> truth_markdown(True), truth_markdown(False)
+    ('holds', 'does not hold')
+    """
+    return "holds" if value else "does not hold"
+
+
+def _is_truth(value):
+    import numpy
+
+    return isinstance(value, (bool, numpy.bool_, sympy.logic.boolalg.BooleanAtom))
+
+
+def value_markdown(value):
+    """A stated or computed value as MyST: typeset maths, or for a truth value the words of :func:`truth_markdown`.
+
+    >>> print(value_markdown(sympy.Rational(1, 2)), value_markdown(True))
+    $\\frac{1}{2}$ holds
+    """
+    return truth_markdown(bool(value)) if _is_truth(value) else f"${latex_value(value)}$"
 
 
 def latex_value(value):
@@ -146,13 +193,13 @@ class Check(PlainText):
         return f"{self.line()}: {verdict}"
 
     def latex_cells(self):
-        """(stated, computed) as inline-maths MyST strings."""
-        stated = f"${latex_value(self.claim.value)}$"
+        """(stated, computed) as MyST strings: inline maths, or for a statement that holds or not, words."""
+        stated = value_markdown(self.claim.value)
         if self.given:
             stated += " with " + ", ".join(
                 f"${sympy.latex(NAMESPACE.get(str(k), sympy.Symbol(str(k))))} = {latex_value(sympy.sympify(v))}$"
                 for k, v in self.given)
-        return stated, f"${latex_value(self.computed)}$"
+        return stated, value_markdown(self.computed)
 
     def badge(self):
         return badge(self.status)
@@ -165,7 +212,7 @@ class Check(PlainText):
         text = (f"{self.badge()} **{self.link()}** ({escape_markdown(self.claim.where)})\n"
                 f": stated {stated}, computed {computed}")
         if self.status != "reproduced":
-            text += f"\n\n  *Why:* {escape_markdown(self.claim.reason)}"
+            text += f"\n\n  *Why:* {reason_markdown(self.claim)}"
         return text
 
     def _repr_html_(self):
@@ -175,6 +222,47 @@ class Check(PlainText):
         return (f'<div class="claim-check"><strong>{self.status}</strong> <code>{self.claim.id}</code> '
                 f"({html.escape(self.claim.where)}): stated {to_html(stated)}, computed {to_html(computed)}"
                 f"{reason}</div>")
+
+
+#: The class of a table that stacks its cells at phone width (book/_static/book.css): each row becomes a block,
+#: each cell a line labelled by its column.
+STACKING_TABLE = "stacking-table"
+
+
+def stacking_table(markdown_table, *, kind="checks"):
+    """A MyST table wrapped so that at phone width each row stacks, its cells one under the other (book.css).
+
+    >>> print(stacking_table("| a |\\n|---|\\n| 1 |"))
+    :::{container} stacking-table stacking-checks
+    | a |
+    |---|
+    | 1 |
+    :::
+    """
+    return f":::{{container}} {STACKING_TABLE} stacking-{kind}\n{markdown_table}\n:::"
+
+
+def reasons_markdown(entries):
+    """The reasons of the claims not reproduced among ``entries``, as a MyST list: a reason shared by several
+    claims is given once, with all their ids ("" if every claim is reproduced).
+
+    >>> from derivations.paper import claim
+    >>> print(reasons_markdown([claim("eq20-slope"), claim("eq20-intercept"), claim("count-fcc-cell")]))  # doctest: +ELLIPSIS
+    <BLANKLINE>
+    <BLANKLINE>
+    - **eq20-slope**, **eq20-intercept** differ: the line through ...
+    """
+    groups = {}
+    for c in entries:
+        if c.status != "reproduced":
+            groups.setdefault((c.status, reason_markdown(c)), []).append(c.id)
+    if not groups:
+        return ""
+    lines = []
+    for (status, reason), ids in groups.items():
+        verb = status if len(ids) == 1 else {"differs": "differ"}.get(status, status)
+        lines.append(f"- {', '.join(f'**{i}**' for i in ids)} {verb}: {reason}")
+    return "\n\n" + "\n".join(lines)
 
 
 @dataclass(frozen=True, repr=False)
@@ -198,9 +286,7 @@ class Checks(PlainText):
             stated, computed = c.latex_cells()
             cells = [c.badge(), c.link(), escape_markdown(c.claim.where), table_cell(stated), table_cell(computed)]
             rows.append("| " + " | ".join(cells) + " |")
-        reasons = [f"- **{c.claim.id}** {c.status}: {escape_markdown(c.claim.reason)}" for c in self.items
-                   if c.status != "reproduced"]
-        return "\n".join(rows) + ("\n\n" + "\n".join(reasons) if reasons else "")
+        return stacking_table("\n".join(rows)) + reasons_markdown([c.claim for c in self.items])
 
     def _repr_html_(self):
         return "".join(c._repr_html_() for c in self.items)
@@ -228,7 +314,7 @@ class Unchecked(PlainText):
     page a table like that of :class:`Checks`, each claim linked to its ledger entry.
 
     >>> from derivations.ledger import unchecked
-    >>> unchecked("s4-jenkins-70")._repr_markdown_().splitlines()[2].startswith("| {bdg-muted}")
+    >>> unchecked("s4-jenkins-70")._repr_markdown_().splitlines()[3].startswith("| {bdg-muted}")
     True
     """
 
@@ -240,5 +326,5 @@ class Unchecked(PlainText):
     def _repr_markdown_(self):
         rows = ["| status | claim | where | stated | why not checked |", "|---|---|---|---|---|"]
         rows += [f"| {badge(c.status)} | {claim_link(c.id)} | {escape_markdown(c.where)} "
-                 f"| {table_cell(f'${latex_value(c.value)}$')} | {escape_markdown(c.reason)} |" for c in self.claims]
-        return "\n".join(rows)
+                 f"| {table_cell(value_markdown(c.value))} | {table_cell(reason_markdown(c))} |" for c in self.claims]
+        return stacking_table("\n".join(rows), kind="unchecked")

@@ -16,7 +16,8 @@ from pathlib import Path
 
 from .ledger import (ROOT, STATUSES, chapter_title, claim, claims, compute, computed_values, csv_table, json_text,
                      status_counts)
-from .ledger_display import Check, badge, claim_target, escape_markdown, latex_value
+from .ledger_display import (Check, badge, claim_link, claim_target, escape_markdown, latex_value, reason_markdown, stacking_table,
+                             statement_markdown, value_markdown)
 from . import validate
 from .show import table_cell
 
@@ -24,26 +25,47 @@ __all__ = ["GROUPS", "ClaimGroup", "claim_group", "claim_groups", "chapter_refer
            "group_markdown", "summary_markdown", "markdown_table", "page_values", "write_downloads", "VALUES_ENV"]
 
 
-def markdown_table(*, statuses=STATUSES, literature=True):
-    """The claims with these statuses as a MyST table (the errata page): the claim, its stated value typeset,
-    a status badge with the reason, and the chapter that checks it, by its title.
+def markdown_table(*, statuses=STATUSES, literature=True, values=None):
+    """The claims with these statuses as a MyST table (the errata page): the claim and its statement, the stated
+    and the computed value typeset, a status badge with the reason, and the chapter that checks it, by its title.
+
+    A reason that several claims share (the four numbers of Eq. (20)) is written out at the first of them; the
+    others point to it. ``values``: what :func:`computed_values` returned for these claims (by default each is
+    computed here); a claim the package does not compute shows "not computed". At phone width the table stacks
+    (:func:`ledger_display.stacking_table`).
 
     ``literature=False`` leaves out the published statements beyond the paper (the ``literature`` group,
     ``lit-`` ids): the paper's errata are the paper's claims only.
 
-    >>> markdown_table(statuses=("differs",)).splitlines()[0]
-    '| claim | stated | status | checked in |'
-    >>> "lit-" in markdown_table(statuses=("differs",), literature=False)
+    >>> from derivations.claims import REGISTRY
+    >>> zeros = {i: (0, None) for i in REGISTRY}
+    >>> markdown_table(statuses=("differs",), values=zeros).splitlines()[1]
+    '| claim | stated | computed | status | checked in |'
+    >>> "lit-" in markdown_table(statuses=("differs",), literature=False, values=zeros)
     False
     """
-    lines = ["| claim | stated | status | checked in |", "|---|---|---|---|"]
+    from .claims import REGISTRY
+
     shown = [c for c in claims().values() if c.status in statuses and (literature or claim_group(c.id) != "literature")]
+    if values is None:
+        values = computed_values(ids=[c.id for c in shown if c.id in REGISTRY])
+    lines = ["| claim | stated | computed | status | checked in |", "|---|---|---|---|---|"]
+    first_with = {}
     for c in shown:
-        status = badge(c.status) + (f" {escape_markdown(c.reason)}" if c.reason else "")
-        claim_text = f"**`{c.id}`** ({escape_markdown(c.where)}): {escape_markdown(c.statement)}"
-        cells = [claim_text, table_cell(f"${latex_value(c.value)}$"), status, chapter_reference(c)]
-        lines.append("| " + " | ".join(cells) + " |")
-    return "\n".join(lines)
+        if c.id in REGISTRY:
+            value, given = values[c.id]
+            stated, computed = (table_cell(t) for t in Check.of(c, value, given).latex_cells())
+        else:
+            stated, computed = table_cell(value_markdown(c.value)), "not computed here"
+        reason = reason_markdown(c) if c.reason else ""
+        if reason and reason in first_with:
+            reason = f"the same reason as {claim_link(first_with[reason])}, above"
+        elif reason:
+            first_with[reason] = c.id
+        status = badge(c.status) + (f" {table_cell(reason)}" if reason else "")
+        claim_text = f"**`{c.id}`** ({escape_markdown(c.where)}): {table_cell(statement_markdown(c))}"
+        lines.append("| " + " | ".join([claim_text, stated, computed, status, chapter_reference(c)]) + " |")
+    return stacking_table("\n".join(lines), kind="errata")
 
 
 # The ledger page's sections, in the paper's order: (key, heading, rule on the claim id).
@@ -195,7 +217,7 @@ def _values_markdown(entry, computed):
     """The stated and computed values of a claim block, typeset, and whether they are display maths: beside
     each other on one line (which wraps on a phone), or, when either is a long formula, one above the other."""
     if computed is None:
-        stated, computed_text = f"${latex_value(entry.value)}$", "not computed here"
+        stated, computed_text = value_markdown(entry.value), "not computed here"
     else:
         value, given = computed
         stated, computed_text = Check.of(entry, value, given).latex_cells()
@@ -244,7 +266,7 @@ def claim_markdown(claim_id, *, values=None):
         ":margin: 0 2 0 0",
         "",
         f"{anchor}{badge(entry.status)} **`{entry.id}`** · *{escape_markdown(entry.where)}*\\",
-        escape_markdown(entry.statement),
+        statement_markdown(entry),
         "",
     ]
     checked = f"checked in {chapter_reference(entry)}"
@@ -255,7 +277,7 @@ def claim_markdown(claim_id, *, values=None):
         lines += [shown[0] + (f" · {tolerance}" if tolerance else "") + "\\", checked, ""]
     if entry.reason:  # why it is not reproduced, or (reproduced) the criterion a threshold of ours sets
         label = "Criterion" if entry.status == "reproduced" else "Why"
-        lines += [f"*{label}:* {escape_markdown(entry.reason)}", ""]
+        lines += [f"*{label}:* {reason_markdown(entry)}", ""]
     lines += ["::::", ""]
     return "\n".join(lines)
 

@@ -35,7 +35,7 @@ import yaml
 from .exact_text import parse
 from .validate import InvalidFile
 
-__all__ = ["CLAIMS_FILE", "END_MARKER", "FIELDS", "KINDS", "STATUSES", "CHECKED_STATUSES", "Claim", "claim", "claims",
+__all__ = ["CLAIMS_FILE", "END_MARKER", "FIELDS", "OPTIONAL_FIELDS", "KINDS", "STATUSES", "CHECKED_STATUSES", "Claim", "claim", "claims",
            "end_marker", "read_yaml"]
 
 CLAIMS_FILE = Path(__file__).with_name("data") / "claims.yaml"
@@ -50,6 +50,10 @@ STATUSES = ("reproduced", "by construction", "differs", "not reproducible here",
 CHECKED_STATUSES = ("reproduced", "by construction", "differs")
 KINDS = ("exact", "number", "count", "claim")
 FIELDS = ("id", "where", "statement", "kind", "stated", "tolerance", "status", "reason", "notebook")
+#: Optional fields, each written right after the field it typesets: the same text as MyST Markdown with its
+#: mathematics in ``$...$`` (``statement: C1 = (K_n + K_t)/(sqrt(2) R)``, ``statement_tex: $C_1 = ...$``), which the
+#: book shows in place of the plain text; the plain ``statement`` and ``reason`` stay what the command line prints.
+OPTIONAL_FIELDS = {"statement_tex": "statement", "reason_tex": "reason"}
 #: The last line of the file: ``# end of the ledger: N entries`` (N the number of entries).
 END_MARKER = re.compile(r"# end of the ledger: (\d+) entries")
 
@@ -81,6 +85,8 @@ class Claim:
     status: str
     reason: str
     notebook: str
+    statement_tex: str = ""  # optional: the statement as MyST with its mathematics typeset ("" if plain text serves)
+    reason_tex: str = ""     # optional: the reason, likewise
 
     @property
     def value(self):
@@ -253,8 +259,11 @@ def _entry_problem(entry, position, seen):
         return f"entry {position} is a {type(entry).__name__}, not a mapping with the keys {FIELDS}"
     name = f"entry {position} ({entry.get('id')!r})"
     keys = tuple(entry)
-    if keys != FIELDS:
-        return f"{name} has keys {keys}; expected {FIELDS}, in that order"
+    expected = tuple(k for field in FIELDS
+                     for k in (field, *(o for o, after in OPTIONAL_FIELDS.items() if after == field and o in entry)))
+    if keys != expected:
+        return (f"{name} has keys {keys}; expected {FIELDS}, in that order (optionally "
+                + ", ".join(f"{o} right after {after}" for o, after in OPTIONAL_FIELDS.items()) + ")")
     if not (isinstance(entry["id"], str) and re.fullmatch(r"[A-Za-z0-9-]+", entry["id"])):
         return f"{name}: id must be text of letters, digits and hyphens"
     if entry["id"] in seen:
@@ -262,6 +271,15 @@ def _entry_problem(entry, position, seen):
     for field in ("where", "statement", "notebook"):
         if not (isinstance(entry[field], str) and entry[field].strip()):
             return f"{name}: {field} must be non-empty text, got {entry[field]!r}"
+    for field in OPTIONAL_FIELDS:
+        if field in entry:
+            text = entry[field]
+            if not (isinstance(text, str) and text.strip()):
+                return f"{name}: {field} must be non-empty text (MyST with $...$ maths), got {text!r}"
+            if len(re.findall(r"(?<!\\)\$", text)) % 2:
+                return f"{name}: {field} has an unmatched $ (maths opens and closes with $): {text!r}"
+            if field == "reason_tex" and not entry["reason"].strip():
+                return f"{name}: reason_tex typesets the reason, which is empty"
     if not isinstance(entry["reason"], str):
         return f"{name}: reason must be text ('' for none), got {entry['reason']!r}"
     if not re.fullmatch(r"notebooks/\d\d-[A-Za-z0-9-]+\.ipynb", entry["notebook"]):

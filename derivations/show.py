@@ -18,7 +18,7 @@ from dataclasses import dataclass
 import sympy
 
 __all__ = ["PlainText", "Text", "Code", "Equations", "Table", "Panels", "Interactive", "text", "code", "eq", "equations", "table",
-           "panels", "interactive", "number", "latex", "latex_text", "plain", "table_cell"]
+           "panels", "interactive", "number", "latex", "latex_text", "plain", "table_cell", "truth"]
 
 
 class PlainText:
@@ -60,14 +60,32 @@ def latex_text(text):
     return "".join(_LATEX_TEXT_SPECIAL.get(ch, ch) for ch in str(text))
 
 
+def truth(value):
+    """A truth value in words, as a property that holds or not reads: ``yes`` or ``no`` (never ``true``/``false``).
+
+    >>> truth(True), truth(False)
+    ('yes', 'no')
+    """
+    return "yes" if value else "no"
+
+
+def _is_truth(value):
+    import numpy
+
+    return isinstance(value, (bool, numpy.bool_, sympy.logic.boolalg.BooleanAtom))
+
+
 def latex(value, *, digits=6):
-    """A value as LaTeX: sympy typeset, floats to ``digits`` significant figures, words and truth values as text.
+    """A value as LaTeX: sympy typeset, floats to ``digits`` significant figures, words as text, a truth value
+    as the word ``yes`` or ``no``.
 
     >>> print(latex(sympy.Rational(11, 15)), latex(2.5e-7), latex(True), latex("a_b"))
-    \\frac{11}{15} 2.5 \\times 10^{-7} \\text{true} \\text{a\\_b}
+    \\frac{11}{15} 2.5 \\times 10^{-7} \\text{yes} \\text{a\\_b}
     """
-    if isinstance(value, bool) or value is None:
-        return rf"\text{{{str(value).lower()}}}"
+    if _is_truth(value):
+        return rf"\text{{{truth(bool(value))}}}"
+    if value is None:
+        return r"\text{none}"
     if isinstance(value, float):
         mantissa, _, exponent = f"{value:.{digits}g}".partition("e")
         return mantissa + (rf" \times 10^{{{int(exponent)}}}" if exponent else "")
@@ -80,7 +98,7 @@ def latex(value, *, digits=6):
     except (sympy.SympifyError, TypeError):
         return rf"\text{{{latex_text(value)}}}"
     if expression in (sympy.true, sympy.false):
-        return rf"\text{{{str(bool(expression)).lower()}}}"
+        return rf"\text{{{truth(bool(expression))}}}"
     if isinstance(expression, sympy.Float):
         return latex(float(expression), digits=digits)
     return sympy.latex(expression)
@@ -229,6 +247,8 @@ class Table(PlainText):
     digits: int = 6
 
     def _cell_markdown(self, value):
+        if _is_truth(value):  # a property that holds or not: a word, not maths
+            return truth(bool(value))
         return table_cell(value if isinstance(value, str) else f"${latex(value, digits=self.digits)}$")
 
     def __str__(self):
