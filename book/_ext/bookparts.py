@@ -9,11 +9,21 @@ Loaded by `_config.yml` (`sphinx: local_extensions: {bookparts: book/_ext}`). It
   (`eq-4-star` -> "4*", `eq-a2-star` -> "A.2*"). Any other label is a build warning
   that names it (and the equation is shown as "(?)"). LaTeX gets `\\tag{5}`.
   Sphinx's own serial numbers are switched off (`math_numfig = False`).
-* **Figures.** A figure named `fig-paper-<N>` or `fig-paper-<N>-<suffix>` is numbered
-  "<N> (redrawn)": caption "Fig. 3 (redrawn) ...", {numref} "Fig. 3 (redrawn)". Every
-  other figure of the document `notebooks/NN-...` is "NN.k", k counting that document's
-  other figures in order ("6.1"). In documents outside notebooks/ it is "k". Tables,
-  code blocks and the other enumerated directives follow the "NN.k" rule too.
+* **Figures, one numbering.** A figure named `fig-paper-<N>` or `fig-paper-<N>-<suffix>` (`fig-paper-a<N>`
+  for Appendix A's Fig. A<N>)
+  that is the book's only redrawing of the paper's Fig. N is numbered "<N> (redrawn)":
+  caption "Fig. 4 (redrawn) ...", {numref} "Fig. 4 (redrawn)". Every other figure of the
+  document `notebooks/NN-...` is "NN.k", k counting that document's other figures in
+  order ("6.1"), and so is a paper figure that two figures redraw (its caption says "after
+  the paper's Fig. N"): no number is given twice (a build warning otherwise). In documents
+  outside notebooks/ it is "k". Tables, code blocks and the other enumerated directives
+  follow the "NN.k" rule too.
+* **The download menu** links the book's PDF (`granular-rotation-book.pdf`, built by
+  `scripts/build-pdf.sh` and copied beside the HTML); the theme's print button stays as
+  "print this page". The landing page's tab title is the book's title once.
+* **The ledger page** gets its filter script (`_static/ledger-filter.js`).
+* **The PDF's solutions** are printed in an appendix at the end ("Solutions to the exercises"),
+  not under each exercise (the HTML folds them there).
 * **Exercises** (sphinx-exercise) are "Exercise NN.k", counted per chapter.
 * **Provenance** under every page (footer): the git commit, the build date (UTC) and the
   command that reruns the page.
@@ -46,7 +56,7 @@ logger = logging.getLogger(__name__)
 # ---------------------------------------------------------------------------- label rules
 
 EQUATION_LABEL = re.compile(r"^eq-(a?)([0-9]+)(?:-([A-Za-z0-9][A-Za-z0-9-]*))?$")
-PAPER_FIGURE = re.compile(r"^fig-paper-([0-9]+)(?:-[A-Za-z0-9][A-Za-z0-9-]*)?$")
+PAPER_FIGURE = re.compile(r"^fig-paper-(a?)([0-9]+)(?:-[A-Za-z0-9][A-Za-z0-9-]*)?$")
 CHAPTER_DOC = re.compile(r"^notebooks/([0-9]+)-")
 # myst-parser labels an unstarred amsmath environment (\begin{align} ... written without $$)
 # with a random uuid4, so that Sphinx numbers it; the book gives such displays no number
@@ -65,9 +75,9 @@ def paper_equation_number(label: str) -> str | None:
 
 
 def paper_figure_number(name: str) -> str | None:
-    """fig-paper-3, fig-paper-3-left -> "3 (redrawn)"; other names -> None."""
+    """fig-paper-3, fig-paper-3-left -> "3 (redrawn)"; fig-paper-a1 -> "A1 (redrawn)" (Appendix A); other names -> None."""
     match = PAPER_FIGURE.match(name)
-    return f"{int(match.group(1))} (redrawn)" if match else None
+    return f"{'A' if match.group(1) else ''}{int(match.group(2))} (redrawn)" if match else None
 
 
 def chapter_number(docname: str) -> str | None:
@@ -137,9 +147,30 @@ def latex_depart_math_block(self, node):
 
 # ---------------------------------------------------------------------------- figures, exercises
 
+def redrawn_more_than_once(toc_fignumbers):
+    """The paper's figure numbers that more than one figure of the book redraws (``fig-paper-<N>...`` names)."""
+    seen = {}
+    for by_type in toc_fignumbers.values():
+        for node_id in by_type.get("figure", {}):
+            number = paper_figure_number(node_id)
+            if number:
+                seen[number] = seen.get(number, 0) + 1
+    return {number for number, count in seen.items() if count > 1}
+
+
 def renumber(app, env):
-    """Rewrite the numbers Sphinx's toctree collector gave (it runs at the default priority)."""
-    for docname, by_type in env.toc_fignumbers.items():
+    """Rewrite the numbers Sphinx's toctree collector gave (it runs at the default priority).
+
+    One numbering for the whole book: a figure that redraws one of the paper's, and is the only one to redraw
+    it, keeps the paper's number ("Fig. 9 (redrawn)"); a paper figure redrawn twice (Fig. 8: its theory curves
+    in Chapter 5, its data in Chapter 10) would carry one number twice, so each is numbered as the book's own
+    figures are ("Fig. 5.2"), and its caption says "after the paper's Fig. 8". Every number is then unique: a
+    number given twice is a build warning.
+    """
+    shared = redrawn_more_than_once(env.toc_fignumbers)
+    given = {}
+    for docname in sorted(env.toc_fignumbers):
+        by_type = env.toc_fignumbers[docname]
         chapter = chapter_number(docname)
         for figtype, numbers in by_type.items():
             if figtype == "displaymath":
@@ -148,11 +179,17 @@ def renumber(app, env):
             ordered = sorted(numbers.items(), key=lambda item: [x for x in item[1] if isinstance(x, int)])
             for node_id, _old in ordered:
                 paper = paper_figure_number(node_id) if figtype == "figure" else None
-                if paper:
+                if paper and paper not in shared:
                     numbers[node_id] = (paper,)
                 else:
                     count += 1
                     numbers[node_id] = (chapter, count) if chapter else (count,)
+                if chapter and figtype == "figure":
+                    text = ".".join(map(str, numbers[node_id]))
+                    if text in given:
+                        logger.warning("figure number %s given twice: %s and %s#%s", text, given[text], docname, node_id,
+                                       type="bookparts", subtype="figure")
+                    given[text] = f"{docname}#{node_id}"
     return []
 
 
@@ -168,6 +205,38 @@ def latex_visit_figure(self, node):
 
 def latex_depart_figure(self, node):
     LaTeXTranslator.depart_figure(self, node)
+
+
+# ---------------------------------------------------------------------------- the PDF's solutions
+
+SOLUTIONS_TITLE = "Solutions to the exercises"
+
+
+def solutions_to_appendix(app, doctree, docname):
+    """LaTeX: every exercise's solution moves to an appendix at the end of the book, in the chapters' order.
+
+    The HTML folds each solution under its exercise; printed, a solution right under its exercise gives it
+    away. The LaTeX builder resolves the whole book as one document tree (``docname`` its root), so the
+    solutions are collected from it once and appended, each keeping its title ("Solution to Exercise 2.1").
+    """
+    if app.builder.name != "latex" or docname != app.config.root_doc:
+        return
+    try:
+        from sphinx_exercise.nodes import solution_node
+    except ImportError:
+        return
+    solutions = list(doctree.findall(solution_node))
+    if not solutions:
+        return
+    section = nodes.section(ids=["solutions-to-the-exercises"], names=[SOLUTIONS_TITLE.lower()])
+    section += nodes.title("", SOLUTIONS_TITLE)
+    section += nodes.paragraph("", "The solution of every exercise of the book, in the order of the chapters. "
+                                   "(In the HTML book each one is folded under its exercise.)")
+    for solution in solutions:
+        solution.parent.remove(solution)
+        section += solution
+    doctree += nodes.raw("", "\\appendix\n", format="latex")
+    doctree += section
 
 
 # ---------------------------------------------------------------------------- provenance
@@ -210,7 +279,40 @@ def provenance_html(app, pagename):
 PLOTLY_JS = "plotly.min.js"
 
 
+#: The book as one PDF (scripts/build-pdf.sh builds it into _build/latex/ and copies it beside the HTML).
+PDF_NAME = "granular-rotation-book.pdf"
+LEDGER_FILTER_JS = "ledger-filter.js"
+
+
+def pdf_source(app):
+    """Where scripts/build-pdf.sh leaves the book's PDF (None if it has not been built)."""
+    path = Path(app.srcdir) / "_build" / "latex" / PDF_NAME
+    return path if path.is_file() else None
+
+
+def download_menu(app, pagename, templatename, context, doctree):
+    """The download menu's ".pdf": the whole book's PDF (the theme's entry only opened the browser's print dialog,
+    which stays, as "print"). Runs after sphinx-book-theme has built its header buttons (priority 501)."""
+    for group in context.get("header_buttons", []):
+        if group.get("label") != "download-buttons":
+            continue
+        buttons = [b for b in group["buttons"] if b.get("label") != "download-pdf-button"]
+        buttons.append({"type": "link", "url": context["pathto"](PDF_NAME, 1), "text": ".pdf (the book)",
+                        "tooltip": "Download the whole book as a PDF", "icon": "fas fa-file-pdf",
+                        "label": "download-book-pdf-button"})
+        buttons.append({"type": "javascript", "javascript": "window.print()", "text": "print this page",
+                        "tooltip": "Print this page", "icon": "fas fa-print", "label": "download-pdf-button"})
+        group["buttons"] = buttons
+
+
 def page_context(app, pagename, templatename, context, doctree):
+    # the landing page's title is the book's own: the tab shows it once, not "title - title"
+    if context.get("title") and context.get("docstitle") and \
+            re.sub(r"<[^>]+>", "", context["title"]).strip() == context["docstitle"].strip():
+        context["titlesuffix"] = ""
+    # the ledger page's filter (status, section, text): a small script of the book's own, offline
+    if pagename == "book/ledger":
+        app.add_js_file(LEDGER_FILTER_JS, priority=600)
     # provenance: the theme's footer shows theme_extra_footer
     context["theme_extra_footer"] = provenance_html(app, pagename)
     # the theme's colour mode (an html_context variable): left empty, pydata-sphinx-theme logs
@@ -228,6 +330,19 @@ def page_context(app, pagename, templatename, context, doctree):
     # plotly.js in the head of the pages that hold a plotly figure, before the figures' scripts
     if "plotly-graph-div" in context.get("body", ""):
         app.add_js_file(PLOTLY_JS, priority=100)
+
+
+def copy_pdf(app, exception):
+    """Put the book's PDF beside the HTML, where the download menu links it, when scripts/build-pdf.sh has built it."""
+    if exception or app.builder.format != "html":
+        return
+    source = pdf_source(app)
+    if source is None:
+        logger.info("bookparts: no %s yet (bash scripts/build-pdf.sh builds it); the download menu links it", PDF_NAME)
+        return
+    target = Path(app.outdir) / PDF_NAME
+    if not target.exists() or target.stat().st_mtime < source.stat().st_mtime:
+        shutil.copyfile(source, target)
 
 
 def copy_plotly(app, exception):
@@ -313,7 +428,10 @@ def setup(app):
     app.connect("env-get-updated", renumber, priority=900)
     app.connect("builder-inited", read_provenance)
     app.connect("html-page-context", page_context)
+    app.connect("html-page-context", download_menu, priority=600)
     app.connect("build-finished", copy_plotly)
+    app.connect("build-finished", copy_pdf)
+    app.connect("doctree-resolved", solutions_to_appendix, priority=900)
     register_citation_style()
     # env_version: a change of the numbering rules here re-reads every document
-    return {"version": "2", "env_version": 2, "parallel_read_safe": True, "parallel_write_safe": True}
+    return {"version": "3", "env_version": 3, "parallel_read_safe": True, "parallel_write_safe": True}
