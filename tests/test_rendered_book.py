@@ -30,6 +30,9 @@ CHROMIUM_FLAGS = ["--headless=new", "--no-sandbox", "--disable-gpu", "--disable-
                   "--enable-unsafe-swiftshader", "--window-size=1400,1000"]  # software WebGL for plotly's 3-D figures
 
 
+BOOK_PDF = "granular-rotation-book.pdf"
+
+
 def toc_pages():
     """The HTML page of every file in _toc.yml, root first."""
     toc = yaml.safe_load((ROOT / "_toc.yml").read_text())
@@ -149,6 +152,8 @@ def test_page_loads_with_typeset_maths_images_and_working_links(html, browser, p
         if url.scheme != "file":
             continue
         target = Path(unquote(url.path))
+        if target.name == BOOK_PDF and not (ROOT / "_build" / "latex" / BOOK_PDF).exists():
+            continue  # the download menu's PDF: there once scripts/build-pdf.sh has built it (test_download_menu_...)
         assert target.exists(), f"{page}: broken link to {target}"
         if url.fragment and target.suffix == ".html":
             text = target.read_text(errors="replace")
@@ -260,7 +265,7 @@ def test_every_image_is_a_captioned_figure_with_a_description(facts, page):
     assert images, f"{page} has no figure"
     for image in images:
         assert image["caption"], f"{page}: image {image['src']} is not in a captioned figure"
-        assert re.match(r"Fig\. (\d+ \(redrawn\)|\d+\.\d+)", image["caption"]), \
+        assert re.match(r"Fig\. (A?\d+ \(redrawn\)|\d+\.\d+)", image["caption"]), \
             f"{page}: caption without the book's figure number: {image['caption'][:80]!r}"
         alt = image["alt"]
         assert len(alt) >= 25 and not re.search(r"\.(png|svg|jpe?g)$", alt) and "/" not in alt[:40], \
@@ -353,3 +358,171 @@ def test_interactive_figure_renders_and_responds(html, browser, page):
         ActionChains(browser).move_to_element(div).click_and_hold().move_by_offset(120, 40).release().perform()
         after = browser.execute_script("return JSON.stringify(arguments[0]._fullLayout.scene.camera.eye)", div)
     assert after != before, f"{page}: the {INTERACTIVE[page]} figure did not respond to the input"
+
+
+
+# ---------------------------------------------------------------------------------------------
+# The book as teaching material (issue 25): only teaching code on the page, no truth values shown as
+# true/false, one figure numbering, a phone layout (check tables stack, equations fit), the PDF in the
+# download menu, a ledger a reader can filter.
+
+TEACHING_PAGES = [p for p in chapter_pages() if not re.match(r"notebooks/1[23]-", p)]  # chapters 1-11
+
+VISIBLE_CODE_SCRIPT = """
+return [...document.querySelectorAll('.cell')].filter(c => !c.classList.contains('tag_hide-input'))
+  .map(c => c.querySelector(':scope > .cell_input')).filter(i => i && !i.closest('details')).map(i => i.innerText);
+"""
+
+
+@pytest.mark.parametrize("page", TEACHING_PAGES)
+def test_only_teaching_code_is_visible(html, browser, page):
+    open_page(browser, html / page)
+    visible = browser.execute_script(VISIBLE_CODE_SCRIPT)
+    formatting = [t[:80] for t in visible if re.search(r"\bshow\.|display\(|Markdown\(|f\"[^\"]*\$", t)]
+    checking = [t[:80] for t in visible if re.search(r"^\s*assert\b|ledger\.check|np\.testing", t, flags=re.M)]
+    assert not formatting, f"{page}: visible cells that format results: {formatting[:3]}"
+    assert not checking, f"{page}: visible cells that check: {checking[:3]}"
+
+
+TRUTH_SCRIPT = """
+const words = /^(true|false)$/i;
+const cells = [...document.querySelectorAll('article td, article dd, .ledger-claim p')].filter(e =>
+  words.test(e.innerText.trim()) || /(stated|computed)\\s*:?\\s*(true|false)\\b/i.test(e.innerText));
+const maths = [...document.querySelectorAll('article mjx-container mjx-assistive-mml')].filter(m =>
+  /\\b(true|false)\\b/.test(m.textContent));
+return cells.length + maths.length;
+"""
+
+
+@pytest.mark.parametrize("page", TEACHING_PAGES + ["book/ledger.html", "book/errata.html"])
+def test_no_value_is_shown_as_true_or_false(html, browser, page):
+    open_page(browser, html / page)
+    wait_for_maths(browser)
+    shown = browser.execute_script(TRUTH_SCRIPT)
+    assert shown == 0, f"{page}: {shown} values shown as true/false (a property holds or does not: say so)"
+
+
+def test_figure_numbers_are_unique_in_the_book_and_every_reference_resolves(html):
+    numbers, references = [], []
+    for page in chapter_pages():
+        text = (html / page).read_text()
+        numbers += re.findall(r'<span class="caption-number">Fig\. ([^<]+?)\s*</span>', text)
+        references += re.findall(r'<span class="std std-numref">Fig\. ([^<]+?)</span>', text)
+    repeated = sorted({n for n in numbers if numbers.count(n) > 1})
+    assert not repeated, f"figure numbers given twice: {repeated}"
+    assert "A1 (redrawn)" in numbers and "4 (redrawn)" in numbers, numbers
+    assert not any(n.startswith("8 (redrawn)") for n in numbers), "the paper's Fig. 8 is redrawn twice: no 'Fig. 8 (redrawn)'"
+    unresolved = sorted(set(references) - set(numbers))
+    assert not unresolved, f"references to figure numbers no caption carries: {unresolved}"
+
+
+@pytest.mark.parametrize("page", ["book/intro.html", "notebooks/02-fcc-with-rotation.html", "book/ledger.html"])
+def test_download_menu_links_the_books_pdf(html, browser, page):
+    open_page(browser, html / page)
+    links = browser.execute_script(
+        "return [...document.querySelectorAll('.dropdown-download-buttons a, .dropdown-menu a')].map(a => a.href)")
+    pdf = [link for link in links if link.endswith("/" + BOOK_PDF)]
+    assert pdf, f"{page}: the download menu does not link the book's PDF ({links})"
+    target = Path(unquote(urlparse(pdf[0]).path))
+    assert target.parent == html, f"{page}: the PDF link points to {target}, not beside the HTML"
+    if (ROOT / "_build" / "latex" / BOOK_PDF).exists():
+        assert target.exists() and target.read_bytes()[:5] == b"%PDF-", f"{page}: {target} is not the built PDF"
+
+
+def test_the_landing_page_title_is_not_doubled(html, browser):
+    open_page(browser, html / "book" / "intro.html")
+    title = browser.title
+    assert title.count("Particle rotation in granular elasticity") == 1, title
+
+
+PHONE = 400
+PHONE_SCRIPT = """
+const vw = document.documentElement.clientWidth;
+const tables = [...document.querySelectorAll('article table')].filter(t => t.querySelector('.sd-badge'));
+const lost = tables.filter(t => [...t.querySelectorAll('tbody tr')].some(tr => [...tr.children].some(c => {
+  const r = c.getBoundingClientRect(); return r.width < 4 || r.right > vw + 1 || r.left < -1; })));
+const unstacked = tables.filter(t => !t.closest('.stacking-table'));
+const displays = [...document.querySelectorAll('article mjx-container[display="true"]')];
+const scrolls = displays.filter(m => m.scrollWidth > m.clientWidth + 2)
+  .map(m => (m.querySelector('mjx-assistive-mml') || m).textContent.slice(0, 40));
+const clipped = displays.filter(m => m.scrollHeight > m.clientHeight + 2).length;
+const covered = [...document.querySelectorAll('article div.math')].filter(d => {
+  const n = d.querySelector(':scope > .eqno'), m = d.querySelector('mjx-math');
+  if (!n || !m) return false; const a = n.getBoundingClientRect(), b = m.getBoundingClientRect();
+  return a.left < b.right - 2 && a.right > b.left + 2 && a.top < b.bottom - 2 && a.bottom > b.top + 2; }).length;
+return {tables: tables.length, lost: lost.length, unstacked: unstacked.length, scrolls: scrolls, clipped: clipped,
+        covered: covered, overflow: document.documentElement.scrollWidth - window.innerWidth};
+"""
+
+
+@pytest.fixture(scope="module")
+def phone(html, browser):
+    """What each teaching page looks like in a 400 px phone viewport (collected once)."""
+    found = {}
+    browser.set_window_size(PHONE, 900)
+    try:
+        for page in TEACHING_PAGES + ["book/ledger.html", "book/errata.html"]:
+            open_page(browser, html / page)
+            wait_for_maths(browser)
+            found[page] = browser.execute_script(PHONE_SCRIPT)
+    finally:
+        browser.set_window_size(1400, 1000)
+    return found
+
+
+@pytest.mark.parametrize("page", TEACHING_PAGES + ["book/errata.html"])
+def test_check_tables_stack_on_a_phone_and_lose_no_column(phone, page):
+    found = phone[page]
+    assert found["unstacked"] == 0, f"{page}: {found['unstacked']} check tables that do not stack at {PHONE} px"
+    assert found["lost"] == 0, f"{page}: {found['lost']} of {found['tables']} check tables lose a cell off a {PHONE} px screen"
+    assert found["overflow"] <= 1, f"{page}: the page is {found['overflow']} px wider than a {PHONE} px screen"
+
+
+def test_equations_fit_a_phone_but_a_handful(phone):
+    scrolling = {p: f["scrolls"] for p, f in phone.items() if f["scrolls"]}
+    total = sum(len(s) for s in scrolling.values())
+    # the wide matrices (the contact matrix, the 6 x 6 stiffnesses) and the self-consistent formulas of
+    # Eqs. (14), (15) as the ledger states them cannot break: they scroll inside themselves
+    assert total <= 8, f"{total} displayed equations scroll at {PHONE} px: {scrolling}"
+    covered = {p: f["covered"] for p, f in phone.items() if f["covered"]}
+    assert not covered, f"equation numbers covering their equation at {PHONE} px: {covered}"
+    clipped = {p: f["clipped"] for p, f in phone.items() if f["clipped"]}
+    assert not clipped, f"equations clipped at {PHONE} px: {clipped}"
+
+
+@pytest.mark.parametrize("page", TEACHING_PAGES)
+def test_no_equation_is_clipped_or_scrolls_on_a_wide_screen(html, browser, page):
+    open_page(browser, html / page)
+    wait_for_maths(browser)
+    found = browser.execute_script(PHONE_SCRIPT)
+    assert not found["scrolls"] and not found["clipped"], \
+        f"{page}: at 1400 px {len(found['scrolls'])} equations scroll ({found['scrolls'][:3]}), {found['clipped']} clipped"
+
+
+def test_ledger_filter_narrows_the_claims_by_status_section_and_text(html, browser):
+    from derivations import ledger
+
+    open_page(browser, html / "book" / "ledger.html")
+    total = len(ledger.claims())
+    shown = lambda: browser.execute_script(
+        "return [...document.querySelectorAll('.sd-card.ledger-claim')].filter(c => c.offsetParent !== null).length")
+    assert shown() == total
+    browser.execute_script("const s = document.getElementById('ledger-filter-status'); s.value = 'differs';"
+                           "s.dispatchEvent(new Event('change'))")
+    differs = sum(1 for c in ledger.claims().values() if c.status == "differs")
+    assert shown() == differs, f"status 'differs' shows {shown()} cards, the ledger has {differs}"
+    text = browser.find_element("id", "ledger-filter-text")
+    text.send_keys("gap")
+    narrowed = browser.execute_script(
+        "return [...document.querySelectorAll('.sd-card.ledger-claim')].filter(c => c.offsetParent !== null)"
+        ".map(c => c.id)")
+    assert narrowed and len(narrowed) < differs and "claim-s21-fcc-gap-xi" in narrowed, narrowed
+    browser.find_element("id", "ledger-filter-reset").click()
+    from derivations import ledger_page
+    appendix = next(g for g in ledger_page.claim_groups() if g.key == "appendix-a")
+    browser.execute_script("const s = document.getElementById('ledger-filter-section');"
+                           "s.value = [...s.options].find(o => o.textContent === arguments[0]).value;"
+                           "s.dispatchEvent(new Event('change'))", appendix.title)
+    assert shown() == len(appendix.ids)
+    count = browser.find_element("id", "ledger-filter-count").text
+    assert f"{len(appendix.ids)} of {total}" in count, count

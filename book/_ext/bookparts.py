@@ -306,10 +306,11 @@ def download_menu(app, pagename, templatename, context, doctree):
 
 
 def page_context(app, pagename, templatename, context, doctree):
-    # the landing page's title is the book's own: the tab shows it once, not "title - title"
+    # the landing page's title is the book's own: its tab reads "Introduction - <the book>", not the title twice
+    # (the theme's template appends " - <the book>" to every page's title)
     if context.get("title") and context.get("docstitle") and \
             re.sub(r"<[^>]+>", "", context["title"]).strip() == context["docstitle"].strip():
-        context["titlesuffix"] = ""
+        context["title"] = "Introduction"
     # the ledger page's filter (status, section, text): a small script of the book's own, offline
     if pagename == "book/ledger":
         app.add_js_file(LEDGER_FILTER_JS, priority=600)
