@@ -1777,6 +1777,7 @@
 - id: s4-eq15-best
   where: Abstract; Section 1; Section 4 (twice); Fig. 8 caption; Section 6
   statement: The self-consistent BCC relation Eq. (15), with the fitted xi, agrees with the DEM data better than any other theoretical prediction considered
+  statement_tex: 'The self-consistent BCC relation Eq. (15), with the fitted $\xi$, agrees with the DEM data better than any other theoretical prediction considered'
   kind: claim
   stated: true
   tolerance: 0
