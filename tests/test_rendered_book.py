@@ -106,9 +106,11 @@ def test_ledger_and_errata_pages_render_the_ledger(html, browser):
         "return [...document.querySelectorAll('#pst-page-toc-nav li.toc-h2 > a')].map(a => a.textContent.trim())")
     assert [g.title for g in ledger_page.claim_groups()] == sidebar, f"the contents sidebar lists {sidebar}"
     # stated and computed typeset side by side, a status badge on every card, downloads offered
+    # (a statement that holds or not shows its values as words, "holds", never as true/false)
     untypeset = browser.execute_script(
         "return [...document.querySelectorAll('.sd-card.ledger-claim')].filter(c =>"
-        "  !c.querySelector('mjx-container') || !c.querySelector('.sd-badge')).map(c => c.id)")
+        "  !(c.querySelector('mjx-container') || /Stated\\s+(holds|does not hold)/.test(c.innerText))"
+        "  || !c.querySelector('.sd-badge')).map(c => c.id)")
     assert not untypeset, f"ledger cards without typeset values or a badge: {untypeset[:5]}"
     downloads = browser.execute_script("return [...document.querySelectorAll('a.download')].map(a => a.href)")
     assert any(d.endswith("ledger.csv") for d in downloads) and any(d.endswith("ledger.json") for d in downloads)
@@ -333,20 +335,23 @@ def test_pages_fit_a_phone(html, browser, page):
         browser.set_window_size(1400, 1000)
 
 
-INTERACTIVE = {"notebooks/02-fcc-with-rotation.html": "slider", "notebooks/06-arrays.html": "3-D"}
+# (page, kind, the figure's selector): chapter 2's slider of xi and its turnable Fig. A1, chapter 6's 3-D rotations
+INTERACTIVE = [("notebooks/02-fcc-with-rotation.html", "slider", "#plotly-fig2-xi"),
+               ("notebooks/02-fcc-with-rotation.html", "3-D", "#plotly-fig-a1"),
+               ("notebooks/06-arrays.html", "3-D", ".plotly-graph-div")]
 
 
-@pytest.mark.parametrize("page", sorted(INTERACTIVE))
-def test_interactive_figure_renders_and_responds(html, browser, page):
+@pytest.mark.parametrize("page, kind, selector", INTERACTIVE)
+def test_interactive_figure_renders_and_responds(html, browser, page, kind, selector):
     from selenium.webdriver.common.action_chains import ActionChains
 
     open_page(browser, html / page)
     rendered = browser.execute_script(
         "return [...document.querySelectorAll('.plotly-graph-div')].map(d => !!(d._fullLayout && d.querySelector('.main-svg')))")
     assert rendered and all(rendered), f"{page}: plotly figures did not render ({rendered})"
-    div = browser.find_element("css selector", ".plotly-graph-div")
+    div = browser.find_element("css selector", selector)
     browser.execute_script("arguments[0].scrollIntoView({block: 'center'})", div)
-    if INTERACTIVE[page] == "slider":
+    if kind == "slider":
         before = browser.execute_script("return JSON.stringify(arguments[0].data.map(t => t.y))", div)
         rail = div.find_element("css selector", ".slider-rail-rect")
         ActionChains(browser).move_to_element_with_offset(rail, -rail.size["width"] // 2 + 3, 0).click().perform()
@@ -357,7 +362,7 @@ def test_interactive_figure_renders_and_responds(html, browser, page):
             f"{page}: the 3-D figure drew no WebGL canvas"
         ActionChains(browser).move_to_element(div).click_and_hold().move_by_offset(120, 40).release().perform()
         after = browser.execute_script("return JSON.stringify(arguments[0]._fullLayout.scene.camera.eye)", div)
-    assert after != before, f"{page}: the {INTERACTIVE[page]} figure did not respond to the input"
+    assert after != before, f"{page}: the {kind} figure {selector} did not respond to the input"
 
 
 
