@@ -21,7 +21,6 @@ periodic cell, and, for a mirror octant, the factors back to the whole array.
 from dataclasses import dataclass, field
 
 import numpy as np
-import sympy
 
 from . import contacts as _contacts
 from . import lattice, validate
@@ -126,7 +125,7 @@ def _values(values, name, shape, fix):
     if a is None or a.shape != shape:
         raise ValueError(f"{name} = {values!r}: {fix}")
     for index, v in np.ndenumerate(a):
-        if isinstance(v, sympy.Basic) and not v.is_number:
+        if validate.is_symbolic(v) and not v.is_number:
             continue
         validate.real(v, f"{name}[{', '.join(map(str, index))}]", fix="numbers must be finite; symbols are allowed")
     return a.tolist()

@@ -12,7 +12,6 @@ per unit K_n and K_t (k_n = k_t = 1), and f_n is not known.
 from dataclasses import dataclass, replace
 
 import numpy as np
-import sympy
 
 from . import lattice, validate
 from .spheres import CONTACT_TOLERANCE, Contacts, Packing
@@ -77,6 +76,8 @@ def exact_normals(crystal, contacts):
     >>> exact_normals(crystal, find_contacts(crystal))[0].T
     Matrix([[sqrt(3)/3, sqrt(3)/3, sqrt(3)/3]])
     """
+    import sympy
+
     out = []
     for g in branch_grid(crystal, contacts).tolist():
         v = sympy.Matrix(g)
@@ -92,11 +93,14 @@ def face_weights(crystal, contacts, *, element="material"):
     the faces contribute half of their full values"; a contact along an edge
     (two boundary planes) is shared by four cells and weighs 1/4.
 
+    >>> import sympy
     >>> fcc, sc = lattice.cell("fcc"), lattice.cell("sc")
     >>> w = face_weights(fcc, find_contacts(fcc))
     >>> sorted(set(w)), w.count(sympy.Rational(1, 2)), set(face_weights(sc, find_contacts(sc)))
     ([1/2, 1], 24, {1/4})
     """
+    import sympy
+
     if element not in ("material", "lone"):
         raise ValueError(f"element = {element!r}: allowed are 'material' (face contacts at half weight) and 'lone'")
     if element == "lone" or crystal.periodic:
@@ -112,6 +116,8 @@ def contact_density(kind, *, R=None):
     >>> contact_density("fcc"), contact_density("sc", R=1)
     (3*sqrt(2)/(4*R**3), 0.375000000000000)
     """
+    import sympy
+
     from .symbols import R as R_symbol
 
     R = R_symbol if R is None else R
@@ -125,6 +131,8 @@ def beta_D3(kind):
     >>> [beta_D3(kind) for kind in lattice.KINDS]
     [6*sqrt(2), 3*sqrt(3), 3]
     """
+    import sympy
+
     from .symbols import R
 
     return sympy.simplify(contact_density(kind, R=R) * (2 * R) ** 3)
@@ -202,6 +210,8 @@ class ContactNetwork:
         >>> sorted(set(network(lattice.cell("sc"), element="material").exact_weights()))
         [1/4]
         """
+        import sympy
+
         if not (np.all(self.k_n == 1) and np.all(self.k_t == 1)):
             raise ValueError(f"the exact backend solves the linear law per unit K_n, K_t; this network carries the "
                              f"law {self.law!r}")
@@ -216,6 +226,8 @@ class ContactNetwork:
         >>> g.shape, g[0].tolist(), s
         ((36, 3), [0, 1, 1], sqrt(2))
         """
+        import sympy
+
         g = branch_grid(self.packing, self.contacts)
         lengths2 = set((g**2).sum(axis=1).tolist())
         if len(lengths2) > 1:

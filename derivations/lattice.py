@@ -19,8 +19,8 @@ import numbers
 from dataclasses import dataclass
 
 import numpy as np
-import sympy
 
+from . import validate
 from .spheres import CONTACT_TOLERANCE, Packing, Walls, wall_masks
 
 __all__ = ["KINDS", "MAX_SPHERES", "Crystal", "array", "cell", "check_cells", "check_crystal", "check_kind",
@@ -35,7 +35,11 @@ MAX_SPHERES = 1_000_000
 
 #: Unit-cell sphere count and nearest-neighbour distance in units of a.
 _SPHERES_PER_CELL = {"fcc": 4, "bcc": 2, "sc": 1}
-_NEIGHBOUR_DISTANCE_OVER_A = {"fcc": sympy.sqrt(2) / 2, "bcc": sympy.sqrt(3) / 2, "sc": sympy.Integer(1)}
+@functools.lru_cache(maxsize=None)
+def _neighbour_distance_over_a(kind):
+    import sympy
+
+    return {"fcc": sympy.sqrt(2) / 2, "bcc": sympy.sqrt(3) / 2, "sc": sympy.Integer(1)}[kind]
 
 
 def check_kind(kind):
@@ -64,7 +68,7 @@ def check_radius(R):
     ...
     ValueError: sphere radius R = -0.5 must be a finite number with R > 0
     """
-    if isinstance(R, sympy.Basic):
+    if validate.is_symbolic(R):
         if R.is_positive and (not R.is_number or R.is_finite):
             return R
         raise ValueError(f"sphere radius R = {R} must be positive (R > 0)")
@@ -99,8 +103,8 @@ def lattice_constant(kind, *, R=1.0):
     """
     check_kind(kind)
     R = check_radius(R)
-    a = 2 * R / _NEIGHBOUR_DISTANCE_OVER_A[kind]
-    return a if isinstance(R, sympy.Basic) else float(a)
+    a = 2 * R / _neighbour_distance_over_a(kind)
+    return a if validate.is_symbolic(R) else float(a)
 
 
 def grid_step(kind, *, R=1.0):
@@ -163,7 +167,7 @@ def array(kind, n, *, R=1.0):
 def _number_radius(R):
     """The radius of spheres built as ase Atoms: a float (a sympy number converts; a symbol is for the exact formulas)."""
     R = check_radius(R)
-    if isinstance(R, sympy.Basic):
+    if validate.is_symbolic(R):
         if not R.is_number:
             raise ValueError(f"R = {R}: spheres built as ase Atoms need a number for the radius (a symbol serves the "
                              "exact formulas: lattice_constant, grid_step, exact_positions)")
@@ -248,6 +252,8 @@ def exact_positions(crystal, *, R=None):
     >>> exact_positions(cell("fcc"))[1, :]
     Matrix([[0, 0, 2*sqrt(2)*R]])
     """
+    import sympy
+
     from .symbols import R as R_symbol
 
     R = R_symbol if R is None else sympy.sympify(R)

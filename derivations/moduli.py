@@ -14,7 +14,6 @@ element of a larger array, and at full weight for the lone cell (Appendix A).
 >>> moduli.cubic_moduli_affine("sc") == moduli.cubic_moduli_from_cell("sc")
 True
 """
-import numbers
 
 import sympy
 
@@ -23,12 +22,11 @@ from . import lattice, validate
 from .tensors import check_matrix, check_number
 from .stiffness import contact_force
 from .symbols import K_n, K_t, R, alpha, delta11
+from .voigt import VOIGT, voigt_strain  # re-exported: Part I's derivations and a packing's runs share them
 
 __all__ = ["ELEMENTS", "VOIGT", "cell_face_forces", "cubic_constants", "cubic_moduli_affine", "cubic_moduli_from_cell", "in_alpha",
            "poisson_ratio_uniaxial", "stiffness_tensor_affine", "uniaxial_compression_forces", "voigt_strain"]
 
-#: Voigt order of the strain and stress components.
-VOIGT = ((0, 0), (1, 1), (2, 2), (1, 2), (0, 2), (0, 1))
 #: The two readings of the elementary cell's face contacts (``contacts.face_weights``).
 ELEMENTS = ("material", "lone")
 
@@ -38,27 +36,6 @@ def _check_contact_law(K_n, K_t, R):
     check_number(K_n, "K_n", low=0, low_open=True, fix="the normal contact stiffness must be positive")
     check_number(K_t, "K_t", low=0, fix="the tangential contact stiffness must be >= 0; K_t = 0 is frictionless")
     check_number(R, "R", low=0, low_open=True, fix="the sphere radius must be positive")
-
-
-def voigt_strain(k, *, magnitude=1):
-    """The symmetric strain tensor of Voigt mode k (0-2 normal, 3-5 shear with engineering strain gamma = magnitude).
-
-    >>> voigt_strain(5, magnitude=2)  # gamma_12 = 2: eps_12 = eps_21 = 1
-    Matrix([
-    [0, 1, 0],
-    [1, 0, 0],
-    [0, 0, 0]])
-    """
-    if isinstance(k, bool) or not isinstance(k, numbers.Integral) or k not in range(6):
-        raise ValueError(f"Voigt strain mode k = {k!r}: allowed are 0, 1, 2 (normal) and 3, 4, 5 (shear 23, 13, 12)")
-    check_number(magnitude, "magnitude")
-    eps = sympy.zeros(3, 3)
-    a, b = VOIGT[k]
-    if a == b:
-        eps[a, a] = magnitude
-    else:
-        eps[a, b] = eps[b, a] = sympy.Rational(1, 2) * magnitude
-    return eps
 
 
 def stiffness_tensor_affine(kind, *, K_n=K_n, K_t=K_t, R=R):

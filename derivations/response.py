@@ -12,10 +12,8 @@ values are sympy expressions in K_n, K_t, the sparse one's floats at K_n = 1.
 (K_n - K_t)/(3*K_n + K_t)
 """
 import numpy as np
-import sympy
 
 from . import validate
-from .symbols import K_n, K_t
 
 __all__ = ["Solution", "wall_sum", "boundary_work", "fit_zeta", "nu_eq4star", "poisson_ratio", "rotating_spheres", "tangential_displacements",
            "wall_forces", "xi", "zeta_eq4star"]
@@ -58,6 +56,8 @@ def wall_sum(values, boundary):
     if not hasattr(boundary, "wall_mask") or boundary.wall_mask is None:
         raise ValueError(f"boundary: expected a boundary.Boundary with walls (boundary.walls, octant), got {boundary!r}"[:200])
     if isinstance(values, dict):
+        import sympy
+
         return tuple(sympy.factor(boundary.wall_force_scale * sum((values[6 * int(s) + k] for s in np.where(boundary.wall_mask[:, k])[0]),
                                                         sympy.Integer(0)))
                      for k in range(3))
@@ -105,11 +105,13 @@ def poisson_ratio(forces, *, axis=None):
     axis = 0 if axis is None else _check_axis(axis)
     if isinstance(forces, (str, bytes)) or not hasattr(forces, "__len__") or len(forces) != 3:
         raise ValueError(f"forces = {forces!r}: give a solution or the three wall forces (F11, F22, F33)")
-    symbolic = any(isinstance(f, sympy.Basic) and not f.is_number for f in forces)
+    symbolic = any(validate.is_symbolic(f) and not f.is_number for f in forces)
     if not symbolic:
         forces = [validate.real(f, f"F{k + 1}{k + 1}") for k, f in enumerate(forces)]
     axial, lateral = forces[axis], forces[(axis + 1) % 3]
     if symbolic:
+        import sympy
+
         if sympy.simplify(axial + lateral) == 0:
             raise ValueError(f"the axial and lateral wall forces {axial} and {lateral} sum to zero: nu is undefined")
         return sympy.factor(sympy.cancel(lateral / (axial + lateral)))
@@ -136,9 +138,14 @@ def xi(with_rotation, reference):
     Both expressions must be linear in K_n and K_t with the same K_n term;
     otherwise no single xi describes the change, and a ValueError says so.
 
+    >>> from derivations.symbols import K_n, K_t
     >>> xi(3 * K_n + 2 * K_t, 3 * K_n + 3 * K_t)
     2/3
     """
+    import sympy
+
+    from .symbols import K_n, K_t
+
     a, b = sympy.expand(with_rotation), sympy.expand(reference)
     for expr in (a, b):
         if sympy.expand(expr - K_n * expr.coeff(K_n) - K_t * expr.coeff(K_t)) != 0:
@@ -238,6 +245,8 @@ def boundary_work(solution):
     """
     _check_solution(solution)
     if isinstance(solution.reactions, dict):
+        import sympy
+
         return sympy.factor(sympy.Rational(1, 2) * sum(solution.q[d] * r for d, r in solution.reactions.items()))
     if solution.boundary.strain is not None:
         raise ValueError("a periodic cell's boundary does no work on its fluctuations: use the solution's energy()")
@@ -256,6 +265,8 @@ def rotating_spheres(solution, *, tol=1e-10):
     if not isinstance(solution.reactions, dict):
         size = np.linalg.norm(solution.rotations, axis=1)
         return [int(s) for s in np.where(size > tol * max(np.abs(solution.q).max(), 1e-300))[0]]
+    import sympy
+
     return [s for s in range(solution.network.n_spheres) if any(sympy.simplify(x) != 0 for x in solution.rotation(s))]
 
 

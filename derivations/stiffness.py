@@ -29,9 +29,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import scipy.sparse as sp
-import sympy
-from sympy import QQ
-from sympy.polys.matrices import DomainMatrix
 
 from . import contacts, validate
 
@@ -58,9 +55,11 @@ def contact_matrix(n, K_n, K_t):
     >>> contact_matrix([0.0, 0.0, 1.0], 2.0, 1.0).diagonal().tolist()
     [1.0, 1.0, 2.0]
     """
-    if isinstance(n, sympy.MatrixBase):
+    if validate.is_symbolic(n):
+        import sympy
+
         for name, K in (("K_n", K_n), ("K_t", K_t)):
-            if not isinstance(K, sympy.Basic) or K.is_number:
+            if not validate.is_symbolic(K) or K.is_number:
                 validate.real(K, name, low=0, fix="contact stiffnesses are finite and >= 0")
         nn = n * n.T
         return K_n * nn + K_t * (sympy.eye(3) - nn)
@@ -99,7 +98,7 @@ def contact_force(n, relative_displacement, K_n, K_t):
     [1.0, 1.0, 0.0]
     """
     D = contact_matrix(n, K_n, K_t)
-    if isinstance(D, sympy.MatrixBase):
+    if validate.is_symbolic(D):
         return D * relative_displacement
     delta = validate.finite_array(relative_displacement, "relative_displacement")
     if delta.shape != D.shape[:-1]:
@@ -113,7 +112,9 @@ def cross_matrix(n):
     >>> cross_matrix([0.0, 0.0, 1.0]) @ [1.0, 0.0, 0.0]
     array([0., 1., 0.])
     """
-    if isinstance(n, sympy.MatrixBase):
+    if validate.is_symbolic(n):
+        import sympy
+
         return sympy.Matrix([[0, -n[2], n[1]], [n[2], 0, -n[0]], [-n[1], n[0], 0]])
     n = validate.finite_array(n, "n")
     if n.shape[-1:] != (3,):
@@ -138,7 +139,9 @@ def relative_displacement_operator(n, *, lever=1):
     >>> relative_displacement_operator([1.0, 0.0, 0.0]).shape
     (3, 12)
     """
-    if isinstance(n, sympy.MatrixBase):
+    if validate.is_symbolic(n):
+        import sympy
+
         I, X = sympy.eye(3), lever * cross_matrix(n)
         return sympy.Matrix.hstack(-I, X, I, X)
     n = _unit_normals(n)
@@ -160,7 +163,7 @@ def contact_block(n, K_n, K_t, *, weight=1, lever=1):
     """
     B = relative_displacement_operator(n, lever=lever)
     D = contact_matrix(n, K_n, K_t)
-    if isinstance(B, sympy.MatrixBase):
+    if validate.is_symbolic(B):
         return weight * B.T * D * B
     weight = validate.finite_array(weight, "weight")
     if not np.all(weight > 0):
@@ -170,6 +173,10 @@ def contact_block(n, K_n, K_t, *, weight=1, lever=1):
 
 # ---------------------------------------------------------------- the exact backend
 def _to_domain(entries, shape):
+    import sympy
+    from sympy import QQ
+    from sympy.polys.matrices import DomainMatrix
+
     rows = {}
     for (p, q), v in entries.items():
         if v != 0:
@@ -188,6 +195,8 @@ def compatibility_exact(network):
     >>> compatibility_exact(contacts.network(lattice.cell("sc"))).shape
     (36, 48)
     """
+    import sympy
+
     g, s = network.grid()
     entries = {}
     for c, dofs in enumerate(network.contact_dofs().tolist()):
@@ -211,6 +220,8 @@ def assemble_exact(network):
     >>> A.shape, A.domain
     ((48, 48), QQ)
     """
+    import sympy
+
     g, s = network.grid()
     weights = network.exact_weights()
     size = 6 * network.n_spheres

@@ -23,8 +23,8 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["InvalidFile", "choice", "finite_array", "integer", "is_count", "is_real", "read_json", "real",
-           "file_target", "write_atomically"]
+__all__ = ["InvalidFile", "choice", "finite_array", "integer", "is_count", "is_real", "is_symbolic", "read_json",
+           "real", "file_target", "write_atomically"]
 
 
 class InvalidFile(ValueError):
@@ -188,6 +188,17 @@ def read_json(path, *, keys=None, fix=None):
     if keys is not None and set(data) != set(keys):
         raise InvalidFile(path, f"it must be an object with the keys {', '.join(sorted(keys))}; it has {sorted(data)}")
     return data
+
+
+def is_symbolic(value):
+    """True for a sympy object (an expression, a number, a matrix), without importing sympy: the numerical path of
+    the package (a user's packing, ``granular-moduli``) runs without loading it.
+
+    >>> import sympy
+    >>> is_symbolic(sympy.Symbol("x")), is_symbolic(sympy.Matrix([1])), is_symbolic(1.0), is_symbolic([1])
+    (True, True, False, False)
+    """
+    return type(value).__module__.split(".")[0] == "sympy"
 
 
 def is_real(value, *, low=None):

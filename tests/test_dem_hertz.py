@@ -3,6 +3,7 @@
 A tiny packing (120 spheres) goes through the whole protocol (skipped where ``lammps`` is not installed); the committed
 cache of the 3000-sphere packing is checked for internal consistency; the cache's reader refuses malformed files.
 """
+import hashlib
 import json
 import math
 from importlib.util import find_spec
@@ -75,7 +76,7 @@ def test_the_committed_cache_is_consistent():
     assert checks["closed"] <= len(probe["runs"])
     assert len(probe["runs"]) == 2 * len(hertz.STRAINS)
     data = hertz.HERTZ_CACHE.parent / cache["data_file"]
-    assert data == hertz.HERTZ_DATA and hertz._sha256(data) == cache["data_sha256"]
+    assert data == hertz.HERTZ_DATA and hashlib.sha256(data.read_bytes()).hexdigest() == cache["data_sha256"]
     assert f"{state['spheres']} atoms" in data.read_text().splitlines()[2]
 
 

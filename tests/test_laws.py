@@ -2,7 +2,6 @@
 difference of the force or the energy, LAMMPS's own force on two spheres), mixing, tables, removals."""
 import json
 
-import numpy as np
 import pytest
 
 from derivations import contacts, laws, lattice, spheres

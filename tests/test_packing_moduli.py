@@ -17,10 +17,10 @@ import jsonschema
 import sympy
 from ase import Atoms
 
-from derivations import arrays, contacts, lattice, moduli, packing, response, spheres
+from derivations import arrays, contacts, lattice, moduli, packing, response, spheres, voigt
 from derivations.packing_moduli import PeriodicCell, as_packing, moduli_of, stiffness_tensors, uniaxial
 from derivations.packing_moduli import cli
-from derivations.packing_moduli.results import SCHEMA
+from derivations.packing_moduli.results import SCHEMA, text_report
 from derivations.packing_moduli.report import (equivalent_alpha, isotropic_projection, isotropy_distance,
                                                universal_anisotropy, xi_for_nu, xi_for_shear)
 from derivations.symbols import K_n, K_t, R
@@ -73,8 +73,8 @@ def test_voigt_scheme_of_a_crystal_is_eq_10_at_xi_1():
 def test_broken_shear_convention_fails_part_one(monkeypatch):
     """Break once: tensor shear strains (gamma/2) instead of engineering ones halve C44; the check must catch it."""
     expected = cubic_form(*part_one("fcc", 0.5))  # before the break: Part I's own derivation uses voigt_strain too
-    original = moduli.voigt_strain
-    monkeypatch.setattr(moduli, "voigt_strain", lambda k: original(k, magnitude=sympy.Rational(1, 2) if k > 2 else 1))
+    original = voigt.voigt_strain
+    monkeypatch.setattr(voigt, "voigt_strain", lambda k, **options: original(k, magnitude=0.5 if k > 2 else 1, **options))
     C = stiffness_tensors(lattice.unit_cell("fcc"), [0.5]).voigt[0]
     assert not np.allclose(C, expected, rtol=0, atol=1e-9)
     assert np.allclose(C[3:, 3:] * 2, expected[3:, 3:], rtol=0, atol=1e-12)
@@ -359,3 +359,26 @@ def test_hertz_mindlin_on_lammpss_own_packing_gives_lammpss_probe():
     k_n, k_t = float(net.k_n.mean()), float(net.k_t.mean())
     uniform = moduli_of(p, law=laws.linear(K_n=k_n, K_t=k_t)).results[0].isotropic
     assert abs(uniform["kappa"] / probe["K"] - 1) > 0.03
+
+
+@pytest.mark.parametrize("unstable_up_to, expected_below", [(0.01, 0.05), (0.5, 0.5)])
+def test_xi_rotation_searches_only_where_the_prohibited_packing_is_stable(monkeypatch, unstable_up_to, expected_below):
+    """A pre-stressed hypostatic packing with rotation prohibited buckles at small K_t (LAMMPS's Hertz-Mindlin packing
+    at K_t = 0): the search for alpha* starts at the first of 0, alpha/1000, /100, /10, alpha that is stable, and says
+    so. The FCC crystal's xi is 1 (rotations do not change it)."""
+    from derivations.packing_moduli import tensor
+    from derivations.solve import UnstableError
+
+    original = tensor.PeriodicCell.tensor
+
+    def tensor_or_buckle(self, alpha):
+        if self.rotation == "prohibited" and alpha < unstable_up_to:
+            raise UnstableError(f"buckles at alpha = {alpha}")
+        return original(self, alpha)
+    monkeypatch.setattr(tensor.PeriodicCell, "tensor", tensor_or_buckle)
+    out = moduli_of(lattice.unit_cell("fcc"), alphas=[0.5], rotation="both")
+    (entry,) = out.xi_rotation
+    assert entry["unstable_below"] == pytest.approx(expected_below, rel=1e-12)
+    assert entry["from_nu"] == pytest.approx(1.0, abs=1e-8) and entry["from_G"] == pytest.approx(1.0, abs=1e-8)
+    assert "unstable below alpha* =" in text_report(out)
+    jsonschema.validate(out.as_dict(), SCHEMA)

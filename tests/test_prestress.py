@@ -1,7 +1,6 @@
 """The pre-stress (granular-moduli --prestress): the geometric stiffness of the contact forces, checked against an
 outside engine (jax-md's athermal_moduli on jammed soft spheres, stored in data/reference/jaxmd) and against a
 finite difference of the forces of an independent force function with rotations; each check broken once."""
-import json
 from pathlib import Path
 
 import numpy as np

@@ -200,3 +200,19 @@ def test_the_energy_of_a_prestressed_assembly_is_the_boundarys_work():
     springs = 0.5 * float(np.einsum("mi,mi->", s.problem.assembly.contact_forces(s.relative_displacements(), None, 0.5),
                                     s.relative_displacements()))
     assert s.energy() == pytest.approx(work, rel=1e-12) and abs(s.energy() - springs) > 1e-3 * abs(springs)
+
+
+def test_many_negative_modes_that_do_not_separate_are_an_instability():
+    """A pre-stress softens a few hinges (held); hundreds of negative modes spread down to -1.5e-4 of the diagonal are
+    a packing that buckles: UnstableError (a ValueError), not a numerical failure."""
+    n = 2000  # above DENSE_LIMIT: the subspace iteration
+    d = np.ones(n)
+    d[:300] = np.linspace(-1.5e-4, 1e-5, 300)
+    with pytest.raises(mechanisms.UnstableError, match="modes of negative or near-zero stiffness, down to -0.000148"):
+        mechanisms.null_space(sp.diags(d).tocsr(), negative=True)
+    d = np.ones(n)
+    d[:5] = [-1e-7, -5e-8, 0.0, 0.0, 0.0]  # a few hinges of a pre-stressed packing: found, all five
+    basis = mechanisms.null_space(sp.diags(d).tocsr(), negative=True)
+    assert basis.shape == (n, 5) and np.allclose(np.abs(basis[5:]), 0, atol=1e-9)
+    with pytest.raises(mechanisms.UnstableError):  # without negative=True even those are refused
+        mechanisms.null_space(sp.diags(d).tocsr())

@@ -226,7 +226,7 @@ _AFFINE = {"iso": ((0, 0), (1, 1), (2, 2)), "xx": ((0, 0),), "yy": ((1, 1),), "z
            "yz": ((1, 2),), "xz": ((0, 2),), "xy": ((0, 1),)}
 
 
-def hertz_settings(settings=None):
+def hertz_settings(settings=None, /):
     """The protocol's settings: the defaults of ``HERTZ_SETTINGS`` updated with ``settings`` (a dict or None), checked.
 
     >>> hertz_settings({"n": 200})["n"], hertz_settings()["E"]
@@ -586,7 +586,7 @@ def _summary(state, s):
     }
 
 
-def make_packing(settings=None, *, data=None, restart=None):
+def make_packing(settings=None, /, *, data=None, restart=None):
     """Make the packing (protocol steps 1-5): compress frictionless, switch friction on, relax; write it.
 
     ``data``: where ``write_data`` writes the final state (default: a
@@ -789,7 +789,7 @@ def isotropic_projection(C):
     return float((diagonal + 2 * off) / 9), float((diagonal - off + 3 * shear) / 15)
 
 
-def probe_moduli(restart, settings=None, *, strains=tuple(STRAINS)):
+def probe_moduli(restart, settings=None, /, *, strains=tuple(STRAINS)):
     """The moduli of the packing in ``restart`` (``make_packing``'s), by LAMMPS's strain-controlled probe (step 6).
 
     ``strains``: which of ``STRAINS`` to run, each + and -. Returns K (from
@@ -864,7 +864,7 @@ def probe_moduli(restart, settings=None, *, strains=tuple(STRAINS)):
     return out
 
 
-def contact_law_check(settings=None):
+def contact_law_check(settings=None, /):
     """The installed LAMMPS's Hertz-Mindlin law on two spheres against the formulas of the module's docstring.
 
     Spheres of radii 1.1 R0 and 0.9 R0 with overlap 1e-4 R0 (along x):
@@ -1053,7 +1053,7 @@ def _cache_problem(cache):
     return None
 
 
-def main(argv=None):
+def main(argv=None, /):
     """``python -m derivations.dem.hertz``: with no option it prints its usage and exits with status 2.
 
     ``--rebuild`` makes the packing and probes it, writing ``NEW_HERTZ_CACHE`` and

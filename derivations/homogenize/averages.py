@@ -12,12 +12,12 @@ import sympy
 from .. import lattice, moduli, tensors
 from ..symbols import K_n, K_t, alpha_star, xi
 from ..tensors import check_number
+from .closed_forms import SCHEMES, check_scheme  # re-exported: the numerical path needs them without sympy
 
 __all__ = ["SCHEMES", "kappa", "G", "kappa_0", "G_0", "g", "check_scheme", "check_alpha_star", "check_cubic_grain",
            "cubic_moduli_with_xi", "cubic_moduli_alpha_star", "effective_alpha", "voigt_moduli",
            "reuss_moduli", "poisson_from_moduli", "shear_from_poisson"]
 
-SCHEMES = ("voigt", "reuss", "self-consistent")
 
 #: Isotropic bulk and shear moduli of the aggregate, and of the matrix C0 of the self-consistent scheme.
 kappa, G = sympy.symbols("kappa G", positive=True)
@@ -28,17 +28,6 @@ kappa_0, G_0 = sympy.symbols("kappa_0 G_0", positive=True)
 
 #: The self-consistent shear modulus over the bulk modulus, g = G / kappa.
 g = sympy.Symbol("g", real=True)
-
-
-def check_scheme(scheme):
-    """Return ``scheme`` if it is one of the three homogenization hypotheses, else raise ValueError.
-
-    >>> check_scheme("reuss")
-    'reuss'
-    """
-    if scheme not in SCHEMES:
-        raise ValueError(f"unknown homogenization scheme {scheme!r}: allowed schemes are {', '.join(map(repr, SCHEMES))}")
-    return scheme
 
 
 def check_alpha_star(value):

@@ -20,19 +20,39 @@ tests derive them again and compare. The file holds numbers only, read with
 (0.111111111111, 0.5)
 """
 import math
+import numbers
 from fractions import Fraction
 from functools import lru_cache
 from pathlib import Path
 
-from .. import validate
+from .. import lattice, validate
 
-__all__ = ["CLOSED_FORMS_FILE", "REBUILD", "alpha_star_closed", "alpha_star_of_closed", "closed_forms", "nu_closed",
-           "nu_max_closed"]
+__all__ = ["ALPHA_STAR_SEARCH", "CLOSED_FORMS_FILE", "EQUATIONS", "REBUILD", "SCHEMES", "check_scheme", "alpha_star_closed", "alpha_star_for",
+           "alpha_star_of_closed", "closed_forms", "nu_closed", "nu_max_closed", "self_consistent_alpha_star"]
 
 CLOSED_FORMS_FILE = Path(__file__).resolve().parents[1] / "data" / "closed_forms.json"
 REBUILD = "python -m derivations.homogenize --write-closed-forms"
-_KINDS = ("fcc", "bcc", "sc")
 _CLOSED = ("voigt", "reuss")
+#: The three homogenization hypotheses of Section 3.
+SCHEMES = ("voigt", "reuss", "self-consistent")
+
+#: Eqs. (10)-(16), by number: (packing, scheme) of ``poisson_ratio`` (Eq. 10, Voigt, is one relation for all three).
+EQUATIONS = {"10": ("fcc", "voigt"), "11": ("fcc", "reuss"), "12": ("bcc", "reuss"), "13": ("sc", "reuss"),
+             "14": ("fcc", "self-consistent"), "15": ("bcc", "self-consistent"), "16": ("sc", "self-consistent")}
+
+#: The largest alpha* searched by ``alpha_star_for`` (K_t* = 10^6 K_n: far beyond any contact law).
+ALPHA_STAR_SEARCH = 1e6
+
+
+def check_scheme(scheme):
+    """Return ``scheme`` if it is one of the three homogenization hypotheses, else raise ValueError.
+
+    >>> check_scheme("reuss")
+    'reuss'
+    """
+    if scheme not in SCHEMES:
+        raise ValueError(f"unknown homogenization scheme {scheme!r}: allowed schemes are {', '.join(map(repr, SCHEMES))}")
+    return scheme
 
 
 def _fraction(text, path, where):
@@ -54,7 +74,7 @@ def closed_forms(path=CLOSED_FORMS_FILE):
     """
     data = validate.read_json(path, keys=("derived_by", "poisson_ratio", "self_consistent"), fix=f"rebuild it with {REBUILD}")
     out = {"poisson_ratio": {}, "self_consistent": {}}
-    for kind in _KINDS:
+    for kind in lattice.KINDS:
         for scheme in _CLOSED:
             key = f"{kind} {scheme}"
             entry = data["poisson_ratio"].get(key) if isinstance(data["poisson_ratio"], dict) else None
@@ -152,3 +172,50 @@ def alpha_star_closed(kind, nu_value):
     if (minus_B >= 0) == (root >= 0):  # no cancellation in -B + root
         return (minus_B + root) / (2 * float(A))
     return 2 * float(C) / (minus_B - root)  # the same root through the product of the roots, C / A
+
+
+def self_consistent_alpha_star(kind, nu_value):
+    """alpha* for a Poisson's ratio in the physical range -1 < nu <= nu(alpha* = 0) (Eqs. 14-16, numerically).
+
+    >>> round(self_consistent_alpha_star("fcc", 0.0), 12)  # nu = 0: the isotropic grain
+    1.0
+    """
+    lattice.check_kind(kind)
+    low, high = -1.0, nu_max_closed(kind)  # the derivation's, stored (closed_forms): no sympy per call
+    if isinstance(nu_value, bool) or not (isinstance(nu_value, numbers.Real) or validate.is_symbolic(nu_value)) \
+            or math.isnan(float(nu_value)):
+        raise ValueError(f"nu = {nu_value!r} must be a real number with {float(low)} < nu <= {float(high):.6f}")
+    value = float(nu_value)
+    if not float(low) < value <= float(high) + 1e-15:
+        raise ValueError(f"nu = {value!r} is outside the domain of the self-consistent {kind.upper()} inverse: "
+                         f"{float(low)} < nu <= {float(high):.6f} (nu at alpha* = 0) gives alpha* >= 0")
+    result = float(alpha_star_closed(kind, min(value, float(high))))
+    if not math.isfinite(result):
+        raise ValueError(f"the self-consistent {kind.upper()} inverse at nu = {value!r} came out as {result}")
+    return max(result, 0.0)
+
+
+def alpha_star_for(kind, scheme, nu_value):
+    """The alpha* >= 0 at which the scheme gives Poisson's ratio nu: Eqs. (10)-(13) inverted, or Eqs. (14)-(16).
+
+    Each relation decreases in alpha* (``is_decreasing``), so alpha* is unique
+    where it exists: for nu between the scheme's value far out (alpha* =
+    ``ALPHA_STAR_SEARCH``) and its value at alpha* = 0; outside, a ValueError
+    gives the range.
+
+    >>> round(alpha_star_for("fcc", "voigt", 0.25), 12), round(alpha_star_for("sc", "reuss", 0.1), 12)  # (1 - a)/(2 + 3a) = 0.1
+    (0.0, 0.615384615385)
+    """
+    lattice.check_kind(kind)
+    check_scheme(scheme)
+    value = validate.real(nu_value, "nu", low=-1, high=0.5, fix="a stable isotropic solid has -1 < nu <= 1/2")
+    if scheme == "self-consistent":
+        return self_consistent_alpha_star(kind, value)
+    top = nu_closed(kind, scheme, 0.0)
+    bottom = nu_closed(kind, scheme, ALPHA_STAR_SEARCH)
+    if not bottom <= value <= top + 1e-15:
+        raise ValueError(f"nu = {value!r} is outside the {scheme} {kind.upper()} relation's range: {bottom:.6f} < nu <= "
+                         f"{top:.6f} (alpha* from {ALPHA_STAR_SEARCH:g} down to 0)")
+    if value >= top:
+        return 0.0
+    return alpha_star_of_closed(kind, scheme, value, high=ALPHA_STAR_SEARCH)

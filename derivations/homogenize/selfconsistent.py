@@ -4,7 +4,6 @@
 1
 """
 import math
-import numbers
 from functools import lru_cache
 
 import numpy as np
@@ -13,6 +12,7 @@ import sympy
 from .. import lattice, tensors
 from ..symbols import alpha_star, nu
 from ..tensors import check_number
+from .closed_forms import self_consistent_alpha_star
 from .averages import (G_0, check_alpha_star, check_cubic_grain, cubic_moduli_alpha_star, g, kappa_0,
                        poisson_from_moduli, shear_from_poisson)
 
@@ -293,28 +293,6 @@ def self_consistent_domain(kind):
     (-1, 1/2)
     """
     return sympy.Integer(-1), self_consistent_nu_max(kind)
-
-
-def self_consistent_alpha_star(kind, nu_value):
-    """alpha* for a Poisson's ratio in the physical range -1 < nu <= nu(alpha* = 0) (Eqs. 14-16, numerically).
-
-    >>> round(self_consistent_alpha_star("sc", self_consistent_nu("sc", 0.5)), 6)
-    0.5
-    """
-    from .closed_forms import alpha_star_closed, nu_max_closed
-
-    lattice.check_kind(kind)
-    low, high = -1.0, nu_max_closed(kind)  # the derivation's, stored (closed_forms): no sympy per call
-    if isinstance(nu_value, bool) or not isinstance(nu_value, (numbers.Real, sympy.Number)) or math.isnan(float(nu_value)):
-        raise ValueError(f"nu = {nu_value!r} must be a real number with {float(low)} < nu <= {float(high):.6f}")
-    value = float(nu_value)
-    if not float(low) < value <= float(high) + 1e-15:
-        raise ValueError(f"nu = {value!r} is outside the domain of the self-consistent {kind.upper()} inverse: "
-                         f"{float(low)} < nu <= {float(high):.6f} (nu at alpha* = 0) gives alpha* >= 0")
-    result = float(alpha_star_closed(kind, min(value, float(high))))
-    if not math.isfinite(result):
-        raise ValueError(f"the self-consistent {kind.upper()} inverse at nu = {value!r} came out as {result}")
-    return max(result, 0.0)
 
 
 def self_consistent_critical_points(kind):

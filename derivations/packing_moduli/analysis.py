@@ -16,6 +16,7 @@ state (``state.packing_state``).
 import numpy as np
 
 from .. import laws, validate
+from ..solve import UnstableError
 from . import report
 from .problems import check_alphas
 from .results import Moduli, Row
@@ -199,19 +200,39 @@ def _xi_rotation(rows, solvers, periodic, note):
                 memo[a] = (None, None, float(lateral_ratios(F).mean()))
         return memo[a]
 
+    def stable_from(factor):
+        """The smallest factor of 0, factor / 1000, / 100, / 10 and factor at which the prohibited packing is stable
+        (with the pre-stress, a hypostatic packing is unstable at small K_t); None if none is."""
+        for a in (0.0, factor / 1000, factor / 100, factor / 10, factor):
+            try:
+                solved(a)
+                return a
+            except UnstableError:
+                pass
+        return None
+
     out = []
     for row in rows:
         if row.rotation != "free" or row.tangential_factor <= 0:
             continue
         factor = row.tangential_factor
         high = max(4.0, 4 * max(r.tangential_factor for r in rows))
+        low = stable_from(factor)
+        entry = {"alpha": row.alpha}
+        if low is None or low > 0:
+            entry["unstable_below"] = (factor if low is None else low) * row.alpha / factor
+        if low is None:
+            entry.update(from_nu=None, **({"from_G": None} if periodic else {}))
+            out.append(entry)
+            note(f"xi_rotation at alpha = {row.alpha:g}: the rotation-prohibited packing is unstable up to alpha")
+            continue
 
         def search(curve, target):  # freeing the rotations softens: alpha* is usually below alpha, so look there first
-            star = report.equivalent_alpha(curve, target, high=factor, tol=1e-10)
-            return star if star is not None else report.equivalent_alpha(curve, target, high=high, tol=1e-10)
+            star = report.equivalent_alpha(curve, target, low=low, high=factor, tol=1e-10) if low < factor else None
+            return star if star is not None else report.equivalent_alpha(curve, target, low=low, high=high, tol=1e-10)
         nu = row.isotropic["nu"] if periodic else row.nu_mean
         star = search(lambda a: solved(a)[2], nu)
-        entry = {"alpha": row.alpha, "from_nu": None if star is None else star / factor}
+        entry["from_nu"] = None if star is None else star / factor
         if periodic:
             star_G = search(lambda a: solved(a)[1], row.isotropic["G"])
             entry["from_G"] = None if star_G is None else star_G / factor

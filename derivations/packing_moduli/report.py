@@ -24,7 +24,8 @@ from functools import lru_cache
 
 import numpy as np
 
-from .. import homogenize, tensors, validate
+from .. import validate
+from ..homogenize.closed_forms import EQUATIONS, alpha_star_for
 
 __all__ = ["check_voigt", "equivalent_alpha", "isotropic_projection", "isotropy_distance", "reuss_projection",
            "to_mandel", "universal_anisotropy", "xi_for_nu", "xi_for_shear"]
@@ -53,7 +54,11 @@ def to_mandel(C):
 
 @lru_cache(maxsize=None)
 def _projectors():
-    return (np.array(tensors.hydrostatic_projector(), float), np.array(tensors.deviatoric_projector(), float))
+    """J and K = I - J, the hydrostatic and deviatoric projectors in Mandel form (``tensors.hydrostatic_projector``
+    and ``tensors.deviatoric_projector`` in floats, without sympy; the tests compare them)."""
+    m = np.array([1.0, 1.0, 1.0, 0.0, 0.0, 0.0])
+    J = np.outer(m, m) / 3
+    return J, np.eye(6) - J
 
 
 def _isotropic_part(M):
@@ -131,9 +136,9 @@ def xi_for_nu(nu, alpha):
     """
     alpha = _alpha(alpha)
     out = {}
-    for equation, (kind, scheme) in homogenize.EQUATIONS.items():
+    for equation, (kind, scheme) in EQUATIONS.items():
         try:
-            out[equation] = homogenize.alpha_star_for(kind, scheme, nu) / alpha
+            out[equation] = alpha_star_for(kind, scheme, nu) / alpha
         except ValueError:
             out[equation] = None
     return out
@@ -154,25 +159,30 @@ def xi_for_shear(G, kappa_affine, alpha):
     return xi_for_nu((3 - 2 * g) / (2 * (3 + g)), alpha)
 
 
-def equivalent_alpha(curve, target, *, high=10.0, tol=1e-12):
-    """The alpha* in [0, high] with curve(alpha*) = target, for a monotone curve (brentq, to ``tol``), or None if out of range.
+def equivalent_alpha(curve, target, *, low=0.0, high=10.0, tol=1e-12):
+    """The alpha* in [low, high] with curve(alpha*) = target, for a monotone curve (brentq, to ``tol``), or None if out of range.
 
     With ``curve`` the rotation-prohibited packing's nu (or G) as a function
     of alpha and ``target`` the rotation-free value at alpha, xi = alpha* / alpha
-    (Section 2: K_t -> xi K_t).
+    (Section 2: K_t -> xi K_t). ``low`` > 0 where the curve is not defined
+    below it (a pre-stressed packing that is unstable at small alpha).
 
     >>> round(equivalent_alpha(lambda a: (1 - a) / (2 + a), 0.25), 12)  # BCC Eq. (6): nu = 1/4 at alpha* = 2/5
     0.4
     """
-    high = validate.real(high, "high", low=0, low_open=True)
+    low = validate.real(low, "low", low=0)
+    high = validate.real(high, "high", low=low, low_open=True, fix=f"the search needs low = {low!r} < high")
     target = validate.real(target, "target")
-    low_value, high_value = float(curve(0.0)), float(curve(high))
+    low_value, high_value = float(curve(low)), float(curve(high))
+    if not (math.isfinite(low_value) and math.isfinite(high_value)):
+        raise ValueError(f"the curve is not finite at the ends of the search: {low_value!r} at {low!r}, "
+                         f"{high_value!r} at {high!r}")
     if not (min(low_value, high_value) - tol <= target <= max(low_value, high_value) + tol):
         return None
     if abs(low_value - target) <= tol:
-        return 0.0
+        return low
     if abs(high_value - target) <= tol:
         return high
     import scipy.optimize  # here: loading it costs half a second, and only --rotation both needs it
 
-    return float(scipy.optimize.brentq(lambda a: float(curve(a)) - target, 0.0, high, xtol=tol, rtol=max(tol, 4e-16)))
+    return float(scipy.optimize.brentq(lambda a: float(curve(a)) - target, low, high, xtol=tol, rtol=max(tol, 4e-16)))

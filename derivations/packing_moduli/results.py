@@ -175,7 +175,9 @@ def text_report(m):
             lines.append(f"  {row.solver['name']}: {row.solver['iterations']} iterations")
     for entry in m.xi_rotation or []:
         lines.append(f"xi_rotation at alpha = {entry['alpha']:g}: from nu {_fmt(entry['from_nu'])}"
-                     + (f", from G {_fmt(entry['from_G'])}" if "from_G" in entry else ""))
+                     + (f", from G {_fmt(entry['from_G'])}" if "from_G" in entry else "")
+                     + (f" (rotation prohibited, the packing is unstable below alpha* = {entry['unstable_below']:g}: "
+                        "searched above)" if "unstable_below" in entry else ""))
     if m.fields_file:
         lines.append(f"fields written to {m.fields_file}")
     return "\n".join(lines)

@@ -1,7 +1,7 @@
 """The full 6 x 6 stiffness of a periodic packing: six affine strains, the fluctuations solved, the mean stress read.
 
 The six unit strains of Voigt order xx, yy, zz, yz, xz, xy (engineering shear
-strains, ``moduli.voigt_strain``) are imposed through the image
+strains, ``voigt.voigt_strain``) are imposed through the image
 displacements of the contacts that cross the cell (``boundary.periodic``);
 the fluctuations of every sphere (rotations free or prohibited; sphere 0
 holds the rigid translation) solve one stiffness, factorised once per alpha
@@ -33,7 +33,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .. import boundary, moduli, stiffness
+from .. import boundary, stiffness, voigt
 from ..solve import krylov_sweep, sparse
 from .problems import PackingProblems, check_alphas, regime_name
 
@@ -103,7 +103,7 @@ class PeriodicCell(PackingProblems):
 
     def loads(self):
         sub = self.network.packing
-        problems = [sparse.Problem(self.assembly, boundary.periodic(sub, np.array(moduli.voigt_strain(J), float),
+        problems = [sparse.Problem(self.assembly, boundary.periodic(sub, voigt.voigt_strain(J, exact=False),
                                                                     rotation=self.rotation)) for J in range(6)]
         for p in problems[1:]:
             p.adopt_regimes(problems[0])
@@ -156,7 +156,7 @@ class PeriodicCell(PackingProblems):
             sigma = solution.stress()
             worst = max(worst, float(np.abs(sigma - sigma.T).max() / max(np.abs(sigma).max(), 1e-300)))
             sigma = (sigma + sigma.T) / 2
-            C[:, J] = [sigma[p, q] for p, q in moduli.VOIGT]
+            C[:, J] = [sigma[p, q] for p, q in voigt.VOIGT]
         self.asymmetry[float(alpha)] = worst
         self.diagnostics[float(alpha)] = solutions[0].diagnostics
         return C

@@ -26,7 +26,7 @@ import importlib
 #: Where each public name lives: the package imports a submodule only when one of its names is first used (PEP 562),
 #: so that ``granular-moduli --help`` does not load every solver.
 _WHERE = {"ExactSolution": "exact", "is_zero_energy": "exact", "solve_exact": "exact",
-          "Mechanisms": "mechanisms", "find_mechanisms": "mechanisms",
+          "Mechanisms": "mechanisms", "UnstableError": "mechanisms", "find_mechanisms": "mechanisms",
           "krylov_sweep": "krylov", "share_regimes": "krylov",
           "ConvergenceError": "multigrid", "multigrid_solve": "multigrid",
           "Problem": "sparse", "octant_problem": "sparse", "periodic_problem": "sparse", "uniaxial_problem": "sparse",

@@ -21,19 +21,29 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg
 import scipy.sparse
-import sympy
-from sympy import QQ
-from sympy.polys.matrices import DomainMatrix
+
+from .. import validate
 
 from .pardiso import Factor, FactorisationError, one_blas_thread, upper
 
-__all__ = ["DENSE_LIMIT", "MECHANISM_TOLERANCE", "NEGATIVE_LIMIT", "Mechanisms", "exact_mechanisms", "exact_null_space",
+__all__ = ["DENSE_LIMIT", "MECHANISM_TOLERANCE", "NEGATIVE_LIMIT", "Mechanisms", "UnstableError", "exact_mechanisms", "exact_null_space",
            "find_mechanisms", "null_space"]
 
 #: Eigenvalues below this fraction of the largest diagonal entry are zero-energy modes.
 MECHANISM_TOLERANCE = 1e-9
 #: Up to this many free dofs the null space is found with a dense eigensolver.
 DENSE_LIMIT = 300
+
+
+class UnstableError(ValueError):
+    """The stiffness has negative eigenvalues beyond the few modes a pre-stress may soften: the equilibrium is unstable.
+
+    A ValueError (the packing, not the code, is at fault), so that a caller
+    scanning a range of contact laws can tell it from a numerical failure.
+
+    >>> issubclass(UnstableError, ValueError)
+    True
+    """
 
 
 @dataclass
@@ -88,7 +98,7 @@ class Mechanisms:
     def mode(self, k):
         """Mode k as {dof: value} (rotations as R theta), nonzero entries only."""
         column = self.local[:, k]
-        values = list(column) if isinstance(column, sympy.MatrixBase) else column.tolist()
+        values = list(column) if validate.is_symbolic(column) else column.tolist()
         scale = max((abs(float(v)) for v in values), default=1.0)
         return {int(d): v for d, v in zip(self.free, values) if abs(float(v)) > 1e-8 * scale}
 
@@ -101,7 +111,7 @@ class Mechanisms:
 
     def spins(self, contacts):
         """Spheres with one contact whose free spin about that contact's normal is one of the modes."""
-        basis = np.array(self.basis.tolist(), dtype=float) if isinstance(self.basis, sympy.MatrixBase) else self.basis
+        basis = np.array(self.basis.tolist(), dtype=float) if validate.is_symbolic(self.basis) else self.basis
         if basis.shape[1] == 0:
             return []
         Q = scipy.linalg.orth(basis)
@@ -153,10 +163,15 @@ class Mechanisms:
 def exact_null_space(M):
     """A basis of the null space of a rational DomainMatrix, as the columns of a DomainMatrix.
 
+    >>> from sympy import QQ
+    >>> from sympy.polys.matrices import DomainMatrix
     >>> M = DomainMatrix([[QQ(1), QQ(1)]], (1, 2), QQ)
     >>> exact_null_space(M).to_Matrix().T
     Matrix([[-1, 1]])
     """
+    from sympy import QQ
+    from sympy.polys.matrices import DomainMatrix
+
     if M.shape[1] == 0:
         return DomainMatrix.zeros((0, 0), QQ)
     if M.shape[0] == 0:
@@ -172,10 +187,14 @@ def exact_mechanisms(C_free, free, *, rotation_scale=1):
     ``rotation_scale`` (back to R theta); ``local`` = ``basis``; ``pivots`` are
     the pivot columns of its row echelon form (one dof per mode).
 
+    >>> from sympy import QQ
+    >>> from sympy.polys.matrices import DomainMatrix
     >>> C = DomainMatrix([[QQ(1), QQ(-1), QQ(0)]], (1, 3), QQ)  # one contact, three dofs of sphere 0
     >>> exact_mechanisms(C, np.arange(3)).count
     2
     """
+    import sympy
+
     free = np.asarray(free)
     N = exact_null_space(C_free)
     if N.shape[1] == 0:
@@ -219,7 +238,7 @@ def _subspace_modes(K, shift, tol, scale, negative=False):
             X = X @ (W[:, rank] / np.sqrt(g[rank]))
             lam, V = np.linalg.eigh(X.T @ (K @ X))  # Rayleigh-Ritz: upper bounds of the smallest eigenvalues
             if not (negative or lam[0] >= -tol * scale):  # an upper bound below zero: K has a negative eigenvalue (NaN fails too)
-                raise ValueError(f"the stiffness probed for mechanisms has an eigenvalue at most {lam[0]:.3g} (largest "
+                raise UnstableError(f"the stiffness probed for mechanisms has an eigenvalue at most {lam[0]:.3g} (largest "
                                  f"diagonal {scale:.3g}): it is not positive semidefinite, so the equilibrium is "
                                  "unstable (a buckling mode)")
             zero = lam < tol * scale
@@ -264,7 +283,7 @@ def null_space(K, *, tol=MECHANISM_TOLERANCE, keep=None, negative=False):
     if n <= DENSE_LIMIT:
         values, vectors = np.linalg.eigh(K.toarray())
         if values[0] < -NEGATIVE_LIMIT * scale or (not negative and values[0] < -tol * scale):
-            raise ValueError(f"the stiffness probed for mechanisms has a negative eigenvalue {values[0]:.3g} (largest "
+            raise UnstableError(f"the stiffness probed for mechanisms has a negative eigenvalue {values[0]:.3g} (largest "
                              f"diagonal {scale:.3g}): it is not positive semidefinite, so the equilibrium is unstable "
                              "(a buckling mode)")
         return vectors[:, values < tol * scale]
@@ -281,15 +300,24 @@ def null_space(K, *, tol=MECHANISM_TOLERANCE, keep=None, negative=False):
         shift *= 10
         basis, factor = _subspace_modes(K, shift, tol, scale, negative)
     if factor is None:
-        raise ValueError(f"the stiffness probed for mechanisms, shifted by s = {shift:.3g}, is not positive "
+        raise UnstableError(f"the stiffness probed for mechanisms, shifted by s = {shift:.3g}, is not positive "
                          "definite (PARDISO's Cholesky factorisation fails): the stiffness has a negative eigenvalue, "
                          "so the equilibrium is unstable (a buckling mode)")
     factor.free()
     basis = scipy.linalg.qr(basis, mode="economic")[0] if basis.shape[1] else basis
     if basis.shape[1]:
-        residual = np.abs(K @ basis).max()
+        KB = K @ basis
+        # an invariant subspace: K B = B (B^T K B); |K v| alone would be |lambda| for a negative mode, not zero
+        residual = np.abs(KB - basis @ (basis.T @ KB)).max()
         if not residual <= 1e-6 * scale:  # NaN fails too
-            raise RuntimeError(f"zero-energy modes not resolved: |K v| = {residual:.3g}")
+            if negative and shift > 1e-7 * scale:  # K + s I needed s > 0: modes down to -s that do not separate
+                lowest = float(np.linalg.eigvalsh(basis.T @ KB)[0])
+                raise UnstableError(f"the stiffness has {basis.shape[1]} or more modes of negative or near-zero "
+                                    f"stiffness, down to {lowest:.3g} (largest diagonal {scale:.3g}), that do "
+                                    f"not separate from the rest (|K v - v (v^T K v)| = {residual:.3g}): more than "
+                                    "a pre-stress softens; the equilibrium is unstable (a buckling mode)")
+            raise RuntimeError(f"zero-energy modes not resolved: |K v - v (v^T K v)| = {residual:.3g} (largest "
+                               f"diagonal {scale:.3g})")
     return basis
 
 

@@ -24,7 +24,7 @@ import numpy as np
 from .. import boundary as _boundary
 from .. import contacts, response, stiffness
 from ..stiffness import check_alpha
-from .mechanisms import find_mechanisms
+from .mechanisms import UnstableError, find_mechanisms
 from .krylov import krylov_sweep
 from .solution import Diagnostics, SparseSolution
 from .pardiso import Factor, FactorisationError, one_blas_thread, upper
@@ -116,9 +116,9 @@ class Regime:
                 self.factor.refactor(data)
         except FactorisationError as error:
             self.factor, self.factorised_at = None, None
-            raise ValueError(f"the stiffness at alpha = {alpha:g} is not positive definite once its zero-energy modes "
-                             f"(found at alpha = {'0' if self.rotations_dropped else '1'}) are held: the equilibrium is "
-                             f"unstable or the modes differ at this alpha ({error})") from None
+            raise UnstableError(f"the stiffness at alpha = {alpha:g} is not positive definite once its zero-energy modes "
+                                f"(found at alpha = {'0' if self.rotations_dropped else '1'}) are held: the equilibrium is "
+                                f"unstable or the modes differ at this alpha ({error})") from None
 
     def solve(self, b):
         return self.solve_many(b.reshape(-1, 1)).ravel()
