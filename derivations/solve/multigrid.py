@@ -35,15 +35,15 @@ import scipy.linalg
 import scipy.sparse as sp
 
 from ..stiffness import check_alpha
+from .aggregation import smoothed_aggregation
 from .mechanisms import Mechanisms
+from .vcycle import PRECISION, Level
 
-__all__ = ["ConvergenceError", "IterativeSystem", "Hierarchy", "Multigrid", "block_cg", "check_tolerance", "embed",
+__all__ = ["SETUPS", "ConvergenceError", "IterativeSystem", "Hierarchy", "Multigrid", "block_cg", "check_tolerance", "embed",
            "multigrid_solve", "not_searched", "rigid_modes"]
 
 MAX_COARSE = 500  # the coarsest level's largest size, solved densely (pyamg may stop above it)
-CHEBYSHEV_DEGREE = 2
-CHEBYSHEV_LOWER = 0.1  # the smoother damps eigenvalues of D^-1 K in [0.1, 1] x its estimated largest
-PRECISION = np.float32  # the V-cycle's arithmetic (CG's is float64)
+SETUPS = ("spheres", "pyamg")  # Hierarchy's setups: aggregation.smoothed_aggregation, or pyamg's own
 
 
 class ConvergenceError(RuntimeError):
@@ -78,57 +78,6 @@ def rigid_modes(packing):
     return modes.reshape(6 * n, 6)
 
 
-def _block_diagonal_inverse(A, size):
-    """The inverses of the size x size diagonal blocks of a BSR matrix, (n, size, size)."""
-    rows = np.repeat(np.arange(A.shape[0] // size), np.diff(A.indptr))
-    on_diagonal = rows == A.indices
-    D = np.zeros((A.shape[0] // size, size, size))
-    D[rows[on_diagonal]] = A.data[on_diagonal]
-    return np.linalg.pinv(D, rcond=1e-12, hermitian=True)  # a spin with no stiffness of its own leaves a block singular
-
-
-class _Level:
-    """One level of the V-cycle, in single precision: its operator (CSR, no stored zeros), the prolongation from the
-    next level and its transpose, and the block-Jacobi Chebyshev smoother (the 6 x 6 diagonal blocks inverted)."""
-
-    def __init__(self, A, P, size, rng):
-        blocks = A.tobsr(blocksize=(size, size)) if A.format != "bsr" or A.blocksize != (size, size) else A
-        # single precision: the V-cycle only preconditions CG, which runs in double; half the memory traffic
-        self.Dinv = _block_diagonal_inverse(blocks, size).astype(PRECISION)
-        self.A = A.tocsr().astype(PRECISION)
-        self.A.eliminate_zeros()  # pyamg's BSR stores its blocks' zeros (a third of level 0's entries): CSR without them
-        self.P, self.R = P.tocsr().astype(PRECISION), P.T.tocsr().astype(PRECISION)
-        self.size = size
-        x = rng.standard_normal((A.shape[0], 1)).astype(PRECISION)
-        for _ in range(12):  # power iteration for the largest eigenvalue of D^-1 A
-            y = self.jacobi(self.A @ x)
-            x = y / np.linalg.norm(y)
-        self.lmax = 1.1 * float(np.linalg.norm(self.jacobi(self.A @ x)))
-
-    def jacobi(self, r):
-        n, s, _ = self.Dinv.shape
-        return np.matmul(self.Dinv, r.reshape(n, s, -1)).reshape(n * s, -1)  # batched BLAS: faster than einsum
-
-    def smooth(self, b, x):
-        """CHEBYSHEV_DEGREE Chebyshev steps on D^-1 A x = D^-1 b from x (None for 0), Saad's Algorithm 12.1."""
-        upper, lower = self.lmax, CHEBYSHEV_LOWER * self.lmax
-        theta, delta = (upper + lower) / 2, (upper - lower) / 2
-        sigma = theta / delta
-        rho = 1 / sigma
-        r = b.copy() if x is None else b - self.A @ x
-        x = np.zeros_like(b) if x is None else x
-        d = self.jacobi(r) / theta
-        for step in range(CHEBYSHEV_DEGREE):
-            x = x + d
-            if step == CHEBYSHEV_DEGREE - 1:
-                break
-            r = r - self.A @ d
-            rho_next = 1 / (2 * sigma - rho)
-            d = rho_next * rho * d + (2 * rho_next / delta) * self.jacobi(r)
-            rho = rho_next
-        return x
-
-
 class Hierarchy:
     """A smoothed-aggregation multigrid V-cycle for a symmetric positive definite K in 6 x 6 blocks.
 
@@ -150,24 +99,33 @@ class Hierarchy:
     True
     """
 
-    def __init__(self, K, modes, *, max_coarse=MAX_COARSE, seed=0):
-        import pyamg
-
-        K = sp.bsr_matrix(K, blocksize=(6, 6))
-        amg = pyamg.smoothed_aggregation_solver(
-            K, B=modes, symmetry="hermitian", strength=("symmetric", {"theta": 0.0}),
-            smooth=("energy", {"krylov": "cg", "maxiter": 2}), max_coarse=max_coarse,
-            presmoother=None, postsmoother=None, keep=False)
+    def __init__(self, K, modes, *, max_coarse=MAX_COARSE, seed=0, setup="spheres"):
+        if setup not in SETUPS:
+            raise ValueError(f"setup = {setup!r}: allowed are " + ", ".join(map(repr, SETUPS)))
         self.block = modes.shape[1]  # coarse dofs come in blocks of one per mode
-        self.seed = seed
-        self._build([level.A for level in amg.levels], [level.P for level in amg.levels[:-1]])
-        self.operator_complexity = float(amg.operator_complexity())
+        self.seed, self.setup = seed, setup
+        if setup == "spheres":
+            levels = smoothed_aggregation(K, modes, max_coarse=max_coarse)
+            self._build(levels.operators, levels.prolongators, levels.inverses, levels.eigenvalues)
+        else:
+            import pyamg
 
-    def _build(self, operators, prolongators):
+            amg = pyamg.smoothed_aggregation_solver(
+                sp.bsr_matrix(K, blocksize=(6, 6)), B=modes, symmetry="hermitian",
+                strength=("symmetric", {"theta": 0.0}), smooth=("energy", {"krylov": "cg", "maxiter": 2}),
+                max_coarse=max_coarse, presmoother=None, postsmoother=None, keep=False)
+            self._build([level.A for level in amg.levels], [level.P for level in amg.levels[:-1]])
+        nnz = [level.A.nnz for level in self.levels] + [int(np.count_nonzero(self._coarse_matrix))]
+        self.operator_complexity = float(sum(nnz) / nnz[0])
+        del self._coarse_matrix
+
+    def _build(self, operators, prolongators, inverses=None, eigenvalues=None):
         rng = np.random.default_rng(self.seed)
-        self.levels = [_Level(A, P, 6 if k == 0 else self.block, rng)
-                       for k, (A, P) in enumerate(zip(operators, prolongators))]
-        coarse = operators[-1].toarray()
+        inverses = inverses or [None] * len(prolongators)
+        eigenvalues = eigenvalues or [None] * len(prolongators)
+        self.levels = [Level(A, P, 6 if k == 0 else self.block, rng, inverses=D, eigenvalue=e)
+                       for k, (A, P, D, e) in enumerate(zip(operators, prolongators, inverses, eigenvalues))]
+        coarse = self._coarse_matrix = sp.csr_matrix(operators[-1]).toarray()
         try:
             self.coarse = scipy.linalg.cho_factor(coarse)
         except np.linalg.LinAlgError:  # zero-energy modes the loads leave alone: a pseudo-inverse serves CG
@@ -183,10 +141,13 @@ class Hierarchy:
             raise ValueError(f"K has {K.shape[0]} dofs; this hierarchy's finest level has {self.sizes[0]}")
         operators = [K]
         for level in self.levels:
-            operators.append((level.R @ operators[-1] @ level.P).tocsr())
+            P = level.prolongator.astype(np.float64)  # the V-cycle's own (single-precision) P: a Galerkin pair
+            operators.append((P.T @ operators[-1] @ P).tocsr())
         out = object.__new__(Hierarchy)
-        out.block, out.seed, out.operator_complexity = self.block, self.seed, self.operator_complexity
-        out._build(operators, [level.P for level in self.levels])
+        out.block, out.seed, out.setup, out.operator_complexity = self.block, self.seed, self.setup, \
+            self.operator_complexity
+        out._build(operators, [level.prolongator for level in self.levels])
+        del out._coarse_matrix
         return out
 
     def __call__(self, b, level=0):
