@@ -121,11 +121,12 @@ def _smooth(A, T, inverses, eigenvalue, block):
     return (T - DAT).tocsr()
 
 
-def smoothed_aggregation(K, modes, *, max_coarse=500, max_levels=10):
+def smoothed_aggregation(K, modes, *, max_coarse=500, max_levels=10, graph=None):
     """The levels (``Levels``) of smoothed aggregation for K (SPD, 6 x 6 blocks, CSR or BSR) with near-null ``modes``.
 
     Aggregates the block graph of each level until at most ``max_coarse``
-    rows are left (or aggregation stops shrinking it, or ``max_levels``).
+    rows are left (or aggregation stops shrinking it, or ``max_levels``);
+    ``graph``: level 0's (``block_graph(K, 6)``), when the caller has it.
 
     >>> A = sp.diags([2.0] * 60).tocsr() - sp.eye(60, k=6) - sp.eye(60, k=-6)
     >>> [B.shape[0] for B in smoothed_aggregation(A, np.ones((60, 1)), max_coarse=5).operators]
@@ -143,7 +144,7 @@ def smoothed_aggregation(K, modes, *, max_coarse=500, max_levels=10):
     out = Levels([sp.csr_matrix(K)], [], [], [])
     B = modes
     while A.shape[0] > max_coarse and len(out.operators) < max_levels:
-        graph = block_graph(A, block)
+        graph = block_graph(A, block) if graph is None or len(out.operators) > 1 else graph
         aggregates = standard_aggregation(graph)[0]
         if aggregates.shape[1] == 0 or aggregates.shape[1] * B.shape[1] >= A.shape[0]:
             break

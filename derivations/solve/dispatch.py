@@ -8,6 +8,10 @@
 - "auto": multigrid from ``AUTO_MULTIGRID_DOFS`` free dofs, else direct.
 
 Every solution carries its ``Diagnostics`` (the solver, iterations, residual).
+Before anything heavy is built, ``Solver`` estimates the memory and time of
+its solves (``budget.estimate``, kept as ``solver.estimate``) and refuses,
+naming the estimate and the machine's available memory, a solve that would
+not fit (``budget.check_fits``).
 
 >>> from derivations import lattice
 >>> from derivations.solve import uniaxial_problem
@@ -16,6 +20,7 @@ Every solution carries its ``Diagnostics`` (the solver, iterations, residual).
 ('direct', 0.2)
 >>> solver.free_memory()
 """
+from .budget import check_fits, estimate
 from .choice import AUTO_MULTIGRID_DOFS, check_solver
 from .distributed import petsc_solve
 from .multigrid import Multigrid, not_searched
@@ -28,7 +33,8 @@ class Solver:
 
     ``kind`` "auto" is resolved when made (``kind`` then says which); ``ranks``:
     the MPI ranks of "petsc". ``free_memory()`` releases factorisations and
-    multigrid hierarchies.
+    multigrid hierarchies. ``budget`` (default True): refuse, before building
+    anything, a solve whose estimate (``estimate``) exceeds the memory available.
 
     >>> from derivations import lattice
     >>> from derivations.solve import uniaxial_problem
@@ -37,7 +43,7 @@ class Solver:
     ('multigrid', 'multigrid', False)
     """
 
-    def __init__(self, problems, *, kind="direct", ranks=2):
+    def __init__(self, problems, *, kind="direct", ranks=2, budget=True):
         self.problems = list(problems)
         if not self.problems:
             raise ValueError("a Solver needs at least one solve.Problem")
@@ -45,6 +51,10 @@ class Solver:
         if kind == "auto":
             kind = "multigrid" if self.free_dofs >= AUTO_MULTIGRID_DOFS else "direct"
         self.kind, self.ranks = kind, ranks
+        contacts = len(self.problems[0].assembly.network)
+        self.estimate = estimate(self.free_dofs, contacts, solver=kind, ranks=ranks if kind == "petsc" else 1)
+        if budget:
+            check_fits(self.estimate)
         self._groups = {}
         for k, problem in enumerate(self.problems):
             self._groups.setdefault(problem.free.tobytes(), []).append(k)

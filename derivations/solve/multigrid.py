@@ -81,8 +81,11 @@ def rigid_modes(packing):
 class Hierarchy:
     """A smoothed-aggregation multigrid V-cycle for a symmetric positive definite K in 6 x 6 blocks.
 
-    ``Hierarchy(K, modes)`` aggregates with pyamg (``modes``: the near-null
-    space, e.g. ``rigid_modes``); calling it on an (n, k) block of residuals
+    ``Hierarchy(K, modes)`` aggregates (``modes``: the near-null space, e.g.
+    ``rigid_modes``): ``setup`` "spheres" (default) along the block graph of K,
+    the spheres' contacts (``aggregation.smoothed_aggregation``; ``graph``: that
+    graph when the caller has it), "pyamg" with pyamg's smoothed aggregation
+    (energy-minimising prolongation smoothing, slower to set up); calling it on an (n, k) block of residuals
     applies one V-cycle to each column (a symmetric preconditioner for CG).
     ``with_operator(K2)`` keeps the aggregates and prolongators for another K
     on the same dofs (another alpha: the spheres' rigid motions, which the
@@ -99,13 +102,13 @@ class Hierarchy:
     True
     """
 
-    def __init__(self, K, modes, *, max_coarse=MAX_COARSE, seed=0, setup="spheres"):
+    def __init__(self, K, modes, *, max_coarse=MAX_COARSE, seed=0, setup="spheres", graph=None):
         if setup not in SETUPS:
             raise ValueError(f"setup = {setup!r}: allowed are " + ", ".join(map(repr, SETUPS)))
         self.block = modes.shape[1]  # coarse dofs come in blocks of one per mode
         self.seed, self.setup = seed, setup
         if setup == "spheres":
-            levels = smoothed_aggregation(K, modes, max_coarse=max_coarse)
+            levels = smoothed_aggregation(K, modes, max_coarse=max_coarse, graph=graph)
             self._build(levels.operators, levels.prolongators, levels.inverses, levels.eigenvalues)
         else:
             import pyamg
