@@ -70,3 +70,21 @@ def test_each_rank_holds_whole_spheres():
         assert bounds[0][0] == 0 and bounds[-1][1] == n
         assert all(a[1] == b[0] for a, b in zip(bounds, bounds[1:]))
         assert all(start % 6 == 0 for start, _ in bounds)
+
+
+def test_a_failing_rank_ends_the_run_with_its_error():
+    problem = uniaxial_problem(lattice.array("sc", 2))
+    with pytest.raises(RuntimeError, match="rank 1 failed on purpose"):
+        petsc_solve([problem], 1.0, ranks=2, options=("-derivations_fail_rank", "1"), timeout=120)
+
+
+def test_a_hanging_rank_is_ended_at_the_timeout():
+    import time
+
+    problem = uniaxial_problem(lattice.array("sc", 2))
+    start = time.perf_counter()
+    with pytest.raises(RuntimeError, match="timeout = 8 s: every rank was ended"):
+        petsc_solve([problem], 1.0, ranks=2, options=("-derivations_hang_rank", "1"), timeout=8)
+    assert time.perf_counter() - start < 60
+    with pytest.raises(ValueError, match="timeout = 0"):
+        petsc_solve([problem], 1.0, timeout=0)

@@ -36,6 +36,7 @@ for a direct MUMPS solve).
 """
 import os
 import shutil
+import signal
 import subprocess
 import tempfile
 from functools import lru_cache
@@ -45,7 +46,7 @@ import numpy as np
 
 from .multigrid import ConvergenceError, check_tolerance, embed
 
-__all__ = ["PETSC_DIR", "PETSC_PYTHON", "petsc_available", "petsc_solve"]
+__all__ = ["DEFAULT_TIMEOUT", "PETSC_DIR", "PETSC_PYTHON", "petsc_available", "petsc_solve"]
 
 PETSC_PYTHON = "/usr/bin/python3"  # Debian's interpreter, for which python3-petsc4py is built
 PETSC_DIR = "/usr/lib/petscdir/petsc3.18/x86_64-linux-gnu-real"
@@ -63,6 +64,28 @@ def _mpirun():
     return shutil.which("mpirun", path="/usr/bin:" + os.environ.get("PATH", ""))
 
 
+def _run(command, timeout):
+    """Run mpirun in a session of its own; past ``timeout`` seconds end the whole group (mpirun and every rank)."""
+    process = subprocess.Popen(command, env=_environment(), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                               start_new_session=True)
+    try:
+        out, err = process.communicate(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        for sig in (signal.SIGTERM, signal.SIGKILL):
+            try:
+                os.killpg(process.pid, sig)
+            except ProcessLookupError:
+                break
+            try:
+                process.communicate(timeout=5)
+                break
+            except subprocess.TimeoutExpired:
+                continue
+        raise RuntimeError(f"PETSc's run did not finish in timeout = {timeout:g} s: every rank was ended "
+                           "(a rank that hangs, or a larger timeout is needed)") from None
+    return subprocess.CompletedProcess(command, process.returncode, out, err)
+
+
 @lru_cache(maxsize=1)
 def petsc_available():
     """Whether Debian's python3 imports petsc4py and OpenMPI's mpirun is there (``bash scripts/install-petsc.sh``).
@@ -76,13 +99,18 @@ def petsc_available():
     return probe.returncode == 0
 
 
-def petsc_solve(problems, alpha, *, ranks=2, tol=1e-10, maxiter=500, ksp="cg", options=()):
+DEFAULT_TIMEOUT = 3600.0  # seconds a PETSc run may take before it is ended (``petsc_solve(timeout=...)``)
+
+
+def petsc_solve(problems, alpha, *, ranks=2, tol=1e-10, maxiter=500, ksp="cg", options=(), timeout=DEFAULT_TIMEOUT):
     """The solutions of problems on one assembly at alpha, by PETSc (``ksp`` "cg" or "minres", GAMG) on ``ranks`` MPI ranks.
 
     Returns one ``SparseSolution`` per problem (modes not searched for), whose
     ``diagnostics`` hold the ranks, the most iterations of any load and the
     seconds (setup, total). RuntimeError if PETSc is not
-    installed (``bash scripts/install-petsc.sh``) or the run fails,
+    installed (``bash scripts/install-petsc.sh``) or the run fails (a
+    failing rank ends the whole run, with its traceback in the error) or
+    outlives ``timeout`` seconds (every rank is then ended);
     ``ConvergenceError`` if a load did not converge.
 
     >>> from derivations import lattice
@@ -100,6 +128,8 @@ def petsc_solve(problems, alpha, *, ranks=2, tol=1e-10, maxiter=500, ksp="cg", o
         raise ValueError(f"ranks = {ranks!r}: the number of MPI ranks must be a whole number from 1 to 1024")
     if ksp not in ("cg", "minres"):
         raise ValueError(f"ksp = {ksp!r}: allowed are 'cg' and 'minres'")
+    if isinstance(timeout, bool) or not isinstance(timeout, (int, float)) or not timeout > 0:
+        raise ValueError(f"timeout = {timeout!r}: the seconds a run may take must be a number > 0")
     if not petsc_available():
         raise RuntimeError("PETSc is not installed: run `bash scripts/install-petsc.sh` (as root; Debian's "
                            "python3-petsc4py and OpenMPI)")
@@ -112,7 +142,7 @@ def petsc_solve(problems, alpha, *, ranks=2, tol=1e-10, maxiter=500, ksp="cg", o
                  maxiter=np.array(maxiter), ksp=np.array(ksp))
         command = [_mpirun(), "--allow-run-as-root", "--oversubscribe", "-np", str(ranks), PETSC_PYTHON, str(RUNNER),
                    str(source), str(target), *options]
-        run = subprocess.run(command, env=_environment(), capture_output=True, text=True)
+        run = _run(command, timeout)
         if run.returncode != 0:
             raise RuntimeError(f"PETSc's run failed (exit status {run.returncode}): {run.stderr.strip()[-2000:]}")
         parts = [np.load(f"{target}.rank{r}.npz") for r in range(ranks)]

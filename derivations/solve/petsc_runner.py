@@ -12,7 +12,15 @@ solved to a relative residual of ``tol``. Each rank r writes
 ``solution.npz.rank<r>.npz``: its rows [start, stop) of ``X`` (n x k),
 ``iterations`` and ``reasons`` (PETSc's converged reasons, > 0 converged) per
 load, ``seconds`` (setup, setup + solves) and ``ranks``.
+
+A rank that fails (an exception, a file it cannot read, PETSc's own error)
+writes its traceback to stderr and exits at once, without MPI_Finalize,
+which makes mpirun end every other rank (none waits for it in a
+collective) and exit non-zero; ``petsc_solve`` also ends a run that
+outlives its ``timeout``; ``-derivations_fail_rank r`` makes rank r fail on
+purpose (for the tests), ``-derivations_hang_rank r`` makes it hang.
 """
+import os
 import sys
 import time
 
@@ -108,5 +116,31 @@ def _orthonormal(vectors):
     return out
 
 
+def _guarded(argv):
+    """``_main``, with any rank's failure aborting every rank (its traceback on stderr first)."""
+    try:
+        options = argv[3:]
+        for flag, action in (("-derivations_fail_rank", "fail"), ("-derivations_hang_rank", "hang")):
+            if flag in options:
+                import petsc4py
+
+                petsc4py.init([argv[0], *[o for o in options if not o.startswith("-derivations_")]])
+                from petsc4py import PETSc
+
+                target = int(options[options.index(flag) + 1])
+                if PETSc.COMM_WORLD.getRank() == target:
+                    if action == "fail":
+                        raise RuntimeError(f"rank {target} failed on purpose ({flag})")
+                    time.sleep(10 ** 6)
+        return _main([a for k, a in enumerate(argv) if not (a.startswith("-derivations_") or
+                                                            (k and argv[k - 1].startswith("-derivations_")))])
+    except BaseException:  # noqa: BLE001 (any failure of one rank must end them all)
+        import traceback
+
+        traceback.print_exc()
+        sys.stderr.flush()
+        os._exit(1)  # no MPI_Finalize: mpirun ends every other rank of the job and exits non-zero
+
+
 if __name__ == "__main__":
-    sys.exit(_main(sys.argv))
+    sys.exit(_guarded(sys.argv))
