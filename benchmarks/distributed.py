@@ -37,7 +37,7 @@ def child(what, n):
     import numpy as np
 
     from derivations import packing
-    from derivations.packing.configurations import read_configuration
+    from derivations.packing import read_configuration
     from derivations.packing_moduli import PeriodicCell, as_packing
 
     path = common.configuration_path(n)

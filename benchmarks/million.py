@@ -210,7 +210,7 @@ def main(argv=None):
         for what in runs:
             log(f"{what}, {n} spheres (load {common.load_text()}) ...")
             run = common.run_child([str(Path(__file__).resolve()), "--child", what, str(n)], log)
-            r = dict(run["result"], peak_mb=run["peak_mb"], others=run["others"], wall=run["wall"])
+            r = dict(run["result"], peak_mb=run["peak_mb"], others=run["others"], wall=run["wall"], cpu=run["cpu"])
             rows.append(r)
             log(f"  {r.get('total', 0):.1f} s, peak {r['peak_mb']:.0f} MB" + (" (refused)" if "refused" in r else ""))
     finished = datetime.datetime.now()
@@ -223,7 +223,7 @@ def main(argv=None):
            f"Full 6x6 tensor at alpha = {ALPHA:g}, rotation free, one fresh process per run; wall seconds after the load;"
            " load averages (1 min) before and after each run",
            " spheres  free dofs  contacts | solver        load  assembly  setup  solve  total | peak MB  estimate MB"
-           " | CG its | kappa     G         nu      | rel diff to direct | load avg",
+           " | CG its | kappa     G         nu      | rel diff to direct | CPU s (child) | load avg",
            "-" * 170]
     for r in rows:
         la = "/".join(f"{x[0]:.1f}" for x in r["loadavg"])
@@ -243,7 +243,7 @@ def main(argv=None):
         out.append(f" {r['n']:7d} {r['free_dofs']:10d} {r['contacts']:9d} | {r['what']:12s} {c['load']:5.1f} "
                    f"{assembly:8.1f} {setup:6.1f} {solve:6.1f} {r['total']:6.1f} | {r['peak_mb']:7.0f} "
                    f"{r['estimate_bytes'] / 2**20:11.0f} | {str(r['iterations']):6s} | {m['kappa']:.5f}  {m['G']:.5f}  "
-                   f"{m['nu']:.4f} | {diff:>18} | {la}")
+                   f"{m['nu']:.4f} | {diff:>18} | {r['cpu']:13.1f} | {la}")
     exponents = {}
     for what in ("direct", "multigrid"):
         got = [r for r in rows if r["what"] == what and "C" in r]

@@ -180,7 +180,7 @@ def child_size(n):
     import numpy as np
 
     from derivations import packing
-    from derivations.packing.configurations import read_configuration
+    from derivations.packing import read_configuration
     from derivations.packing_moduli import PeriodicCell, as_packing
 
     clock = {}

@@ -78,7 +78,7 @@ def child(solver, n, alphas):
     import numpy as np
 
     from derivations import packing
-    from derivations.packing.configurations import read_configuration
+    from derivations.packing import read_configuration
     from derivations.packing_moduli import PeriodicCell, as_packing
 
     clock = {}

@@ -12,6 +12,12 @@
   (``multigrid_solve``), every load at once;
 - ``distributed``: the same system solved by PETSc (CG + GAMG) under MPI
   (``petsc_solve``; optional, ``bash scripts/install-petsc.sh``);
+- ``bulk``: the full tensor of a large periodic packing at one alpha, lean
+  (``bulk_tensor``: K as 6 x 6 blocks, one hierarchy, six loads; 10^6 spheres);
+- ``aggregation``, ``vcycle``, ``kernels``: the multigrid's setup on the
+  spheres' contact graph, its levels, and the sparse products (MKL);
+- ``budget``: the memory and time of a solve estimated before it starts
+  (``estimate``), and a clear refusal when it does not fit (``check_fits``);
 - ``solution``: the ``SparseSolution`` every sparse solver returns, with its ``Diagnostics``;
 - ``dispatch``: one ``Solver`` for the three sparse solvers (direct, multigrid, petsc), by name (``choice``);
 - ``mechanisms``: the one ``Mechanisms`` class both return;
@@ -31,7 +37,8 @@ _WHERE = {"ExactSolution": "exact", "is_zero_energy": "exact", "solve_exact": "e
           "ConvergenceError": "multigrid", "multigrid_solve": "multigrid",
           "Problem": "sparse", "octant_problem": "sparse", "periodic_problem": "sparse", "uniaxial_problem": "sparse",
           "Diagnostics": "solution", "SparseSolution": "solution",
-          "Solver": "dispatch", "AUTO_MULTIGRID_DOFS": "choice", "SOLVERS": "choice", "check_solver": "choice"}
+          "BulkTensor": "bulk", "bulk_tensor": "bulk", "Estimate": "budget", "check_fits": "budget",
+          "estimate": "budget", "Solver": "dispatch", "AUTO_MULTIGRID_DOFS": "choice", "SOLVERS": "choice", "check_solver": "choice"}
 
 __all__ = sorted(_WHERE)
 
