@@ -50,7 +50,7 @@ def markdown_table(*, statuses=STATUSES, literature=True):
 # A claim's id names where the paper first states it: eq7-... Eq. (7), s22-... Section 2.2,
 # fig5-... the caption of Fig. 5, appA-... Appendix A, count-... the number of spheres of a
 # packing (implied by Fig. 1 and the array captions), lit-... a statement of another paper that chapter 13
-# compares with (not the paper's). The arrays of Figs. 3 and 5 are one topic
+# compares with, tool-... the book's own claim about its command that chapter 12 checks (neither the paper's). The arrays of Figs. 3 and 5 are one topic
 # across Sections 2.1, 2.2 and Appendix A, so the ids naming one (fig3-, fig5-, -array-) form a
 # group of their own and the section rules exclude them. The rules are disjoint: every claim
 # matches exactly one of them (claim_group raises otherwise).
@@ -66,6 +66,7 @@ GROUPS = (
     ("section-6", "Section 6: conclusions", r"^s6-"),
     ("appendix-a", "Appendix A: the lone FCC cell with rotation, solved", r"^(?!.*-array-)appA-"),
     ("counts", "The number of spheres in the cells and arrays", r"^count-"),
+    ("tool", "Beyond the paper: the command on LAMMPS's and jax-md's packings (chapter 12)", r"^tool-"),
     ("literature", "Beyond the paper: published results on moduli against coordination (chapter 13)", r"^lit-"),
 )
 

@@ -1,23 +1,21 @@
 """The pre-stress (granular-moduli --prestress): the geometric stiffness of the contact forces, checked against an
 outside engine (jax-md's athermal_moduli on jammed soft spheres, stored in data/reference/jaxmd) and against a
 finite difference of the forces of an independent force function with rotations; each check broken once."""
-from pathlib import Path
-
 import numpy as np
 import pytest
 
 from derivations import contacts, laws, spheres, stiffness
+from derivations.dem import jaxmd
 from derivations.packing_moduli import moduli_of, stiffness_tensors
 
-REFERENCE = Path(__file__).resolve().parents[1] / "derivations" / "data" / "reference" / "jaxmd"
 #: Three of the ten: dense, medium (its fixed-box C has a negative eigenvalue), near jamming (G 25x smaller with it).
 CASES = ("mono_N128_a2_p1e-2", "bi_N128_a2_p1e-3", "mono_N128_a2_p1e-4")
 
 
 def reference(name):
-    d = np.load(REFERENCE / f"{name}.npz")
-    packing = spheres.packing(d["positions"], d["radii"], cell=np.eye(3) * float(d["L"]), periodic=True, tol=1e-9)
-    return packing, laws.soft_sphere(epsilon=float(d["eps"]), exponent=float(d["alpha"])), d
+    ref = jaxmd.read_reference(name)
+    return ref.packing, ref.law, {"C_voigt": ref.C_voigt, "C_voigt_no_prestress": ref.C_voigt_no_prestress,
+                                  "pressure": ref.pressure, "stress": ref.stress}
 
 
 def relative(C, D):

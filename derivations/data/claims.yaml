@@ -25,6 +25,10 @@
 # chapter 13 compares our packings with (issue 15); their `where` names the paper and says that only its abstract
 # can be read here. Their status may also be `not comparable`: the statement concerns a regime or a quantity our
 # data do not cover (the reason says which).
+# Entries whose id starts with tool- are not the paper's either: they are the book's own claims about its command
+# granular-moduli on the packings its users have (issue 22), each against an outside engine (LAMMPS's strain probe,
+# jax-md's athermal_moduli) whose results the package stores; the value is a relative deviation, stated 0 with
+# the issue's tolerance.
 # Issues: #3 rotation in the elementary cells, #4 isotropic homogenization,
 #         #5 array solver and DEM, #6 random packings.
 
@@ -1918,4 +1922,84 @@
   reason: 'criterion (ours): at alpha = 0 the least-squares line through G of the near-isostatic states (growths 0.002, 0.005, 0.01, every seed) vanishes within 3 standard errors of z = 2d = 6; it vanishes at z0 = 6.002 +- 0.007. The prefactor cannot be read here'
   notebook: notebooks/13-xi-against-coordination.ipynb
 
-# end of the ledger: 189 entries
+- id: tool-hertz-kappa
+  where: 'Not the paper: the book''s own claim about granular-moduli (issue 22), against LAMMPS''s strain probe of its own 3000-sphere Hertz-Mindlin packing (derivations/data/cache/hertz_mindlin.json); compared in chapter 12'
+  statement: 'With --law hertz-mindlin (each contact''s own stiffness from its overlap), the command''s bulk modulus of the packing is LAMMPS''s strain probe''s: relative deviation 0 within 1.5 %'
+  kind: number
+  stated: 0
+  tolerance: 0.015
+  status: reproduced
+  reason: 'criterion (issue 22): within 1.5 % of the probe''s K. The value is kappa_command / K_LAMMPS - 1'
+  notebook: notebooks/12-your-packings-moduli.ipynb
+
+- id: tool-hertz-shear
+  where: 'Not the paper: the book''s own claim about granular-moduli (issue 22), against LAMMPS''s strain probe of its own 3000-sphere Hertz-Mindlin packing (derivations/data/cache/hertz_mindlin.json); compared in chapter 12'
+  statement: 'With --law hertz-mindlin, the command''s shear modulus (isotropic projection) is LAMMPS''s strain probe''s (the same projection of its six columns): relative deviation 0 within 1.5 %'
+  kind: number
+  stated: 0
+  tolerance: 0.015
+  status: reproduced
+  reason: 'criterion (issue 22): within 1.5 % of the probe''s G. The value is G_command / G_LAMMPS - 1'
+  notebook: notebooks/12-your-packings-moduli.ipynb
+
+- id: tool-hertz-pressure
+  where: 'Not the paper: the book''s own claim about granular-moduli (issue 22), against LAMMPS''s strain probe of its own 3000-sphere Hertz-Mindlin packing (derivations/data/cache/hertz_mindlin.json); compared in chapter 12'
+  statement: 'The pressure of the contact forces that the Hertz-Mindlin law gives at the data file''s geometry is LAMMPS''s virial pressure: relative deviation 0 within 2 %'
+  kind: number
+  stated: 0
+  tolerance: 0.02
+  status: reproduced
+  reason: 'criterion (issue 22): within 2 % of LAMMPS''s virial. The value is p_command / p_LAMMPS - 1'
+  notebook: notebooks/12-your-packings-moduli.ipynb
+
+- id: tool-hertz-uniform-kappa
+  where: 'Not the paper: the book''s own claim about granular-moduli (issue 22), against LAMMPS''s strain probe of its own 3000-sphere Hertz-Mindlin packing (derivations/data/cache/hertz_mindlin.json); compared in chapter 12'
+  statement: 'With one uniform K_n and K_t for every contact (the mean Hertz-Mindlin stiffness of the packing''s contacts, the command before issue 22) the bulk modulus would also be LAMMPS''s within 1.5 %'
+  kind: number
+  stated: 0
+  tolerance: 0.015
+  status: differs
+  reason: 'it is about 7 % low, of which the affine sum accounts for 1 %: the Hertz-Mindlin stiffness follows the load (k_n grows as the cube root of the normal force; the stiffest fifth of the contacts carry over 40 % of the pressure), and one mean stiffness softens those force chains and stiffens the contacts that carry little. Shows why the command takes the contact law, not one K_n'
+  notebook: notebooks/12-your-packings-moduli.ipynb
+
+- id: tool-jaxmd-prestress
+  where: 'Not the paper: the book''s own claim about granular-moduli (issue 22), against jax-md''s athermal_moduli of ten jammed soft-sphere packings (derivations/data/reference/jaxmd); compared in chapter 12'
+  statement: 'With --prestress (the geometric stiffness of the contact forces), the command''s 6 x 6 stiffness of each packing is jax-md''s athermal_moduli, (1/V) d2U/de2: the largest relative Frobenius deviation over the ten packings is 0 within 1e-5'
+  kind: number
+  stated: 0
+  tolerance: 0.00001
+  status: reproduced
+  reason: 'criterion (issue 22): 1e-5, the relative Frobenius norm of the difference of the Voigt matrices; jax-md''s own conjugate-gradient tolerance limits the agreement'
+  notebook: notebooks/12-your-packings-moduli.ipynb
+
+- id: tool-jaxmd-springs
+  where: 'Not the paper: the book''s own claim about granular-moduli (issue 22), against jax-md''s athermal_moduli of ten jammed soft-sphere packings (derivations/data/reference/jaxmd); compared in chapter 12'
+  statement: 'Without --prestress, the command''s 6 x 6 stiffness is that of the spring network (each contact a linear spring of stiffness U''''(r), as jax-md''s files give it): the largest relative Frobenius deviation over the ten packings is 0 within 1e-8'
+  kind: number
+  stated: 0
+  tolerance: 0.00000001
+  status: reproduced
+  reason: 'criterion (issue 22): 1e-8'
+  notebook: notebooks/12-your-packings-moduli.ipynb
+
+- id: tool-jaxmd-without-prestress
+  where: 'Not the paper: the book''s own claim about granular-moduli (issue 22), against jax-md''s athermal_moduli of ten jammed soft-sphere packings (derivations/data/reference/jaxmd); compared in chapter 12'
+  statement: 'Leaving out the pre-stress would not matter near jamming: without --prestress the 6 x 6 would still be jax-md''s athermal_moduli within 1e-5 for at least one of the ten packings (the smallest relative Frobenius deviation)'
+  kind: number
+  stated: 0
+  tolerance: 0.00001
+  status: differs
+  reason: 'the smallest deviation is about 5 %, the largest 18 %; the shear modulus without the pre-stress is 1.5 to 25 times jax-md''s. The pre-stress acts through the soft modes of the non-affine relaxation and does not become small near jamming'
+  notebook: notebooks/12-your-packings-moduli.ipynb
+
+- id: tool-jaxmd-unstable
+  where: 'Not the paper: the book''s own claim about granular-moduli (issue 22), against jax-md''s athermal_moduli of ten jammed soft-sphere packings (derivations/data/reference/jaxmd); compared in chapter 12'
+  statement: 'The packings whose fixed box is unstable (the 6 x 6 with the pre-stress has a negative eigenvalue) are the packings jax-md finds unstable'
+  kind: claim
+  stated: true
+  tolerance: 0
+  status: reproduced
+  reason: 'six of the ten in both; a network without the pre-stress is never unstable'
+  notebook: notebooks/12-your-packings-moduli.ipynb
+
+# end of the ledger: 197 entries
