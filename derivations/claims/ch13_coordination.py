@@ -9,8 +9,9 @@ stated here (``threshold_margins`` shows by how much the data pass or miss it).
 
 Everything is computed from the coordination cache (``coordination.read_cache()``,
 rebuilt by ``python -m derivations.coordination --rebuild-cache``), never solved
-here. A state is one seed at one radius growth; ``grid`` arranges a value of
-every state as a (growth, seed) array.
+here. A state is one seed at one radius growth; ``coordination_analysis.grid``
+arranges a value of every state as a (growth, seed) array (``quantity``,
+``over_seeds``: the chapter's analysis, which these claims share).
 
 >>> CLAIMS["lit-zaccone-linear-2d"]()
 True
@@ -19,13 +20,13 @@ import numpy as np
 import sympy
 
 from .. import coordination, homogenize
+from ..coordination_analysis import moduli_of, over_seeds, quantity
 from ..symbols import alpha_star
 from .registry import Claims
 
-__all__ = ["CLAIMS", "NEAR_GROWTHS", "ZERO_CROSSING_SE", "GOOD_ESTIMATE", "moduli_of", "grid", "quantity",
-           "over_seeds", "zero_crossing", "affine_shear_ratio", "affine_ratios", "shear_fails_more_than_bulk",
-           "affine_bulk_is_good", "shear_worst_without_tangential_springs", "shear_vanishes_linearly_at_2d",
-           "threshold_margins"]
+__all__ = ["CLAIMS", "NEAR_GROWTHS", "ZERO_CROSSING_SE", "GOOD_ESTIMATE", "zero_crossing", "affine_shear_ratio",
+           "affine_ratios", "shear_fails_more_than_bulk", "affine_bulk_is_good",
+           "shear_worst_without_tangential_springs", "shear_vanishes_linearly_at_2d", "threshold_margins"]
 
 CLAIMS = Claims()
 
@@ -40,54 +41,6 @@ GOOD_ESTIMATE = 0.9
 
 def _rows(rows):
     return coordination.read_cache() if rows is None else rows
-
-
-def moduli_of(row, rotation, alpha):
-    """The cache's entry of one state at one alpha (kappa, G, nu, G/kappa, the xi's ...).
-
-    >>> round(moduli_of(coordination.read_cache()[0], "free", 1.0)["nu"], 3)
-    0.103
-    """
-    return next(m for m in row[rotation]["moduli"] if m["alpha"] == alpha)
-
-
-def grid(value, *, rows=None):
-    """value(row) of every state as a (growth, seed) array; NaN where value gives None.
-
-    >>> grid(lambda row: row["z"]).shape
-    (9, 5)
-    """
-    out = np.full((len(coordination.GROWTHS), len(coordination.SEEDS)), np.nan)
-    for row in _rows(rows):
-        v = value(row)
-        out[coordination.GROWTHS.index(row["g"]), coordination.SEEDS.index(row["seed"])] = np.nan if v is None else v
-    return out
-
-
-def quantity(rotation, alpha, key, *, equation=None, rows=None):
-    """One modulus (or, with an equation, one xi) of every state as a (growth, seed) array.
-
-    >>> bool(np.nanmax(np.abs(quantity("prohibited", 1.0, "nu"))) < 1e-9)  # K_t = K_n, no rotation: nu = 0
-    True
-    """
-    def value(row):
-        v = moduli_of(row, rotation, alpha).get(key)
-        return v if equation is None or v is None else v[equation]
-    return grid(value, rows=rows)
-
-
-def over_seeds(values):
-    """Mean and standard deviation (ddof 1) over the seeds, per growth; NaN where a seed lacks the value.
-
-    >>> over_seeds(np.array([[1.0, 3.0], [2.0, np.nan]]))
-    (array([ 2., nan]), array([1.41421356,        nan]))
-    """
-    values = np.asarray(values, dtype=float)
-    mean, sd = np.full(len(values), np.nan), np.full(len(values), np.nan)
-    for k, v in enumerate(values):
-        if not np.isnan(v).any():
-            mean[k], sd[k] = v.mean(), v.std(ddof=1)
-    return mean, sd
 
 
 def zero_crossing(key, *, rows=None, growths=NEAR_GROWTHS):
