@@ -109,7 +109,8 @@ def test_the_claims_never_load_the_ledger():
 STAGES = ["geometry", "spheres", "lattice", "contacts", "laws", "stiffness", "boundary", "solve", "response"]
 #: What sits on top of the stages: the experiments, the claims, the ledger and the tools.
 LATER = {"cells", "arrays", "claims", "ledger", "measurements", "homogenize", "precompression", "packing",
-         "packing_moduli", "coordination", "loading", "slip", "dem", "rotations", "fitting", "show"}
+         "packing_moduli", "coordination", "coordination_analysis", "loading", "slip", "dem", "rotations", "fitting",
+         "show"}
 
 
 def imported_modules(tree):
