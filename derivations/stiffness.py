@@ -29,13 +29,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import scipy.sparse as sp
-import sympy
-from sympy import QQ
-from sympy.polys.matrices import DomainMatrix
 
 from . import contacts, validate
 
-__all__ = ["Assembly", "assemble", "assemble_exact", "check_alpha", "compatibility_exact", "contact_block", "contact_force",
+__all__ = ["Assembly", "assemble", "assemble_exact", "assemble_operator", "check_alpha", "compatibility_exact", "contact_block", "contact_force",
            "contact_matrix", "cross_matrix", "geometric_blocks", "geometric_forces", "relative_displacement_operator"]
 
 
@@ -58,9 +55,11 @@ def contact_matrix(n, K_n, K_t):
     >>> contact_matrix([0.0, 0.0, 1.0], 2.0, 1.0).diagonal().tolist()
     [1.0, 1.0, 2.0]
     """
-    if isinstance(n, sympy.MatrixBase):
+    if validate.is_symbolic(n):
+        import sympy
+
         for name, K in (("K_n", K_n), ("K_t", K_t)):
-            if not isinstance(K, sympy.Basic) or K.is_number:
+            if not validate.is_symbolic(K) or K.is_number:
                 validate.real(K, name, low=0, fix="contact stiffnesses are finite and >= 0")
         nn = n * n.T
         return K_n * nn + K_t * (sympy.eye(3) - nn)
@@ -99,7 +98,7 @@ def contact_force(n, relative_displacement, K_n, K_t):
     [1.0, 1.0, 0.0]
     """
     D = contact_matrix(n, K_n, K_t)
-    if isinstance(D, sympy.MatrixBase):
+    if validate.is_symbolic(D):
         return D * relative_displacement
     delta = validate.finite_array(relative_displacement, "relative_displacement")
     if delta.shape != D.shape[:-1]:
@@ -113,7 +112,9 @@ def cross_matrix(n):
     >>> cross_matrix([0.0, 0.0, 1.0]) @ [1.0, 0.0, 0.0]
     array([0., 1., 0.])
     """
-    if isinstance(n, sympy.MatrixBase):
+    if validate.is_symbolic(n):
+        import sympy
+
         return sympy.Matrix([[0, -n[2], n[1]], [n[2], 0, -n[0]], [-n[1], n[0], 0]])
     n = validate.finite_array(n, "n")
     if n.shape[-1:] != (3,):
@@ -138,7 +139,9 @@ def relative_displacement_operator(n, *, lever=1):
     >>> relative_displacement_operator([1.0, 0.0, 0.0]).shape
     (3, 12)
     """
-    if isinstance(n, sympy.MatrixBase):
+    if validate.is_symbolic(n):
+        import sympy
+
         I, X = sympy.eye(3), lever * cross_matrix(n)
         return sympy.Matrix.hstack(-I, X, I, X)
     n = _unit_normals(n)
@@ -160,7 +163,7 @@ def contact_block(n, K_n, K_t, *, weight=1, lever=1):
     """
     B = relative_displacement_operator(n, lever=lever)
     D = contact_matrix(n, K_n, K_t)
-    if isinstance(B, sympy.MatrixBase):
+    if validate.is_symbolic(B):
         return weight * B.T * D * B
     weight = validate.finite_array(weight, "weight")
     if not np.all(weight > 0):
@@ -170,6 +173,10 @@ def contact_block(n, K_n, K_t, *, weight=1, lever=1):
 
 # ---------------------------------------------------------------- the exact backend
 def _to_domain(entries, shape):
+    import sympy
+    from sympy import QQ
+    from sympy.polys.matrices import DomainMatrix
+
     rows = {}
     for (p, q), v in entries.items():
         if v != 0:
@@ -188,6 +195,8 @@ def compatibility_exact(network):
     >>> compatibility_exact(contacts.network(lattice.cell("sc"))).shape
     (36, 48)
     """
+    import sympy
+
     g, s = network.grid()
     entries = {}
     for c, dofs in enumerate(network.contact_dofs().tolist()):
@@ -211,6 +220,8 @@ def assemble_exact(network):
     >>> A.shape, A.domain
     ((48, 48), QQ)
     """
+    import sympy
+
     g, s = network.grid()
     weights = network.exact_weights()
     size = 6 * network.n_spheres
@@ -415,3 +426,92 @@ def assemble(network, *, lever=1.0, prestress=False, geometric=None):
         return sp.csr_matrix((data, indices.copy(), indptr.copy()), shape=(size, size))
 
     return Assembly(network, on_pattern(blocks_A), on_pattern(blocks_B), lever, geometric)
+
+
+#: Contacts per chunk of ``assemble_operator`` (bounds its temporaries: some 30 MB of 6 x 6 blocks per chunk).
+CHUNK_CONTACTS = 1 << 16
+
+
+def _pair_blocks(n, lever, kn, kt):
+    """(K_ii, K_ij, K_jj), each (m, 6, 6): the contact block w B^T D B split on the dofs of i and j (kn, kt carry w)."""
+    nn = np.einsum("mi,mj->mij", n, n)
+    D = kn[:, None, None] * nn + kt[:, None, None] * (np.eye(3) - nn)
+    X = lever[:, None, None] * cross_matrix(n)
+    DX = D @ X
+    XDX = np.swapaxes(X, 1, 2) @ DX
+    XD = np.swapaxes(DX, 1, 2)
+    m = len(n)
+    ii, ij, jj = (np.empty((m, 6, 6)) for _ in range(3))
+    ii[:, :3, :3], ii[:, :3, 3:], ii[:, 3:, :3], ii[:, 3:, 3:] = D, -DX, -XD, XDX  # B_i = (-I, X)
+    ij[:, :3, :3], ij[:, :3, 3:], ij[:, 3:, :3], ij[:, 3:, 3:] = -D, -DX, XD, XDX  # B_i^T D B_j, B_j = (I, X)
+    jj[:, :3, :3], jj[:, :3, 3:], jj[:, 3:, :3], jj[:, 3:, 3:] = D, DX, XD, XDX
+    return ii, ij, jj
+
+
+def assemble_operator(network, alpha, *, lever=1.0, dtype=np.float64):
+    """K = A + alpha B of a network's springs as one BSR matrix of 6 x 6 blocks (one per sphere pair), in chunks.
+
+    The same stiffness as ``assemble(network).stiffness(alpha)`` (to round-off:
+    the sums run in another order), for packings whose two 12 x 12-block
+    CSR matrices A and B do not fit: the blocks of K alone (N + 2m of them,
+    36 numbers each, ``dtype`` float64 or float32), built ``CHUNK_CONTACTS``
+    contacts at a time, with one index per block instead of one per entry.
+    No geometric stiffness (``assemble(prestress=...)``). ``lever``: as in
+    ``assemble``.
+
+    >>> from derivations import contacts, lattice
+    >>> net = contacts.network(lattice.array("fcc", 2))
+    >>> K = assemble_operator(net, 0.5)
+    >>> K.blocksize, bool(abs(K - assemble(net).stiffness(0.5)).max() < 1e-14)
+    ((6, 6), True)
+    """
+    if not isinstance(network, contacts.ContactNetwork):
+        raise ValueError(f"expected a contacts.ContactNetwork (from contacts.network(packing)), got {type(network).__name__}")
+    alpha = check_alpha(alpha)
+    dtype = np.dtype(dtype)
+    if dtype not in (np.float64, np.float32):
+        raise ValueError(f"dtype = {dtype}: allowed are float64 and float32")
+    n, m, N = network.normals, len(network), network.n_spheres
+    try:
+        lever = np.broadcast_to(validate.finite_array(lever, "lever"), (m,))
+    except ValueError as error:
+        if "lever" in str(error):
+            raise
+        raise ValueError(f"lever has shape {np.shape(lever)}: give one number or one per contact ({m})") from None
+    if not np.all(lever > 0):
+        raise ValueError(f"lever = {float(lever.min())!r}: the contact point's distance from the centres (in R) must be > 0")
+    i, j = network.contacts.i.astype(np.int64), network.contacts.j.astype(np.int64)
+    # the blocks: N diagonal ones, then (i, j) and (j, i) of each contact; sorted by (row, column) once
+    keys = np.concatenate([np.arange(N, dtype=np.int64) * (N + 1), np.stack([i * N + j, j * N + i], axis=1).ravel()])
+    order = np.argsort(keys, kind="stable")
+    sorted_keys = keys[order]
+    new = np.r_[True, sorted_keys[1:] != sorted_keys[:-1]]
+    position = np.empty(len(keys), dtype=np.int64)
+    position[order] = np.cumsum(new) - 1
+    unique = sorted_keys[new]
+    del keys, order, sorted_keys
+    indptr = np.r_[0, np.cumsum(np.bincount(unique // N, minlength=N))].astype(np.int64)
+    indices = (unique % N).astype(np.int32)
+    duplicates = len(unique) < len(position)  # two contacts of one pair (through two images), or a sphere and its image
+    data = np.zeros((len(unique), 6, 6), dtype)
+    diagonal = np.zeros((N, 36))
+    kn_all = network.weights * network.k_n
+    kt_all = alpha * network.weights * network.k_t
+    for start in range(0, m, CHUNK_CONTACTS):
+        c = slice(start, min(start + CHUNK_CONTACTS, m))
+        ii, ij, jj = _pair_blocks(n[c], lever[c], kn_all[c], kt_all[c])
+        for s, block in ((i[c], ii), (j[c], jj)):
+            for e in range(36):
+                diagonal[:, e] += np.bincount(s, weights=block.reshape(-1, 36)[:, e], minlength=N)
+        off = position[N + 2 * start:N + 2 * c.stop].reshape(-1, 2)
+        if duplicates:
+            np.add.at(data, off[:, 0], ij.astype(dtype))
+            np.add.at(data, off[:, 1], np.swapaxes(ij, 1, 2).astype(dtype))
+        else:
+            data[off[:, 0]] = ij
+            data[off[:, 1]] = np.swapaxes(ij, 1, 2)
+    if duplicates:
+        np.add.at(data, position[:N], diagonal.reshape(N, 6, 6).astype(dtype))
+    else:
+        data[position[:N]] = diagonal.reshape(N, 6, 6)
+    return sp.bsr_matrix((data, indices, indptr), shape=(6 * N, 6 * N))
