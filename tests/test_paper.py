@@ -115,3 +115,16 @@ def test_a_text_claims_file_of_json_is_read_too(tmp_path):  # JSON is YAML: a ge
     path = tmp_path / "claims.yaml"
     path.write_text(json.dumps(data, indent=1) + "\n" + paper.end_marker(len(data)) + "\n")
     assert list(paper.claims(path)) == list(paper.claims())
+
+
+# ASCII mathematics in a statement or a reason (K_n, sqrt(2), 6 x 6, 1e-5, alpha, U''(r), d2U): the entry carries
+# its typeset form beside it (statement_tex, reason_tex), which the book shows (issue 25). A claim id inside the
+# text (s5-xi-fit-glass) is no mathematics.
+ASCII_MATH = re.compile(r"\b[A-Za-z]+_[A-Za-z0-9{]|sqrt\(|\b\d+ ?x ?\d+\b|\b\d+(\.\d+)?e-?\d+\b|\^|\bd2[A-Za-z]|\w''"
+                        r"|(?<![-\w])(alpha|beta|xi|nu|mu|zeta|kappa|delta|theta|phi|sigma|epsilon)(?![-\w])")
+
+
+def test_every_statement_and_reason_in_ascii_maths_has_its_typeset_form():
+    untypeset = [f"{c.id} ({field}: {m.group(0)!r})" for c in paper.claims().values() for field in ("statement", "reason")
+                 if (m := ASCII_MATH.search(getattr(c, field))) and not getattr(c, field + "_tex")]
+    assert not untypeset, f"entries in ASCII maths without {{statement,reason}}_tex: {untypeset}"

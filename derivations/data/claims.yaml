@@ -2162,21 +2162,25 @@
 - id: tool-hertz-kappa
   where: 'Not the paper: the book''s own claim about granular-moduli (issue 22), against LAMMPS''s strain probe of its own 3000-sphere Hertz-Mindlin packing (derivations/data/cache/hertz_mindlin.json); compared in chapter 12'
   statement: 'With --law hertz-mindlin (each contact''s own stiffness from its overlap), the command''s bulk modulus of the packing is LAMMPS''s strain probe''s: relative deviation 0 within 1.5 %'
+  statement_tex: 'With `--law hertz-mindlin` (each contact''s own stiffness from its overlap), the command''s bulk modulus of the packing is LAMMPS''s strain probe''s: relative deviation 0 within 1.5 %'
   kind: number
   stated: 0
   tolerance: 0.015
   status: reproduced
   reason: 'criterion (issue 22): within 1.5 % of the probe''s K. The value is kappa_command / K_LAMMPS - 1'
+  reason_tex: 'criterion (issue 22): within 1.5 % of the probe''s $K$. The value is $\kappa_{\rm command}/K_{\rm LAMMPS} - 1$'
   notebook: notebooks/12-your-packings-moduli.ipynb
 
 - id: tool-hertz-shear
   where: 'Not the paper: the book''s own claim about granular-moduli (issue 22), against LAMMPS''s strain probe of its own 3000-sphere Hertz-Mindlin packing (derivations/data/cache/hertz_mindlin.json); compared in chapter 12'
   statement: 'With --law hertz-mindlin, the command''s shear modulus (isotropic projection) is LAMMPS''s strain probe''s (the same projection of its six columns): relative deviation 0 within 1.5 %'
+  statement_tex: 'With `--law hertz-mindlin`, the command''s shear modulus (isotropic projection) is LAMMPS''s strain probe''s (the same projection of its six columns): relative deviation 0 within 1.5 %'
   kind: number
   stated: 0
   tolerance: 0.015
   status: reproduced
   reason: 'criterion (issue 22): within 1.5 % of the probe''s G. The value is G_command / G_LAMMPS - 1'
+  reason_tex: 'criterion (issue 22): within 1.5 % of the probe''s $G$. The value is $G_{\rm command}/G_{\rm LAMMPS} - 1$'
   notebook: notebooks/12-your-packings-moduli.ipynb
 
 - id: tool-hertz-pressure
@@ -2187,41 +2191,49 @@
   tolerance: 0.02
   status: reproduced
   reason: 'criterion (issue 22): within 2 % of LAMMPS''s virial. The value is p_command / p_LAMMPS - 1'
+  reason_tex: 'criterion (issue 22): within 2 % of LAMMPS''s virial. The value is $p_{\rm command}/p_{\rm LAMMPS} - 1$'
   notebook: notebooks/12-your-packings-moduli.ipynb
 
 - id: tool-hertz-uniform-kappa
   where: 'Not the paper: the book''s own claim about granular-moduli (issue 22), against LAMMPS''s strain probe of its own 3000-sphere Hertz-Mindlin packing (derivations/data/cache/hertz_mindlin.json); compared in chapter 12'
   statement: 'With one uniform K_n and K_t for every contact (the mean Hertz-Mindlin stiffness of the packing''s contacts, the command before issue 22) the bulk modulus would also be LAMMPS''s within 1.5 %'
+  statement_tex: 'With one uniform $K_n$ and $K_t$ for every contact (the mean Hertz-Mindlin stiffness of the packing''s contacts, the command before issue 22) the bulk modulus would also be LAMMPS''s within 1.5 %'
   kind: number
   stated: 0
   tolerance: 0.015
   status: differs
   reason: 'it is about 7 % low, of which the affine sum accounts for 1 %: the Hertz-Mindlin stiffness follows the load (k_n grows as the cube root of the normal force; the stiffest fifth of the contacts carry over 40 % of the pressure), and one mean stiffness softens those force chains and stiffens the contacts that carry little. Shows why the command takes the contact law, not one K_n'
+  reason_tex: 'it is about 7 % low, of which the affine sum accounts for 1 %: the Hertz-Mindlin stiffness follows the load ($k_n$ grows as the cube root of the normal force; the stiffest fifth of the contacts carry over 40 % of the pressure), and one mean stiffness softens those force chains and stiffens the contacts that carry little. Shows why the command takes the contact law, not one $K_n$'
   notebook: notebooks/12-your-packings-moduli.ipynb
 
 - id: tool-jaxmd-prestress
   where: 'Not the paper: the book''s own claim about granular-moduli (issue 22), against jax-md''s athermal_moduli of ten jammed soft-sphere packings (derivations/data/reference/jaxmd); compared in chapter 12'
   statement: 'With --prestress (the geometric stiffness of the contact forces), the command''s 6 x 6 stiffness of each packing is jax-md''s athermal_moduli, (1/V) d2U/de2: the largest relative Frobenius deviation over the ten packings is 0 within 1e-5'
+  statement_tex: 'With `--prestress` (the geometric stiffness of the contact forces), the command''s $6\times6$ stiffness of each packing is jax-md''s `athermal_moduli`, $\frac{1}{V}\,\partial^2 U/\partial\varepsilon^2$: the largest relative Frobenius deviation over the ten packings is $0$ within $10^{-5}$'
   kind: number
   stated: 0
   tolerance: 0.00001
   status: reproduced
   reason: 'criterion (issue 22): 1e-5, the relative Frobenius norm of the difference of the Voigt matrices; jax-md''s own conjugate-gradient tolerance limits the agreement'
+  reason_tex: 'criterion (issue 22): $10^{-5}$, the relative Frobenius norm of the difference of the Voigt matrices; jax-md''s own conjugate-gradient tolerance limits the agreement'
   notebook: notebooks/12-your-packings-moduli.ipynb
 
 - id: tool-jaxmd-springs
   where: 'Not the paper: the book''s own claim about granular-moduli (issue 22), against jax-md''s athermal_moduli of ten jammed soft-sphere packings (derivations/data/reference/jaxmd); compared in chapter 12'
   statement: 'Without --prestress, the command''s 6 x 6 stiffness is that of the spring network (each contact a linear spring of stiffness U''''(r), as jax-md''s files give it): the largest relative Frobenius deviation over the ten packings is 0 within 1e-8'
+  statement_tex: 'Without `--prestress`, the command''s $6\times6$ stiffness is that of the spring network (each contact a linear spring of stiffness $U''''(r)$, as jax-md''s files give it): the largest relative Frobenius deviation over the ten packings is $0$ within $10^{-8}$'
   kind: number
   stated: 0
   tolerance: 0.00000001
   status: reproduced
   reason: 'criterion (issue 22): 1e-8'
+  reason_tex: 'criterion (issue 22): $10^{-8}$'
   notebook: notebooks/12-your-packings-moduli.ipynb
 
 - id: tool-jaxmd-without-prestress
   where: 'Not the paper: the book''s own claim about granular-moduli (issue 22), against jax-md''s athermal_moduli of ten jammed soft-sphere packings (derivations/data/reference/jaxmd); compared in chapter 12'
   statement: 'Leaving out the pre-stress would not matter near jamming: without --prestress the 6 x 6 would still be jax-md''s athermal_moduli within 1e-5 for at least one of the ten packings (the smallest relative Frobenius deviation)'
+  statement_tex: 'Leaving out the pre-stress would not matter near jamming: without `--prestress` the $6\times6$ would still be jax-md''s `athermal_moduli` within $10^{-5}$ for at least one of the ten packings (the smallest relative Frobenius deviation)'
   kind: number
   stated: 0
   tolerance: 0.00001
@@ -2232,6 +2244,7 @@
 - id: tool-jaxmd-unstable
   where: 'Not the paper: the book''s own claim about granular-moduli (issue 22), against jax-md''s athermal_moduli of ten jammed soft-sphere packings (derivations/data/reference/jaxmd); compared in chapter 12'
   statement: 'The packings whose fixed box is unstable (the 6 x 6 with the pre-stress has a negative eigenvalue) are the packings jax-md finds unstable'
+  statement_tex: 'The packings whose fixed box is unstable (the $6\times6$ with the pre-stress has a negative eigenvalue) are the packings jax-md finds unstable'
   kind: claim
   stated: true
   tolerance: 0
