@@ -27,3 +27,10 @@ def test_chapter_text_and_notebook_are_in_step(notebook):
 def test_no_chapter_text_without_its_notebook():
     orphans = [p.name for p in (ROOT / "notebooks").glob("*.md") if not p.with_suffix(".ipynb").exists()]
     assert not orphans, f"MyST chapters without a notebook: {orphans}"
+
+
+def test_every_exercise_has_a_title():
+    """An exercise is found by its title in the page and in the PDF's appendix of solutions (issue 25)."""
+    untitled = [f"{p.name}:{n}" for p in sorted((ROOT / "notebooks").glob("*.md"))
+                for n, line in enumerate(p.read_text().splitlines(), start=1) if line.strip() == "```{exercise}"]
+    assert not untitled, f"exercises without a title (```{{exercise}} Title): {untitled}"
