@@ -21,7 +21,7 @@ from .ledger_display import (Check, badge, claim_link, claim_target, escape_mark
 from . import validate
 from .show import table_cell
 
-__all__ = ["GROUPS", "ClaimGroup", "claim_group", "claim_groups", "chapter_reference", "claim_markdown",
+__all__ = ["GROUPS", "BEYOND_THE_PAPER", "ClaimGroup", "claim_group", "claim_groups", "chapter_reference", "claim_markdown",
            "group_markdown", "summary_markdown", "markdown_table", "page_values", "write_downloads", "VALUES_ENV"]
 
 
@@ -34,19 +34,21 @@ def markdown_table(*, statuses=STATUSES, literature=True, values=None):
     computed here); a claim the package does not compute shows "not computed". At phone width the table stacks
     (:func:`ledger_display.stacking_table`).
 
-    ``literature=False`` leaves out the published statements beyond the paper (the ``literature`` group,
-    ``lit-`` ids): the paper's errata are the paper's claims only.
+    ``literature=False`` leaves out the claims beyond the paper (:data:`BEYOND_THE_PAPER`: chapter 12's claims about
+    the command, ``tool-`` ids, and chapter 13's published statements, ``lit-`` ids): the paper's errata are the
+    paper's claims only.
 
     >>> from derivations.claims import REGISTRY
     >>> zeros = {i: (0, None) for i in REGISTRY}
     >>> markdown_table(statuses=("differs",), values=zeros).splitlines()[1]
     '| claim | stated | computed | status | checked in |'
-    >>> "lit-" in markdown_table(statuses=("differs",), literature=False, values=zeros)
+    >>> table = markdown_table(statuses=("differs",), literature=False, values=zeros)
+    >>> "lit-" in table or "tool-" in table
     False
     """
     from .claims import REGISTRY
 
-    shown = [c for c in claims().values() if c.status in statuses and (literature or claim_group(c.id) != "literature")]
+    shown = [c for c in claims().values() if c.status in statuses and (literature or claim_group(c.id) not in BEYOND_THE_PAPER)]
     if values is None:
         values = computed_values(ids=[c.id for c in shown if c.id in REGISTRY])
     lines = ["| claim | stated | computed | status | checked in |", "|---|---|---|---|---|"]
@@ -88,9 +90,12 @@ GROUPS = (
     ("section-6", "Section 6: conclusions", r"^s6-"),
     ("appendix-a", "Appendix A: the lone FCC cell with rotation, solved", r"^(?!.*-array-)appA-"),
     ("counts", "The number of spheres in the cells and arrays", r"^count-"),
-    ("tool", "Beyond the paper: the command on LAMMPS's and jax-md's packings (chapter 12)", r"^tool-"),
+    ("tool", "Beyond the paper: the command on packings made by LAMMPS and jax-md (chapter 12)", r"^tool-"),
     ("literature", "Beyond the paper: published results on moduli against coordination (chapter 13)", r"^lit-"),
 )
+
+#: The groups of claims that are not the paper's (the book's command, the jamming literature): no errata of the paper.
+BEYOND_THE_PAPER = ("tool", "literature")
 
 
 @dataclass(frozen=True)
