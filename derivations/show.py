@@ -201,12 +201,28 @@ class Equations(PlainText):
     """
 
     rows: tuple  # (lhs, rhs) with lhs a sympy expression or a name
+    terms_per_line: int = 0  # a sum with more terms breaks onto continuation lines of this many (0: never)
 
     def __str__(self):
         return "\n".join(f"{sympy.sstr(_symbol(lhs))} = {plain(rhs)}" for lhs, rhs in self.rows)
 
+    def _rhs_lines(self, rhs):
+        """The right side as LaTeX lines: one, or a long sum broken after every ``terms_per_line`` terms."""
+        if not (self.terms_per_line and isinstance(rhs, sympy.Add) and len(rhs.args) > self.terms_per_line):
+            return [latex(rhs)]
+        terms = rhs.as_ordered_terms()
+        lines = []
+        for start in range(0, len(terms), self.terms_per_line):
+            part = sympy.latex(sympy.Add(*terms[start:start + self.terms_per_line], evaluate=False), order="none")
+            lines.append(part if not start or part.startswith("-") else "+ " + part)
+        return lines
+
     def _repr_latex_(self):
-        lines = [rf"{sympy.latex(_symbol(lhs))} &= {latex(rhs)}" for lhs, rhs in self.rows]
+        lines = []
+        for lhs, rhs in self.rows:
+            first, *more = self._rhs_lines(rhs)
+            lines.append(rf"{sympy.latex(_symbol(lhs))} &= {first}")
+            lines += [rf"&\quad {part}" for part in more]
         return "$$\\begin{aligned}" + r" \\ ".join(lines) + "\\end{aligned}$$"
 
 
@@ -219,17 +235,23 @@ def eq(lhs, rhs):
     return Equations(((lhs, rhs),))
 
 
-def equations(rows):
-    """Several named results, typeset one per line: ``rows`` are (lhs, rhs) pairs or a dict.
+def equations(rows, *, terms_per_line=0):
+    """Several named results, typeset one per line: ``rows`` are (lhs, rhs) pairs or a dict. A sum longer than
+    ``terms_per_line`` terms (if given) continues on further lines, so that it fits a phone's width.
 
     >>> equations({"C_1": 1, "C_2": sympy.Rational(1, 2)})
     C_1 = 1
     C_2 = 1/2
+    >>> a, b, c, d = sympy.symbols("a b c d")
+    >>> print(equations([("s", a - b + c - d)], terms_per_line=2)._repr_latex_())
+    $$\\begin{aligned}s &= a - b \\\\ &\\quad + c - d\\end{aligned}$$
     """
     rows = tuple(rows.items()) if isinstance(rows, dict) else tuple(tuple(r) for r in rows)
     if not rows:
         raise ValueError("equations() needs at least one (lhs, rhs) pair")
-    return Equations(rows)
+    if not (isinstance(terms_per_line, int) and terms_per_line >= 0):
+        raise ValueError(f"terms_per_line must be a whole number >= 0 (0: never break), got {terms_per_line!r}")
+    return Equations(rows, terms_per_line)
 
 
 @dataclass(frozen=True, repr=False)

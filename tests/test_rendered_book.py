@@ -117,7 +117,7 @@ def test_ledger_and_errata_pages_render_the_ledger(html, browser):
     open_page(browser, html / "book" / "errata.html")
     rows = browser.execute_script("return document.querySelectorAll('table tbody tr').length")
     paper_differs = [c.id for c in ledger.claims().values()
-                     if c.status == "differs" and ledger_page.claim_group(c.id) != "literature"]  # the paper's own
+                     if c.status == "differs" and ledger_page.claim_group(c.id) not in ledger_page.BEYOND_THE_PAPER]
     assert rows == len(paper_differs), f"errata page lists {rows} differing claims of the paper's {len(paper_differs)}"
 
 
@@ -371,7 +371,7 @@ def test_interactive_figure_renders_and_responds(html, browser, page, kind, sele
 # true/false, one figure numbering, a phone layout (check tables stack, equations fit), the PDF in the
 # download menu, a ledger a reader can filter.
 
-TEACHING_PAGES = [p for p in chapter_pages() if not re.match(r"notebooks/1[23]-", p)]  # chapters 1-11
+TEACHING_PAGES = chapter_pages()  # every chapter, 1-13
 
 VISIBLE_CODE_SCRIPT = """
 return [...document.querySelectorAll('.cell')].filter(c => !c.classList.contains('tag_hide-input'))
@@ -486,9 +486,10 @@ def test_check_tables_stack_on_a_phone_and_lose_no_column(phone, page):
 def test_equations_fit_a_phone_but_a_handful(phone):
     scrolling = {p: f["scrolls"] for p, f in phone.items() if f["scrolls"]}
     total = sum(len(s) for s in scrolling.values())
-    # the wide matrices (the contact matrix, the 6 x 6 stiffnesses) and the self-consistent formulas of
-    # Eqs. (14), (15) as the ledger states them cannot break: they scroll inside themselves
-    assert total <= 8, f"{total} displayed equations scroll at {PHONE} px: {scrolling}"
+    # the wide matrices (chapter 1's contact matrix and FCC stiffness, chapter 11's, chapter 12's two 6 x 6 tensors
+    # of a random packing) and the self-consistent formulas of Eqs. (14), (15) as the ledger states them cannot
+    # break: they scroll inside themselves
+    assert total <= 9, f"{total} displayed equations scroll at {PHONE} px: {scrolling}"
     covered = {p: f["covered"] for p, f in phone.items() if f["covered"]}
     assert not covered, f"equation numbers covering their equation at {PHONE} px: {covered}"
     clipped = {p: f["clipped"] for p, f in phone.items() if f["clipped"]}
