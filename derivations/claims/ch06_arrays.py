@@ -171,26 +171,26 @@ def threshold_margins():
     rows = []
     for claim_id, (kind, n) in (("fig3-fcc-zeta-7", ("fcc", 7)), ("fig5-bcc-zeta-27", ("bcc", 27))):
         zeta = float(arrays.fitted_zeta(kind, n))
-        rows.append((claim_id, f"zeta of the {kind.upper()} {n}^3 array (linearised fit) >=", MATCH_ZETA, zeta,
+        rows.append((claim_id, f"$\\zeta$ of the {kind.upper()} ${n}^3$ array (linearised fit) $\\ge$", MATCH_ZETA, zeta,
                      zeta - MATCH_ZETA))
     for claim_id, kind in (("s21-fcc-array-min", "fcc"), ("s22-bcc-array-min", "bcc")):
         n = smallest_matching_array(kind=kind) or max(arrays.ARRAYS[kind])
         which = "first" if smallest_matching_array(kind=kind) else "largest cached (none reaches the cut)"
         zeta = float(arrays.fitted_zeta(kind, n))
-        rows.append((claim_id, f"zeta of the {which} {kind.upper()} array, {n}^3 >=", MATCH_ZETA, zeta,
+        rows.append((claim_id, f"$\\zeta$ of the {which} {kind.upper()} array, ${n}^3$, $\\ge$", MATCH_ZETA, zeta,
                      zeta - MATCH_ZETA))
     alphas, nu = arrays.cached("bcc", 27, "free")
     below, above = split_zetas(alphas, nu, kind="bcc")
-    rows.append(("s22-bcc-array-27-alpha", "zeta of BCC 27^3 fitted on 0 < alpha <= 1 >=", MATCH_ZETA, below,
+    rows.append(("s22-bcc-array-27-alpha", "$\\zeta$ of BCC $27^3$ fitted on $0 < \\alpha \\le 1$, $\\ge$", MATCH_ZETA, below,
                  below - MATCH_ZETA))
-    rows.append(("s22-bcc-array-27-alpha", "zeta of BCC 27^3 fitted on 1 < alpha <= 2 <", MATCH_ZETA, above,
+    rows.append(("s22-bcc-array-27-alpha", "$\\zeta$ of BCC $27^3$ fitted on $1 < \\alpha \\le 2$, $<$", MATCH_ZETA, above,
                  MATCH_ZETA - above))
     for z in THRESHOLDS:
         fcc, bcc = first_arrays_reaching(threshold=z)
-        rows.append(("s22-bcc-more-cells", f"cells per edge to reach zeta >= {z}: BCC {bcc} minus FCC {fcc} >", 0,
+        rows.append(("s22-bcc-more-cells", f"cells per edge to reach $\\zeta \\ge {z}$: BCC {bcc} minus FCC {fcc}, $>$", 0,
                      (bcc or float("inf")) - fcc, (bcc or float("inf")) - fcc))
     zeta2 = float(arrays.fitted_zeta("fcc", 2))
-    rows.append(("appA-array-xi-gt", "zeta of the FCC 2^3 array > (the paper's 4/5)", 0.8, zeta2, zeta2 - 0.8))
+    rows.append(("appA-array-xi-gt", "$\\zeta$ of the FCC $2^3$ array, $>$ (the paper's $4/5$)", 0.8, zeta2, zeta2 - 0.8))
     return rows
 
 

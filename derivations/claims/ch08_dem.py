@@ -156,14 +156,14 @@ def threshold_margins():
                                      ("bcc", "s22-bcc-norot-dem", "s22-bcc-rot-dem", "s22-bcc-noslip")):
         for claim_id, rotation in ((norot, "prohibited"), (rot, "free")):
             d = largest_deviation(kind=kind, rotation=rotation)
-            rows.append((claim_id, f"largest |nu_DEM - nu_exact|, lone {kind.upper()}, rotation {rotation} <",
+            rows.append((claim_id, f"largest $\\lvert\\nu_{{\\rm DEM}} - \\nu_{{\\rm exact}}\\rvert$, lone {kind.upper()}, rotation {rotation}, $<$",
                          DEM_AGREEMENT, d, DEM_AGREEMENT - d))
         free, prohibited = dem_nu(kind=kind, n=1, rotation="free"), dem_nu(kind=kind, n=1, rotation="prohibited")
         rise = min(free[a] - prohibited[a] for a in dem.ALPHAS if a > 0)
-        rows.append((rot, f"smallest rise of nu by rotation over alpha > 0, lone {kind.upper()} >", SIGNIFICANT,
+        rows.append((rot, f"smallest rise of $\\nu$ by rotation over $\\alpha > 0$, lone {kind.upper()}, $>$", SIGNIFICANT,
                      rise, rise - SIGNIFICANT))
         ratio = largest_force_ratio(kind=kind)
-        rows.append((noslip, f"largest |F_t|/|F_n|, lone {kind.upper()} runs < mu", SLIP_FREE_MU, ratio,
+        rows.append((noslip, f"largest $\\lvert F_t\\rvert/\\lvert F_n\\rvert$, lone {kind.upper()} runs, $< \\mu$", SLIP_FREE_MU, ratio,
                      SLIP_FREE_MU - ratio))
     return rows
 

@@ -310,12 +310,12 @@ def threshold_margins(*, six=None, box=None):
     gaps = sorted(summary(r)["nu12_gap"] for r in six)
     deciding_gap = gaps[len(gaps) // 2]  # the row that decides "most": over half of the rows within the limit
     return [
-        ("s5-xi-beta-corr", "R^2 of the Eq. (20) line over every box specimen >=", STRONG_R2, r2, r2 - STRONG_R2),
-        ("s5-size-indep", "large specimens' largest |deviation| from the small ones' line, in rms residuals <=",
+        ("s5-xi-beta-corr", "$R^2$ of the Eq. (20) line over every box specimen, $\\ge$", STRONG_R2, r2, r2 - STRONG_R2),
+        ("s5-size-indep", "large specimens' largest $\\lvert$deviation$\\rvert$ from the small ones' line, in rms residuals, $\\le$",
          SIZE_LIMIT, deviation, SIZE_LIMIT - deviation),
-        ("s4-omega-no-corr", "smallest p-value of Pearson's r (rotation ratio vs xi) within a size >",
+        ("s4-omega-no-corr", "smallest $p$-value of Pearson's $r$ (rotation ratio against $\\xi$) within a size, $>$",
          NO_CORRELATION_P, p, p - NO_CORRELATION_P),
-        ("s4-nu1-nu2", "largest |nu_1 - nu_2| of the specimen that decides 'most' (over half) <=", NU12_LIMIT,
+        ("s4-nu1-nu2", "largest $\\lvert\\nu_1 - \\nu_2\\rvert$ of the specimen that decides 'most' (over half), $\\le$", NU12_LIMIT,
          deciding_gap, NU12_LIMIT - deciding_gap),
     ]
 
