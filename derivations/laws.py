@@ -38,37 +38,14 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import contacts, validate
+from .coefficients import RATIO_RANGE, STIFFNESS_RANGE, check_ratio, check_scale, of_spheres, per_type
 
-__all__ = ["ContactLaw", "ContactTable", "Frictionless", "Hertz", "Linear", "LinearTangential", "Mindlin", "SoftSphere",
-           "apply", "hertz_mindlin", "linear", "soft_sphere", "tangential_ratio"]
-
-
-def _per_type(value, name, low, high, fix):
-    """One value, or a dict {LAMMPS type: value}: each checked."""
-    if isinstance(value, dict):
-        if not value:
-            raise ValueError(f"{name} = {{}}: give one value, or one per sphere type")
-        return {validate.integer(t, f"a sphere type of {name}", low=1): validate.real(v, f"{name}[{t}]", low=low, high=high,
-                                                                                      low_open=True, high_open=True, fix=fix)
-                for t, v in value.items()}
-    return validate.real(value, name, low=low, high=high, low_open=True, high_open=True, fix=fix)
-
-
-def _of_spheres(value, packing, name):
-    """(N,) the value of each sphere: the one value, or its type's (``packing.arrays['type']``)."""
-    if not isinstance(value, dict):
-        return np.full(len(packing), value)
-    types = packing.arrays.get("type")
-    if types is None:
-        raise ValueError(f"{name} is given per sphere type, but the packing has no types (a LAMMPS data file has them)")
-    missing = sorted(set(np.unique(types).tolist()) - set(value))
-    if missing:
-        raise ValueError(f"{name} gives no value for sphere type(s) {missing}: give one for every type in the file")
-    return np.array([value[int(t)] for t in types], float)
-
+__all__ = ["RATIO_RANGE", "STIFFNESS_RANGE", "ContactLaw", "ContactTable", "Frictionless", "Hertz", "Linear",
+           "LinearTangential", "Mindlin", "SoftSphere", "apply", "check_ratio", "check_scale", "hertz_mindlin", "linear",
+           "soft_sphere", "tangential_ratio"]
 
 def _pair_values(network, value, name):
-    v = _of_spheres(value, network.packing, name)
+    v = of_spheres(value, network.packing, name)
     return v[network.contacts.i], v[network.contacts.j]
 
 
@@ -91,7 +68,7 @@ class Linear:
     springs_at_gaps = True
 
     def __post_init__(self):
-        validate.real(self.K_n, "K_n", low=0, low_open=True, fix="the normal contact stiffness, force/length")
+        check_scale(self.K_n, "K_n", fix="the normal contact stiffness, force/length")
 
     @property
     def name(self):
@@ -123,8 +100,9 @@ class Hertz:
     poisson: object
 
     def __post_init__(self):
-        object.__setattr__(self, "young", _per_type(self.young, "young", 0, None, "Young's modulus E of the grains (Pa)"))
-        object.__setattr__(self, "poisson", _per_type(self.poisson, "poisson", -1, 0.5,
+        object.__setattr__(self, "young", per_type(self.young, "young", *STIFFNESS_RANGE,
+                                                    "Young's modulus E of the grains (Pa), within the stiffness range"))
+        object.__setattr__(self, "poisson", per_type(self.poisson, "poisson", -1, 0.5,
                                                       "the grains' Poisson's ratio, -1 < nu < 1/2"))
 
     @property
@@ -178,7 +156,7 @@ class SoftSphere:
     exponent: float = 2.0
 
     def __post_init__(self):
-        validate.real(self.epsilon, "epsilon", low=0, low_open=True, fix="the energy scale of the soft potential")
+        check_scale(self.epsilon, "epsilon", fix="the energy scale of the soft potential")
         validate.real(self.exponent, "exponent", low=1, low_open=True, high=100,
                       fix="the soft potential's exponent A > 1 (2 harmonic, 2.5 Hertzian)")
 
@@ -208,7 +186,8 @@ class LinearTangential:
     K_t: float = 1.0
 
     def __post_init__(self):
-        validate.real(self.K_t, "K_t", low=0, fix="the tangential contact stiffness, force/length")
+        if self.K_t != 0:
+            check_scale(self.K_t, "K_t", fix="the tangential contact stiffness, force/length (0: frictionless)")
 
     @property
     def name(self):
@@ -330,9 +309,12 @@ def linear(*, K_n=1.0, K_t=None, alpha=None):
     """
     if K_t is not None and alpha is not None:
         raise ValueError("give K_t or alpha = K_t / K_n, not both")
-    K_n = validate.real(K_n, "K_n", low=0, low_open=True, fix="the normal contact stiffness, force/length")
+    K_n = check_scale(K_n, "K_n", fix="the normal contact stiffness, force/length")
     if K_t is None:
-        K_t = K_n * (1.0 if alpha is None else validate.real(alpha, "alpha", low=0, fix="alpha = K_t / K_n >= 0"))
+        K_t = K_n * (1.0 if alpha is None else check_ratio(alpha))
+    else:
+        K_t = validate.real(K_t, "K_t", low=0, fix="the tangential contact stiffness, force/length (0: frictionless)")
+        check_ratio(K_t / K_n, "K_t / K_n")
     return ContactLaw(Linear(K_n), LinearTangential(K_t) if K_t > 0 else Frictionless())
 
 

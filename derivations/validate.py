@@ -237,8 +237,13 @@ def file_target(path, *, name="path"):
     path = Path(path)
     if path.is_dir():
         raise ValueError(f"{name} = {str(path)!r} is a directory: give a file path")
+    if path.exists() and not path.is_file():
+        raise ValueError(f"{name} = {str(path)!r} is not a regular file (a device, pipe or socket): the writers write "
+                         "files, atomically, and would replace it")
     if not path.parent.is_dir():
         raise ValueError(f"{name} = {str(path)!r}: its folder {str(path.parent)!r} does not exist (create it first)")
+    if not os.access(path.parent, os.W_OK):
+        raise ValueError(f"{name} = {str(path)!r}: its folder {str(path.parent)!r} is not writable")
     return path
 
 
@@ -266,8 +271,11 @@ def write_atomically(path, data):
     """
     if not (callable(data) or isinstance(data, (str, bytes))):
         raise ValueError(f"data: str, bytes or a function writing to a binary file; got {type(data).__name__}")
-    path = Path(path)
-    handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    path = file_target(path)
+    try:
+        handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    except OSError as error:
+        raise OSError(error.errno, f"cannot write {path}: {error.strerror or error} (in its folder {path.parent})") from None
     try:
         with os.fdopen(handle, "wb") as out:
             if callable(data):
@@ -276,6 +284,9 @@ def write_atomically(path, data):
                 out.write(data.encode() if isinstance(data, str) else data)
         os.chmod(temporary, 0o666 & ~_umask())
         os.replace(temporary, path)
+    except OSError as error:
+        Path(temporary).unlink(missing_ok=True)
+        raise OSError(error.errno, f"cannot write {path}: {error.strerror or error}") from None
     except BaseException:
         Path(temporary).unlink(missing_ok=True)
         raise

@@ -97,3 +97,4 @@ def test_bad_laws_are_refused_by_name(make, message):
 def test_the_mindlin_stiffness_needs_the_hertz_contact():
     with pytest.raises(ValueError, match="needs the Hertz normal model"):
         laws.apply(laws.ContactLaw(laws.Linear(1.0), laws.Mindlin()), pair(1.99))
+

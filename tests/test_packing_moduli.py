@@ -265,6 +265,8 @@ def test_report_measures():
     with pytest.raises(ValueError, match="singular"):
         universal_anisotropy(cubic_form(1.0, 1.0, 1.0))  # C11 = C12: no shear stiffness along (1, -1, 0)
     assert xi_for_nu(0.6, 1.0)["10"] is None  # above every scheme's alpha* = 0 value
+    with pytest.raises(ValueError, match="nu = nan"):
+        xi_for_nu(float("nan"), 1.0)  # not None: a NaN is not a Poisson's ratio outside the range
     assert xi_for_shear(1.5, 1.0, 1.0)["16"] == pytest.approx(1.0, abs=1e-9)
     assert equivalent_alpha(lambda a: 1 / (1 + a), 2.0) is None
 
@@ -382,3 +384,72 @@ def test_xi_rotation_searches_only_where_the_prohibited_packing_is_stable(monkey
     assert entry["from_nu"] == pytest.approx(1.0, abs=1e-8) and entry["from_G"] == pytest.approx(1.0, abs=1e-8)
     assert "unstable below alpha* =" in text_report(out)
     jsonschema.validate(out.as_dict(), SCHEMA)
+
+
+def test_cli_names_coefficients_out_of_range(capsys, tmp_path):
+    from derivations.packing_moduli import write_packing
+
+    path = tmp_path / "fcc.xyz"
+    write_packing(lattice.unit_cell("fcc"), path, format="extxyz")
+    for argv, says in ((["--kn", "1e308"], "--kn 1e+308: it must be a finite number with 1e-100 <= --kn <= 1e+100"),
+                       (["--alpha", "1e-300"], "--alpha 1e-300: K_t / K_n must be 0 (frictionless) or between"),
+                       (["--kt", "1e300"], "--kt 1e+300: K_t / K_n must be 0"),
+                       (["--kt", "-1"], "--kt -1.0: must be a finite number >= 0"),
+                       (["--law", "hertz-mindlin", "--young", "1e308", "--poisson", "0.2"], "--young 1e+308"),
+                       (["--law", "soft-sphere", "--epsilon", "1e-200"], "--epsilon 1e-200"),
+                       (["--kn", "1", "--young", "1"], "(its coefficients are --kn, --kt, --alpha)")):
+        assert cli.main([str(path), "--quiet", *argv]) == 2, argv
+        err = capsys.readouterr().err
+        assert says in err and "Traceback" not in err, argv
+    assert cli.main([str(path), "--quiet", "--json", "--kn", "1e100", "--alpha", "1e-9"]) == 0  # the edges run
+    assert json.loads(capsys.readouterr().out)["results"][0]["alpha"] == 1e-9
+
+
+def test_cli_reports_a_failed_solve_without_a_traceback(capsys, tmp_path, monkeypatch):
+    from derivations.packing_moduli import analysis, write_packing
+
+    path = tmp_path / "fcc.xyz"
+    write_packing(lattice.unit_cell("fcc"), path, format="extxyz")
+
+    def out_of_memory(*args, **kwargs):
+        raise MemoryError("Unable to allocate 80.0 GiB")
+
+    monkeypatch.setattr(analysis, "moduli_of", out_of_memory)
+    assert cli.main([str(path), "--quiet"]) == 1
+    err = capsys.readouterr().err
+    assert "error: the solve failed: MemoryError: Unable to allocate 80.0 GiB" in err and "Traceback" not in err
+
+
+def test_cli_warns_when_the_files_rounding_hides_contacts(capsys, tmp_path):
+    from derivations.packing_moduli import write_packing
+
+    exact, coarse = tmp_path / "exact.xyz", tmp_path / "coarse.xyz"
+    write_packing(lattice.unit_cell("fcc"), exact, format="extxyz")
+    lines = exact.read_text().splitlines()
+    rows = [" ".join([row.split()[0], *(f"{float(v):.2f}" for v in row.split()[1:])]) for row in lines[2:]]
+    coarse.write_text("\n".join(lines[:2] + rows) + "\n")  # the centres to 0.01, the radii exact (1.00)
+    assert cli.main([str(exact), "--quiet"]) == 0
+    assert "warning" not in capsys.readouterr().err
+    assert cli.main([str(exact), "--quiet", "--json"]) == 0
+    kappa = json.loads(capsys.readouterr().out)["results"][0]["isotropic"]["kappa"]
+    assert cli.main([str(coarse), "--quiet"]) == 2  # contacts lost to the rounding: C is not stable
+    err = capsys.readouterr().err
+    assert "warning: the file's coordinates are rounded to about 0.005" in err and "Traceback" not in err
+    assert "(note: the file's coordinates are rounded" in err.splitlines()[-1]  # the error says why, too
+    advised = err.split("give --contact-tolerance ")[1].split()[0]
+    assert cli.main([str(coarse), "--quiet", "--json", "--contact-tolerance", advised]) == 0  # the advice works
+    assert json.loads(capsys.readouterr().out)["results"][0]["isotropic"]["kappa"] == pytest.approx(kappa, rel=1e-9)
+
+
+def test_the_command_reads_a_packing_from_standard_input(tmp_path):
+    import subprocess
+    import sys
+
+    from derivations.packing_moduli import write_packing
+
+    path = tmp_path / "fcc.xyz"
+    write_packing(lattice.unit_cell("fcc"), path, format="extxyz")
+    run = subprocess.run([sys.executable, "-m", "derivations.packing_moduli", "/dev/stdin", "--format", "extxyz",
+                          "--json", "--quiet"], input=path.read_text(), capture_output=True, text=True, timeout=120)
+    assert run.returncode == 0, run.stderr
+    assert json.loads(run.stdout)["state"]["spheres"] == 4

@@ -242,7 +242,7 @@ def test_a_missing_file_or_a_folder_is_refused_naming_it(tmp_path, make, match):
 
 @pytest.mark.parametrize("text, match", [
     ("", r"empty.xyz: it is empty"),
-    ("3\n\nX 0 0 0\nX 1 1\n", r"empty.xyz: it could not be read as"),
+    ("3\n\nX 0 0 0\nX 1 1\n", r"empty.xyz: line 1 says 3 atoms, but the file has 2 lines after the frame's comment"),
     ("2\n\nX 0 0 zero\nX 1 1 1\n", r"empty.xyz: it could not be read as"),
 ])
 def test_a_damaged_extended_xyz_is_refused_naming_the_file(tmp_path, text, match):
@@ -388,7 +388,7 @@ def test_a_frame_beyond_an_extended_xyz_is_refused_by_number(tmp_path):
     atoms.arrays["radii"] = np.ones(1)
     ase.io.write(tmp_path / "two.xyz", [atoms, atoms])
     assert len(readers.read_packing(tmp_path / "two.xyz", index=0)) == 1
-    with pytest.raises(validate.InvalidFile, match=r"two.xyz: index = 2: it has no such frame"):
+    with pytest.raises(validate.InvalidFile, match=r"two.xyz: index = 2: it has 2 frames \(frames count from 0"):
         readers.read_packing(tmp_path / "two.xyz", index=2)
 
 

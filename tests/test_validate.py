@@ -61,3 +61,34 @@ def test_a_scalar_nan_is_caught_and_numpy_scalars_print_plainly():
 def test_a_huge_whole_number_is_out_of_range_not_fractional():
     with pytest.raises(ValueError, match="is out of range: it must be a whole number with n <= 10"):
         validate.integer(10**300, "n", high=10)
+
+
+def test_file_target_refuses_devices_folders_and_missing_or_unwritable_folders(tmp_path, monkeypatch):
+    assert validate.file_target(tmp_path / "out.json") == tmp_path / "out.json"  # a new file in a folder: fine
+    for path, says in ((tmp_path, "is a directory"), ("/dev/null", "is not a regular file"),
+                       (tmp_path / "missing" / "out.json", "does not exist")):
+        with pytest.raises(ValueError, match=says):
+            validate.file_target(path)
+    monkeypatch.setattr(validate.os, "access", lambda path, mode: False)  # root may write anywhere: pretend not
+    with pytest.raises(ValueError, match="is not writable"):
+        validate.file_target(tmp_path / "out.json")
+
+
+def test_write_atomically_names_the_file_when_the_disk_refuses(tmp_path, monkeypatch):
+    import errno
+    import os
+
+    target = tmp_path / "out.json"
+    validate.write_atomically(target, "{}")
+    assert target.read_text() == "{}"
+
+    def full(*args, **kwargs):
+        raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
+
+    monkeypatch.setattr(validate.os, "replace", full)
+    with pytest.raises(OSError, match=f"cannot write {target}: No space left on device"):
+        validate.write_atomically(target, "{1}")
+    assert target.read_text() == "{}" and sorted(p.name for p in tmp_path.iterdir()) == ["out.json"]  # no temp left
+    monkeypatch.setattr(validate.tempfile, "mkstemp", full)
+    with pytest.raises(OSError, match=f"cannot write {target}: No space left on device \\(in its folder"):
+        validate.write_atomically(target, "{1}")

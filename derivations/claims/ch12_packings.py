@@ -65,7 +65,7 @@ class HertzRuns:
     >>> runs = hertz_runs()
     >>> len(runs.k_n) == runs.own.state["active_contacts"]  # every contact with an overlap, none other
     True
-    >>> abs(runs.uniform.results[0].alpha - runs.k_t.mean() / runs.k_n.mean()) < 1e-12  # the uniform law's ratio
+    >>> bool(abs(runs.uniform.results[0].alpha - runs.k_t.mean() / runs.k_n.mean()) < 1e-12)  # the uniform law's ratio
     True
     """
     cache: dict

@@ -201,18 +201,29 @@ def law_of(args, parser, packing=None, /):
                "soft-sphere": ("epsilon", "exponent"), "table": ("table",)}[args.law]
     stray = [f"--{name}" for name, was in given.items() if was and name not in allowed]
     if stray:
-        parser.error(f"{', '.join(stray)}: not a coefficient of --law {args.law} (its are "
+        parser.error(f"{', '.join(stray)}: not a coefficient of --law {args.law} (its coefficients are "
                      f"{', '.join('--' + a for a in allowed)})")
+    def flag_error(flag, value, error):
+        parser.error(f"--{flag} {value!r}: {str(error).split(': ', 1)[-1]}")
+
+    for flag in ("kn", "young", "epsilon"):
+        if getattr(args, flag) is not None:
+            try:
+                laws.check_scale(getattr(args, flag), f"--{flag}", fix="a stiffness, modulus or energy scale")
+            except ValueError as error:
+                flag_error(flag, getattr(args, flag), error)
     if args.law == "linear":
         kn = 1.0 if args.kn is None else args.kn
         values = args.kt if args.kt is not None else args.alpha
-        if values is not None:
-            bad = [v for v in values if not (math.isfinite(v) and v >= 0)]
-            if bad:
-                parser.error(f"--{'kt' if args.kt is not None else 'alpha'} {bad[0]!r}: must be a finite number >= 0")
+        flag = "kt" if args.kt is not None else "alpha"
+        for v in values or []:
+            if not (math.isfinite(v) and v >= 0):
+                parser.error(f"--{flag} {v!r}: must be a finite number >= 0")
+            try:
+                laws.check_ratio(v / kn if flag == "kt" else v, "--kt / --kn" if flag == "kt" else "--alpha")
+            except ValueError as error:
+                flag_error(flag, v, error)
         alphas = None if values is None else [v / kn for v in values] if args.kt is not None else list(values)
-        if alphas is not None and not all(math.isfinite(a) for a in alphas):
-            parser.error(f"--kt / --kn = {alphas}: the ratio overflows; give stiffnesses of a usable size")
         return laws.linear(K_n=kn), alphas or [1.0], {"stiffness": "force/length (K_n)", "length": "as in the file",
                                                       "stress": "force/area"}
     if args.law == "hertz-mindlin":
@@ -233,6 +244,30 @@ def law_of(args, parser, packing=None, /):
         parser.error("--law table needs --table FILE")
     return read_contact_table(args.table, packing), None, {"stiffness": "as in the table (force/length)",
                                                           "length": "as in the file", "stress": "force/area"}
+
+
+def coarse_warning(packing, law, /):
+    """A warning (or "") when the file's coordinates are rounded more coarsely than the contact tolerance resolves.
+
+    Names the pairs that lie within the rounding of touching (``state.doubt_band``), which the file cannot tell
+    apart from contacts, and the two fixes.
+
+    >>> from derivations import lattice, laws
+    >>> coarse_warning(lattice.unit_cell("fcc"), laws.linear())
+    ''
+    """
+    from .state import doubt_band
+
+    springs_at_gaps = getattr(getattr(law, "normal", law), "springs_at_gaps", False)
+    pairs, band = doubt_band(packing, overlap_law=not springs_at_gaps)
+    if not pairs:
+        return ""
+    precision = float(packing.meta.get("coordinate_precision", 0.0))
+    needed = band / float(packing.radii.min())  # the tolerance at which state.doubt_band stops doubting
+    return (f"the file's coordinates are rounded to about {precision:.2g}, coarser than the contact tolerance "
+            f"{packing.tol:g} resolves: {pairs} pairs lie within that rounding of touching, and may be counted as "
+            "contacts wrongly or lost; write the file with more digits (LAMMPS: dump_modify ... format float %.17g, "
+            f"or write_data), or give --contact-tolerance {needed:.2g} or more if the pairs do touch")
 
 
 def _print(text):
@@ -287,6 +322,7 @@ def main(argv=None):
             print(f"granular-moduli: {message}", file=sys.stderr, flush=True)
 
     periodic = True if args.periodic else (False if args.walls else None)
+    coarse = ""  # what to add to an error when the file's rounding may have lost contacts
     try:
         packing = readers.read_packing(args.file, radius=args.radius, format=args.format, tol=args.contact_tolerance,
                                        periodic=periodic)
@@ -296,19 +332,24 @@ def main(argv=None):
                 law, alphas, units = law_of(args, parser, packing)
             except SystemExit as stop:
                 return int(stop.code or 0)
+        coarse = coarse_warning(packing, law)
+        if coarse:
+            print(f"granular-moduli: warning: {coarse}", file=sys.stderr, flush=True)
         out = analysis.moduli_of(packing, law=law, alphas=alphas if args.law == "linear" else None,
                                  rotation=args.rotation, prestress=args.prestress, solver=args.solver,
                                  ranks=args.ranks, note=note, fields=args.fields, units=units)
     except ValueError as error:
-        print(f"granular-moduli: error: {error}", file=sys.stderr)
+        print(f"granular-moduli: error: {error}" + (f" (note: {coarse})" if coarse else ""), file=sys.stderr)
         return 2
     except ConvergenceError as error:  # an iterative solver: a load excites a zero-energy mode
-        print(f"granular-moduli: error: {error} (--solver direct)", file=sys.stderr)
+        print(f"granular-moduli: error: {error} (--solver direct)" + (f" (note: {coarse})" if coarse else ""),
+              file=sys.stderr)
+        return 1
+    except (RuntimeError, MemoryError) as error:  # a numerical failure: say so, without a traceback
+        print(f"granular-moduli: error: the solve failed: {type(error).__name__}: {error}"
+              + (f" (note: {coarse})" if coarse else " (please report it with the file)"), file=sys.stderr)
         return 1
     from .results import text_report
 
-    if out.state["doubt_band"] is not None:
-        note(f"warning: the coordinates are rounded to about {out.state['coordinate_precision']:.2g}, coarser than the "
-             f"contact tolerance: {out.state['doubt_band']} pairs may be counted wrongly (see the report)")
     text = json.dumps(out.as_dict(), indent=1) if args.json else text_report(out)
     return 0 if _print(text) else 1

@@ -62,7 +62,7 @@ def readable(path):
         raise validate.InvalidFile(path, "it is a folder: give the packing file inside it")
     if not os.access(path, os.R_OK):
         raise validate.InvalidFile(path, "it is not readable (check its permissions)")
-    if path.stat().st_size == 0:
+    if path.is_file() and path.stat().st_size == 0:  # a pipe's size says nothing (sniff.local_copy reads it)
         raise validate.InvalidFile(path, "it is empty: a packing file holds at least one sphere")
     return path
 

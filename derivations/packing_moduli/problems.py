@@ -43,14 +43,14 @@ def check_geometry(packing, *, periodic):
 
 
 def check_alphas(alphas):
-    """The alphas = K_t / K_n as a float array: a non-empty sequence of finite numbers >= 0.
+    """The alphas = K_t / K_n as a float array: a non-empty sequence of 0 or ratios in ``laws.RATIO_RANGE``.
 
     >>> check_alphas([0, 1]).tolist()
     [0.0, 1.0]
     """
     if isinstance(alphas, (str, bytes)) or not hasattr(alphas, "__iter__"):
         raise ValueError(f"alphas = {alphas!r}: give a sequence of alpha = K_t/K_n values, e.g. [0.5]")
-    out = [stiffness.check_alpha(a) for a in alphas]
+    out = [laws.check_ratio(stiffness.check_alpha(a)) for a in alphas]
     if not out:
         raise ValueError("alphas is empty: give at least one alpha = K_t/K_n >= 0")
     return np.array(out)

@@ -28,6 +28,7 @@ import numpy as np
 from ase import Atoms
 
 from .. import spheres, validate
+from . import sniff
 from ..spheres import CONTACT_TOLERANCE, Packing
 from .files import RADIUS_ARRAYS, raw_of_atoms, read_with_ase, readable
 from .lammps_files import DATA_SUFFIXES, DUMP_SUFFIXES, check_atom_style, lammps_data_text, read_lammps_data, read_lammps_dump
@@ -85,13 +86,27 @@ def read_packing(path, *, radius=None, format=None, index=-1, tol=CONTACT_TOLERA
     check_atom_style(atom_style)
     path = readable(path)
     fmt = _format_of(path, format)
-    if fmt == "lammps-data":
-        raw = read_lammps_data(path, index=index, atom_style=atom_style)
-    elif fmt == "lammps-dump-text":
-        raw = read_lammps_dump(path, index=index)
-    else:
-        raw = _read_ase(path, fmt, index=index)
+    with sniff.local_copy(path) as local:  # a pipe is read once, into a file
+        try:
+            raw = _read_raw(local, fmt, index=index, atom_style=atom_style)
+        except validate.InvalidFile as error:
+            if local == path or error.path != local:
+                raise
+            raise validate.InvalidFile(path, error.problem) from None
     return _packing(raw, radius=radius, tol=tol, periodic=periodic, where=path, meta={"format": fmt or "ase"})
+
+
+def _read_raw(path, fmt, *, index, atom_style):
+    """The raw record of a file, after ``sniff`` has looked at it (text; an XYZ file's frames add up)."""
+    sniff.check_text(path)
+    if fmt == "lammps-data":
+        return read_lammps_data(path, index=index, atom_style=atom_style)
+    if fmt == "lammps-dump-text":
+        return read_lammps_dump(path, index=index)
+    if fmt in ("extxyz", "xyz") or (fmt is None and (path.suffix.lower() in (".xyz", ".extxyz")
+                                                     or sniff.looks_like_xyz(path))):
+        sniff.check_xyz(path, index=index)
+    return _read_ase(path, fmt, index=index)
 
 
 

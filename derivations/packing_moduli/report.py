@@ -76,7 +76,7 @@ def isotropic_projection(C):
     a, b = _isotropic_part(to_mandel(C))
     kappa, G = a / 3, b / 2
     if not kappa > 0:
-        raise ValueError(f"the isotropic part of C has bulk modulus {kappa!r}: C is not a stable stiffness (kappa > 0)")
+        raise ValueError(f"the isotropic part of C has bulk modulus {kappa:.3g}: C is not a stable stiffness (kappa > 0)")
     return kappa, G, (3 * kappa - 2 * G) / (2 * (3 * kappa + G)) + 0.0  # + 0.0: no -0.0
 
 
@@ -128,13 +128,15 @@ def _alpha(alpha):
 def xi_for_nu(nu, alpha):
     """{equation: xi or None}: the xi at which each of Eqs. (10)-(16) gives Poisson's ratio nu at this alpha.
 
-    None where nu lies outside the scheme's range (then no xi >= 0 does it).
+    None where nu lies outside the scheme's range (then no xi >= 0 does it); a
+    nu that is not a finite number is a ValueError, not None.
 
     >>> xi = xi_for_nu(0.0, 1.0)  # nu = 0 at alpha = 1: every scheme's xi = 1 (Part I: nu = 0 at K_t = K_n)
     >>> sorted({round(v, 9) for v in xi.values()})
     [1.0]
     """
     alpha = _alpha(alpha)
+    nu = validate.real(nu, "nu", fix="the packing's Poisson's ratio")
     out = {}
     for equation, (kind, scheme) in EQUATIONS.items():
         try:
