@@ -453,3 +453,40 @@ def test_the_command_reads_a_packing_from_standard_input(tmp_path):
                           "--json", "--quiet"], input=path.read_text(), capture_output=True, text=True, timeout=120)
     assert run.returncode == 0, run.stderr
     assert json.loads(run.stdout)["state"]["spheres"] == 4
+
+
+
+def test_a_large_periodic_packing_takes_the_lean_path_and_gets_the_same_moduli(random_packing, random_tensors,
+                                                                                   monkeypatch):
+    from derivations.packing_moduli import analysis, tensor
+
+    monkeypatch.setattr(tensor, "BULK_FROM_SPHERES", 100)  # the 250-sphere packing counts as large
+    said = []
+    out = analysis.moduli_of(random_packing, alphas=[0.5, 1.0], rotation="both", solver="auto", note=said.append)
+    assert out.solver == "multigrid" and any("lean" in s and "estimated" in s for s in said)
+    for rot in ("free", "prohibited"):
+        direct = random_tensors[rot].voigt
+        lean = np.array([r.stiffness_voigt for r in out.results if r.rotation == rot])
+        assert np.abs(lean - direct).max() <= 1e-8 * np.abs(direct).max(), rot
+        assert [r.kappa_affine for r in out.results if r.rotation == rot] == [random_tensors[rot].kappa_affine] * 2
+    assert all(r.zero_energy_modes["searched"] is False for r in out.results)
+    assert out.xi_rotation[0]["from_G"] is not None  # the prohibited lean cell serves the xi search too
+    full = PeriodicCell(random_packing, rotation="prohibited", solver="multigrid")
+    assert tensor.BulkCell(random_packing, rotation="prohibited").free_dofs == full.free_dofs
+    full.free_memory()
+    said.clear()
+    analysis.moduli_of(random_packing, alphas=[1.0], solver="multigrid", prestress=True, note=said.append)
+    assert not any("lean" in s for s in said)  # the pre-stress needs the full path
+
+
+def test_the_lean_path_is_refused_before_anything_is_built_when_memory_is_short(random_packing, monkeypatch):
+    from derivations.packing_moduli import tensor
+    from derivations.solve import budget, bulk
+
+    def no_assembly(*args, **kwargs):
+        raise AssertionError("assembled before the budget was checked")
+
+    monkeypatch.setattr(budget, "available_memory", lambda: 1e6)
+    monkeypatch.setattr(bulk.stiffness, "assemble_operator", no_assembly)
+    with pytest.raises(ValueError, match="needs about .* GB \\(estimated before building anything\\)"):
+        tensor.BulkCell(random_packing)

@@ -21,6 +21,7 @@ from . import report
 from .problems import check_alphas
 from .results import Moduli, Row
 from .state import packing_state
+from . import tensor
 from .tensor import PeriodicCell
 from .walls import BetweenWalls, lateral_ratios
 
@@ -146,16 +147,23 @@ def moduli_of(packing, *, law=None, alphas=None, rotation="free", prestress=Fals
     base, factors, ratio = law_alphas(law, alphas)
     K_n = float(base.normal.K_n) if ratio is not None else None
     rotations = ("free", "prohibited") if rotation == "both" else (rotation,)
-    Problems = PeriodicCell if packing.periodic else BetweenWalls
+    lean = (packing.periodic and not prestress and fields is None and solver in ("auto", "multigrid")
+            and len(packing) >= tensor.BULK_FROM_SPHERES)
     rows, solvers = [], {}
     try:
         for rot in rotations:
-            solvers[rot] = problems = Problems(packing, rotation=rot, solver=solver, law=base, prestress=prestress,
-                                               ranks=ranks)
+            if lean:
+                problems = tensor.BulkCell(packing, rotation=rot, law=base)
+            else:
+                problems = (PeriodicCell if packing.periodic else BetweenWalls)(
+                    packing, rotation=rot, solver=solver, law=base, prestress=prestress, ranks=ranks)
+            solvers[rot] = problems
             if ratio is None:
                 ratio = laws.tangential_ratio(problems.network) if factors[0] else 0.0
+            guess = problems.solver.estimate
             note(f"rotation {rot}: {len(problems.network.packing)} spheres, {len(problems.network)} contacts, "
-                 f"{problems.free_dofs} free dofs ({problems.solver.kind} solver)")
+                 f"{problems.free_dofs} free dofs ({problems.solver.kind} solver{', lean' if lean else ''}; "
+                 f"estimated {guess.bytes / 1e9:.2g} GB, {guess.seconds:.2g} s per alpha)")
             rows += (_periodic_rows if packing.periodic else _walls_rows)(problems, factors, ratio, K_n, note)
         first = solvers[rotations[0]]
         state = packing_state(first)

@@ -18,7 +18,7 @@ import numpy as np
 from .. import contacts, laws, lattice, stiffness
 from ..solve import Solver, check_solver
 
-__all__ = ["PackingProblems", "check_alphas", "check_geometry", "regime_name"]
+__all__ = ["PackingNetwork", "PackingProblems", "check_alphas", "check_geometry", "regime_name"]
 
 
 def check_geometry(packing, *, periodic):
@@ -65,27 +65,23 @@ def regime_name(alpha):
     return "alpha>0" if alpha > 0 else "alpha=0"
 
 
-class PackingProblems:
-    """A packing's network (law applied, rattlers removed), its assembly and its loads' problems, with a Solver.
+class PackingNetwork:
+    """A packing's contact network under a law, its rattlers removed: what every solve of a packing starts from.
 
     ``law``: a ``laws.ContactLaw`` or ``ContactTable`` (None: the book's linear
     law per unit K_n and K_t, solved at alpha = K_t / K_n; with a law, alpha is
     a factor on its tangential stiffness, 1 the law itself); ``prestress``:
     add the geometric stiffness of the law's contact forces. ``whole``: the
     network under the law before the rattlers go; ``network``: after.
-    Subclasses make ``self.problems`` in ``loads``.
 
-    >>> from derivations.packing_moduli import BetweenWalls
-    >>> walls = BetweenWalls(lattice.cell("sc"))
-    >>> walls.free_dofs, walls.mechanisms(1.0).count, walls.solver.kind  # the lone SC cell has six zero-energy modes
-    (24, 6, 'direct')
-    >>> walls.free_memory()
+    >>> net = PackingNetwork(lattice.cell("sc"), periodic=False, rotation="free")
+    >>> len(net.whole), len(net.network), net.removed_by_law
+    (12, 12, 0)
     """
 
-    def __init__(self, packing, *, periodic, rotation, solver, law=None, prestress=False, ranks=2):
+    def __init__(self, packing, *, periodic, rotation, law=None, prestress=False):
         from .. import boundary
 
-        check_solver(solver)
         self.packing = check_geometry(packing, periodic=periodic)
         self.rotation = boundary.check_rotation(rotation)
         self.law = laws.linear(K_n=1.0, K_t=1.0) if law is None else law
@@ -100,6 +96,23 @@ class PackingProblems:
         if len(self.network) == 0:
             raise ValueError(f"every sphere is a rattler ({len(self.pruned.removed)} removed): no contact network "
                              "carries load")
+
+
+class PackingProblems(PackingNetwork):
+    """A ``PackingNetwork`` assembled, with its loads' problems and a Solver (``solver``: ``solve.SOLVERS``).
+
+    Subclasses make ``self.problems`` in ``loads``.
+
+    >>> from derivations.packing_moduli import BetweenWalls
+    >>> walls = BetweenWalls(lattice.cell("sc"))
+    >>> walls.free_dofs, walls.mechanisms(1.0).count, walls.solver.kind  # the lone SC cell has six zero-energy modes
+    (24, 6, 'direct')
+    >>> walls.free_memory()
+    """
+
+    def __init__(self, packing, *, periodic, rotation, solver, law=None, prestress=False, ranks=2):
+        check_solver(solver)
+        super().__init__(packing, periodic=periodic, rotation=rotation, law=law, prestress=prestress)
         self.assembly = stiffness.assemble(self.network, prestress=self.prestress)
         self.problems = self.loads()
         self.solver = Solver(self.problems, kind=solver, ranks=ranks)

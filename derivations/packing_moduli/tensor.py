@@ -34,10 +34,13 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .. import boundary, stiffness, voigt
-from ..solve import krylov_sweep, sparse
-from .problems import PackingProblems, check_alphas, regime_name
+from ..solve import Diagnostics, bulk_tensor, check_fits, estimate, krylov_sweep, sparse
+from .problems import PackingNetwork, PackingProblems, check_alphas, regime_name
 
-__all__ = ["VOIGT_LABELS", "PeriodicCell", "Tensors", "stiffness_tensors"]
+__all__ = ["BULK_FROM_SPHERES", "VOIGT_LABELS", "BulkCell", "PeriodicCell", "Tensors", "stiffness_tensors"]
+
+#: From this many spheres a periodic multigrid run without pre-stress or fields takes the lean path (``BulkCell``).
+BULK_FROM_SPHERES = 100_000
 
 #: The Voigt order of stresses and strains (engineering shear strains gamma = 2 eps).
 VOIGT_LABELS = ("xx", "yy", "zz", "yz", "xz", "xy")
@@ -95,9 +98,7 @@ class PeriodicCell(PackingProblems):
         super().__init__(packing, periodic=True, rotation=rotation, solver=solver, law=law, prestress=prestress,
                          ranks=ranks)
         self.volume = self.network.packing.volume
-        net = self.network
-        lengths2 = np.einsum("mi,mi->m", net.contacts.branch, net.contacts.branch)
-        self.kappa_affine = float((net.weights * net.k_n * lengths2).sum() / (9 * self.volume))
+        self.kappa_affine = _affine_bulk(self.network, self.volume)
         self.asymmetry = {}
         self.diagnostics = {}
 
@@ -160,6 +161,73 @@ class PeriodicCell(PackingProblems):
         self.asymmetry[float(alpha)] = worst
         self.diagnostics[float(alpha)] = solutions[0].diagnostics
         return C
+
+
+def _affine_bulk(net, volume):
+    """kappa of the affine strain: (1/9V) sum_c w k_n |l_c|^2."""
+    lengths2 = np.einsum("mi,mi->m", net.contacts.branch, net.contacts.branch)
+    return float((net.weights * net.k_n * lengths2).sum() / (9 * volume))
+
+
+class _Lean:
+    """What a ``BulkCell`` says of its solver: its kind, and the memory estimate made before anything is built."""
+
+    kind = "multigrid"
+
+    def __init__(self, estimate):
+        self.estimate = estimate
+
+
+class BulkCell(PackingNetwork):
+    """A large periodic packing solved lean: ``solve.bulk_tensor`` per alpha, no stiffness matrices kept.
+
+    What ``PeriodicCell(solver="multigrid")`` gives (``tensor``, ``tensors``,
+    ``asymmetry``, ``kappa_affine``, ``diagnostics``), in a fraction of its
+    memory: K is assembled as 6 x 6 blocks once per alpha and dropped after,
+    the loads and stresses are sums over the contacts. No pre-stress and no
+    zero-energy-mode search; the memory is estimated before each solve and a
+    solve that does not fit is refused (``solve.check_fits``).
+
+    >>> from derivations import lattice
+    >>> cell = BulkCell(lattice.unit_cell("sc"))
+    >>> round(float(cell.tensor(0.5)[3, 3] * 4), 10), cell.mechanisms(0.5).probed  # C3 = K_t / (4R)
+    (0.5, False)
+    """
+
+    def __init__(self, packing, *, rotation="free", law=None, budget=True):
+        super().__init__(packing, periodic=True, rotation=rotation, law=law)
+        self.kappa_affine = _affine_bulk(self.network, self.network.packing.volume)
+        self.asymmetry, self.diagnostics, self.runs = {}, {}, {}
+        n = len(self.network.packing)
+        self.free_dofs = 6 * n - 3 - (3 * n if self.rotation == "prohibited" else 0)  # sphere 0's translation held
+        self.budget = bool(budget)
+        self.solver = _Lean(estimate(self.free_dofs, len(self.network), solver="multigrid"))
+        if self.budget:
+            check_fits(self.solver.estimate)  # refused before anything is assembled
+
+    def tensor(self, alpha):
+        """The Voigt stiffness at alpha (``solve.bulk_tensor``)."""
+        alpha = float(stiffness.check_alpha(alpha))
+        if alpha not in self.runs:
+            run = bulk_tensor(self.network, alpha, rotation=self.rotation, budget=self.budget)
+            self.runs[alpha] = run
+            self.asymmetry[alpha] = run.asymmetry
+            self.diagnostics[alpha] = Diagnostics(residual=run.residual, allowed=1e-10, solver="multigrid",
+                                                  searched=False, iterations=run.iterations)
+        return self.runs[alpha].voigt
+
+    def tensors(self, alphas):
+        """The Voigt stiffness at each alpha, one lean solve each."""
+        return np.array([self.tensor(a) for a in check_alphas(alphas)])
+
+    def mechanisms(self, alpha):
+        """Not searched for (``probed`` False): a lean solve keeps no factorisation."""
+        from ..solve.multigrid import not_searched
+
+        return not_searched(np.arange(self.free_dofs))
+
+    def free_memory(self):
+        """Nothing is held between solves."""
 
 
 def stiffness_tensors(packing, alphas, *, rotation="free", solver="direct", law=None, prestress=False):

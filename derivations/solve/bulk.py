@@ -31,28 +31,20 @@ from dataclasses import dataclass, field
 import numpy as np
 import scipy.sparse as sp
 
-from .. import boundary, contacts, stiffness
+from .. import boundary, contacts, stiffness, voigt
 from .budget import check_fits, estimate
 from .aggregation import block_graph
 from .kernels import SparseOperator
 from .multigrid import SETUPS, Hierarchy, block_cg, check_tolerance, rigid_modes
 
-__all__ = ["CHUNK", "VOIGT_PAIRS", "BulkTensor", "bulk_tensor", "strain_loads", "voigt_strains"]
+__all__ = ["CHUNK", "BulkTensor", "bulk_tensor", "strain_loads"]
 
 CHUNK = 1 << 18  # contacts per chunk of the loads and stresses
-VOIGT_PAIRS = ((0, 0), (1, 1), (2, 2), (1, 2), (0, 2), (0, 1))  # xx, yy, zz, yz, xz, xy
 
 
-def voigt_strains():
-    """(6, 3, 3): the unit strains of Voigt order, shears as engineering strains (gamma = 1: eps_pq = 1/2).
-
-    >>> voigt_strains()[5].tolist()
-    [[0.0, 0.5, 0.0], [0.5, 0.0, 0.0], [0.0, 0.0, 0.0]]
-    """
-    E = np.zeros((6, 3, 3))
-    for k, (p, q) in enumerate(VOIGT_PAIRS):
-        E[k, p, q] = E[k, q, p] = 1.0 if p == q else 0.5
-    return E
+def _voigt_strains():
+    """(6, 3, 3): the unit strains of Voigt order (``voigt.voigt_strain``), shears as engineering strains."""
+    return np.array([voigt.voigt_strain(k, exact=False) for k in range(6)])
 
 
 @dataclass
@@ -128,7 +120,9 @@ def strain_loads(net, alpha, strains, *, lever=1.0):
     """(6N, k): the load -sum_c B_c^T w D_c (E l_c) of each mean strain E of ``strains`` (k, 3, 3) on the fluctuations.
 
     >>> from derivations import contacts, lattice
-    >>> b = strain_loads(contacts.network(lattice.unit_cell("sc")), 1.0, voigt_strains())
+    >>> from derivations import voigt
+    >>> strains = [voigt.voigt_strain(k, exact=False) for k in range(6)]
+    >>> b = strain_loads(contacts.network(lattice.unit_cell("sc")), 1.0, strains)
     >>> b.shape, bool(np.allclose(b, 0))  # a crystal's affine strain is in equilibrium
     ((6, 6), True)
     """
@@ -202,7 +196,7 @@ def bulk_tensor(network, alpha, *, rotation="free", tol=1e-10, maxiter=500, setu
     if budget:
         check_fits(guess)
     K = _hold(stiffness.assemble_operator(network, alpha), held)
-    strains = voigt_strains()
+    strains = _voigt_strains()
     loads = strain_loads(network, alpha, strains)
     loads[held.ravel()] = 0.0
     lap("assembly")
@@ -224,7 +218,7 @@ def bulk_tensor(network, alpha, *, rotation="free", tol=1e-10, maxiter=500, setu
     sigma = _stresses(network, alpha, X, strains)
     asymmetry = float(max(np.abs(s - s.T).max() / max(np.abs(s).max(), 1e-300) for s in sigma))
     sigma = (sigma + np.swapaxes(sigma, 1, 2)) / 2
-    C = np.array([[sigma[J][p, q] for J in range(6)] for p, q in VOIGT_PAIRS])
+    C = np.array([[sigma[J][p, q] for J in range(6)] for p, q in voigt.VOIGT])
     lap("stress")
     return BulkTensor(C, alpha, rotation, N, len(network), free_dofs, iterations, float(residual.max()), asymmetry,
                       guess, levels, seconds)
