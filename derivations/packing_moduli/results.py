@@ -99,8 +99,8 @@ def _plain(x):
         return bool(x)
     if isinstance(x, np.integer):
         return int(x)
-    if isinstance(x, np.floating):
-        return float(x)
+    if isinstance(x, (float, np.floating)):
+        return float(x) + 0.0  # no -0.0: the sign of a zero is round-off, and differs between CPUs
     return x
 
 
