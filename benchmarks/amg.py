@@ -19,7 +19,8 @@ to a relative residual of 1e-10 per load by
   (``petsc_solve``, 1 and 2 MPI ranks);
 - ``petsc-hypre 1``: PETSc's CG + hypre's BoomerAMG (``-pc_type hypre``), scalar.
 
-Written: ``benchmarks/amg.txt`` (``--replace`` to overwrite). Timings are printed, never asserted.
+Written: ``benchmarks/amg.txt`` and its JSON record ``amg.json`` (``record.py``: commit, machine,
+versions, every figure; ``--replace`` to overwrite them). Timings are printed, never asserted.
 """
 import argparse
 import datetime
@@ -32,6 +33,7 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 import million  # noqa: E402 (the packings)
 import packing_moduli as common  # noqa: E402
+import record  # noqa: E402
 
 OUTPUT = HERE / "amg.txt"
 METHODS = ("spheres", "pyamg-energy", "pyamg-defaults", "petsc-gamg 1", "petsc-gamg 2", "petsc-hypre 1")
@@ -53,12 +55,11 @@ def main(argv=None):
     from derivations.solve.distributed import petsc_solve
     from derivations.solve.kernels import SparseOperator
 
-    started = datetime.datetime.now()
+    started = record.start()
     cell = PeriodicCell(million.load(args.size), rotation="free", solver="direct", budget=False) \
         if "budget" in PeriodicCell.__init__.__code__.co_varnames else None
     if cell is None:
         from derivations import contacts, laws, stiffness
-        from derivations.solve import sparse
 
         cell = PeriodicCell.__new__(PeriodicCell)  # not solved: only its problems are used
         p = million.load(args.size)
@@ -69,7 +70,7 @@ def main(argv=None):
         problems = cell.problems
     system = mg.embed(problems, 1.0)
     K, loads = system.K, system.loads
-    rows = []
+    rows, figures = [], []
     for method in args.methods:
         load_before = os.getloadavg()[0]
         wall = time.perf_counter()
@@ -78,6 +79,7 @@ def main(argv=None):
             setup = time.perf_counter() - wall
             X, its = mg.block_cg(SparseOperator(K), loads, M, tol=1e-10, maxiter=1000)
             detail = f"levels {M.sizes}, operator complexity {M.operator_complexity:.2f}"
+            numbers = {"levels": list(M.sizes), "operator_complexity": M.operator_complexity}
         elif method == "pyamg-defaults":
             import pyamg
 
@@ -90,6 +92,7 @@ def main(argv=None):
             except mg.ConvergenceError as error:
                 X, its = None, f"not converged ({error})"[:80]
             detail = f"levels {[lvl.A.shape[0] for lvl in amg.levels]}, operator complexity {amg.operator_complexity():.2f}"
+            numbers = {"levels": [lvl.A.shape[0] for lvl in amg.levels], "operator_complexity": amg.operator_complexity()}
         else:
             kind, ranks = method.split(" ")
             options = ("-pc_type", "hypre", "-pc_hypre_type", "boomeramg") if kind == "petsc-hypre" else ()
@@ -98,23 +101,33 @@ def main(argv=None):
                 d = solutions[0].diagnostics
                 setup, its = d.seconds[0], d.iterations
                 detail = f"PETSc's own seconds: setup {d.seconds[0]:.1f}, setup + solves {d.seconds[1]:.1f}"
+                numbers = {"petsc_setup_seconds": d.seconds[0], "petsc_total_seconds": d.seconds[1]}
                 X = np.zeros_like(loads)
                 X[problems[0].free] = np.column_stack([s.q[problems[0].free] for s in solutions])
             except RuntimeError as error:
                 setup, its, X, detail = float("nan"), "failed", None, str(error)[-200:]
+                numbers = {"error": detail}
         seconds = time.perf_counter() - wall
         residual = float("nan") if X is None else float(
             (np.linalg.norm(loads - K @ X, axis=0) / np.maximum(np.linalg.norm(loads, axis=0), 1e-300)).max())
+        load_after = os.getloadavg()[0]
         rows.append(f"  {method:15s} setup {setup:7.1f} s  total {seconds:7.1f} s  iterations {str(its):>5s}  "
-                    f"residual {residual:.1e}  load {load_before:.1f}/{os.getloadavg()[0]:.1f}  ({detail})")
+                    f"residual {residual:.1e}  load {load_before:.1f}/{load_after:.1f}  ({detail})")
+        converged = not isinstance(its, str)
+        figures.append({"method": method, "setup_seconds": setup, "total_seconds": seconds,
+                        "iterations": its if converged else None, "note": None if converged else its,
+                        "residual": residual, "load_before": load_before, "load_after": load_after, **numbers})
         common.stderr_log(rows[-1])
     out = [f"$ python benchmarks/amg.py {' '.join(argv)}",
-           f"started {started:%Y-%m-%d %H:%M:%S}, finished {datetime.datetime.now():%Y-%m-%d %H:%M:%S}; "
-           f"git {common.revision()}; {os.cpu_count()} cores", "",
+           f"started {started.time:%Y-%m-%d %H:%M:%S}, finished {datetime.datetime.now():%Y-%m-%d %H:%M:%S}; "
+           f"git {started.revision}; {os.cpu_count()} cores", "",
            f"{args.size} spheres, {len(problems[0].free)} free dofs, six strain loads at alpha = 1, rotation free; "
            "wall seconds in one process (PETSc: the whole call, with the file and mpirun); load averages (1 min) "
            "before/after", *rows]
-    common.publish("\n".join(out) + "\n", args.output, args.replace)
+    figures = {"spheres": args.size, "free_dofs": len(problems[0].free), "loads": 6, "alpha": 1.0, "rotation": "free",
+               "tolerance": 1e-10, "cores": os.cpu_count(), "methods": figures}
+    common.publish("\n".join(out) + "\n", args.output, args.replace, figures=figures, started=started,
+                   command=common.command("amg.py", argv))
     return 0
 
 

@@ -11,7 +11,8 @@ free: ``direct`` (the mode probe and one PARDISO factorisation, two threads),
 a file, ``mpirun -np N`` of Debian's python3, GAMG set up, six CG solves;
 its own setup and solve seconds as PETSc measured them, and the whole call
 with the file and process start). The table goes to
-``benchmarks/distributed.txt`` (``--replace`` to overwrite). Needs ``bash
+``benchmarks/distributed.txt``, its JSON record (``record.py``) beside it
+(``--replace`` to overwrite them). Needs ``bash
 scripts/install-petsc.sh``. Timings are printed, never asserted.
 """
 import argparse
@@ -25,6 +26,7 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 import packing_moduli as common  # noqa: E402 (the packings, child processes and load accounting)
+import record  # noqa: E402
 
 ROOT = HERE.parent
 OUTPUT = HERE / "distributed.txt"
@@ -38,27 +40,25 @@ def child(what, n):
 
     from derivations import packing
     from derivations.packing import read_configuration
-    from derivations.packing_moduli import PeriodicCell, as_packing
+    from derivations.packing_moduli import PeriodicCell
 
     path = common.configuration_path(n)
     spec = (packing.specimen(common.STORED[n], common.GROWTH) if path is None
             else packing.Specimen(read_configuration(path), common.GROWTH))
-    atoms = as_packing(packing.to_atoms(spec))
+    atoms = packing.specimen_packing(spec)
     solver, _, ranks = what.partition(" ")
-    cell = PeriodicCell(atoms, rotation="free", solver=solver)
-    if ranks:
-        cell.ranks = int(ranks)
+    cell = PeriodicCell(atoms, rotation="free", solver=solver, **({"ranks": int(ranks)} if ranks else {}))
     machine, cpu = common.cpu_busy(), time.process_time()
     wall = time.perf_counter()
     C = cell.tensor(ALPHA)
     seconds = time.perf_counter() - wall
     result = {"what": what, "n": n, "free_dofs": cell.free_dofs, "seconds": seconds, "C": np.asarray(C).tolist(),
               "others": common.others_since(machine, cpu)}
+    run = cell.diagnostics[ALPHA]
     if solver == "petsc":
-        run = cell.problems[0].petsc
         result.update(petsc_setup=run.seconds[0], petsc_total=run.seconds[1], iterations=run.iterations)
     elif solver == "multigrid":
-        result["iterations"] = cell.problems[0].iterations
+        result["iterations"] = run.iterations
     cell.free_memory()
     common._emit(result)
 
@@ -89,11 +89,11 @@ def main(argv=None):
     import numpy as np
 
     log = common.stderr_log
-    git = common.revision()
-    started = datetime.datetime.now()
+    started = record.start()
     budget = common.Budget(args.wait_idle)
-    lines = common.ensure_packings(args.sizes, log)
-    rows = []
+    packings = []
+    lines = common.ensure_packings(args.sizes, log, packings)
+    rows, runs = [], []
     for n in args.sizes:
         results = {}
         for what in RUNS:
@@ -101,10 +101,12 @@ def main(argv=None):
             log(f"{what}, {n} spheres ...")
             run = common.run_child([str(Path(__file__).resolve()), "--child", what, str(n)], log)
             results[what] = dict(run["result"], peak_mb=run["peak_mb"])
+            runs.append(common.run_figures(run))
         D = np.array(results["direct"]["C"])
         for what in RUNS:
             r = results[what]
             diff = float(np.abs(np.array(r["C"]) - D).max() / np.abs(D).max())
+            runs[RUNS.index(what) - len(RUNS)]["relative_difference_to_direct"] = diff  # this size's runs: the last
             petsc = (f"PETSc setup {r['petsc_setup']:.2f} s, setup + solves {r['petsc_total']:.2f} s, "
                      if "petsc_setup" in r else "")
             its = r.get("iterations")
@@ -114,12 +116,14 @@ def main(argv=None):
                         f"{diff:.1e}, others {r['others']:.0%} of the cores"
                         + (" (the PETSc ranks' own included)" if "petsc_setup" in r else ""))
     out = [f"$ {shlex.join(['python', 'benchmarks/distributed.py', *argv])}",
-           f"started {started:%Y-%m-%d %H:%M:%S}, finished {datetime.datetime.now():%Y-%m-%d %H:%M:%S}; "
-           f"{os.cpu_count()} cores; git {git}", "", "Packings:", *lines, "",
+           f"started {started.time:%Y-%m-%d %H:%M:%S}, finished {datetime.datetime.now():%Y-%m-%d %H:%M:%S}; "
+           f"{os.cpu_count()} cores; git {started.revision}", "", "Packings:", *lines, "",
            f"The full tensor at alpha = {ALPHA:g}, rotation free (wall seconds of cell.tensor; the PETSc ranks' memory "
            "is not in the peak):", *rows]
     text = "\n".join(out) + "\n"
-    common.publish(text, args.output, args.replace)
+    figures = {"alpha": ALPHA, "cores": os.cpu_count(), "packings": packings, "runs": runs}
+    common.publish(text, args.output, args.replace, figures=figures, started=started,
+                   command=common.command("distributed.py", argv))
     return 0
 
 

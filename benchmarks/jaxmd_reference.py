@@ -8,7 +8,8 @@ Runs ONLY in a venv of its own that has jax and jax-md (it does not import the p
 Options: ``--out DIR`` (default ``derivations/data/reference/jaxmd``), ``--only NAME`` (one packing; the index
 row is merged into an existing ``index.json``), ``--replace`` (allow overwriting files that git tracks),
 ``--table FILE`` (default ``benchmarks/jaxmd_reference.txt`` when ``--out`` is the default, else
-``DIR/jaxmd_reference.txt``), ``--list``.
+``DIR/jaxmd_reference.txt``; its JSON record, ``benchmarks/record.py``: commit, machine, versions, every
+figure, beside it with ``.json``, under the same rule), ``--list``.
 
 Model and units
 ---------------
@@ -90,12 +91,9 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
-import platform
 import subprocess
 import sys
 import time
-from importlib.metadata import version as _dist_version
 from pathlib import Path
 
 import numpy as np
@@ -109,6 +107,9 @@ from jax import lax  # noqa: E402
 from jax_md import elasticity, energy, minimize, quantity, space  # noqa: E402
 
 REPO = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(REPO / "benchmarks"))
+import record  # noqa: E402 (standard library only)
+
 DEFAULT_OUT = REPO / "derivations" / "data" / "reference" / "jaxmd"
 DEFAULT_TABLE = REPO / "benchmarks" / "jaxmd_reference.txt"
 
@@ -470,10 +471,9 @@ def slope_correction(s0):
 
 def finite_strain_check(name, st, C_voigt, stress_cp, h=CHECK_STRAIN):
     """Deform box and positions by F = I + (+-h) e_J, Newton re-minimise, slope of the Cauchy stress."""
-    R, L, diam, pk = st["R"], st["L"], st["diam"], st["pk"]
+    R, L, pk = st["R"], st["L"], st["pk"]
     V0 = L ** 3
     E = unit_strains()
-    N = len(R)
     s0 = -stress_cp                                   # tension positive
     out = dict(packing=name, h=h, components={}, note=(
         "slope = d sigma_I/d eps_J of the Cauchy stress (tension positive) of the deformed, re-minimised box, "
@@ -510,28 +510,17 @@ def finite_strain_check(name, st, C_voigt, stress_cp, h=CHECK_STRAIN):
 # ----------------------------------------------------------------------------------------------------------
 
 
+VERSIONED = ("jax", "jaxlib", "jax-md", "numpy", "scipy")
+
+
 def versions():
-    v = {"python": platform.python_version()}
-    for d in ("jax", "jaxlib", "jax-md", "numpy", "scipy"):
-        v[d] = _dist_version(d)
-    return v
+    return record.versions(VERSIONED)
 
 
 def machine():
-    model = "?"
-    try:
-        for line in open("/proc/cpuinfo"):
-            if line.startswith("model name"):
-                model = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
-    try:
-        nproc = subprocess.run(["nproc"], capture_output=True, text=True).stdout.strip()
-    except OSError:
-        nproc = str(os.cpu_count())
-    return dict(nproc=nproc, cpu=model, platform=platform.platform(), jax_devices=str(jax.devices()),
-                loadavg_at_start=[round(x, 2) for x in os.getloadavg()])
+    m = record.machine()
+    return dict(nproc=str(m["cores_usable"]), cpu=m["cpu"] or "?", platform=m["os"], jax_devices=str(jax.devices()),
+                loadavg_at_start=record.loadavg())
 
 
 def tracked(path):
@@ -543,7 +532,9 @@ def tracked(path):
         return path.exists()
 
 
-def write_table(path, index):
+def write_table(path, index, started, command):
+    """The table of ``index`` to ``path``, and its JSON record beside it (``record.py``; ``main`` refused tracked files
+    before it measured, unless --replace)."""
     m, v = index["meta"]["machine"], index["meta"]["versions"]
     lines = [
         "jax-md reference elastic constants (benchmarks/jaxmd_reference.py)",
@@ -577,6 +568,11 @@ def write_table(path, index):
         lines.append(f"wall clock of the last run: {index['meta']['wall_clock_total_s']:.0f} s "
                      f"({index['meta'].get('last_run', '')})")
     path.write_text("\n".join(lines) + "\n")
+    figures = {"packings": index["packings"], "finite_strain_check": index.get("finite_strain_check"),
+               "wall_clock_total_s": index["meta"].get("wall_clock_total_s"), "last_run": index["meta"].get("last_run"),
+               "jax_devices": m["jax_devices"], "units": index["meta"]["units"]}
+    record.write_record(path.with_suffix(".json"), figures=figures, command=command, started=started, replace=True,
+                        extra_versions=VERSIONED)
 
 
 def main(argv=None):
@@ -597,11 +593,13 @@ def main(argv=None):
     if args.only and len(specs) != len(args.only):
         ap.error(f"unknown packing in {args.only}; --list shows the names")
     out.mkdir(parents=True, exist_ok=True)
-    targets = [out / f"{s[0]}.npz" for s in specs] + [out / "index.json", table]
+    targets = [out / f"{s[0]}.npz" for s in specs] + [out / "index.json", table, table.with_suffix(".json")]
     blocked = [p for p in targets if p.exists() and tracked(p)]
     if blocked and not args.replace:
         print("refusing to overwrite files tracked by git (use --replace):", *map(str, blocked), sep="\n  ")
         return 2
+    started = record.start()
+    command = ["python", "benchmarks/jaxmd_reference.py", *(sys.argv[1:] if argv is None else argv)]
     idx_path = out / "index.json"
     index = json.loads(idx_path.read_text()) if idx_path.exists() else {"packings": []}
     index["meta"] = dict(versions=versions(), machine=machine(), units="eps = 1, small sphere diameter = 1",
@@ -628,9 +626,9 @@ def main(argv=None):
         index["packings"] = sorted(rows, key=lambda r: order.get(r["name"], 99))
         index["meta"]["wall_clock_total_s"] = time.perf_counter() - t_all
         index["meta"]["last_run"] = time.strftime("%Y-%m-%d %H:%M:%S")
-        index["meta"]["machine"]["loadavg_last"] = [round(x, 2) for x in os.getloadavg()]
+        index["meta"]["machine"]["loadavg_last"] = record.loadavg()
         idx_path.write_text(json.dumps(index, indent=1) + "\n")
-        write_table(table, index)
+        write_table(table, index, started, command)
         log(f"packing {name} done in {row['total_s']:.1f} s")
     log(f"all done in {time.perf_counter() - t_all:.1f} s")
     return 0

@@ -22,15 +22,14 @@ package, and 27 440 and 800 000 are the 2 x 2 x 2 tilings
 against some 3313 s x 10 (n log n) of jamming for a fresh 10^6.
 
 Written: ``benchmarks/million.txt`` (the table, the fitted exponents), the JSON
-record beside it (``million.json``: commit, machine, load averages, versions,
-every figure) and the log-log figure ``million.png``. Timings are printed,
-never asserted.
+record beside it (``million.json``, ``record.py``: commit, machine, load averages,
+versions, every figure) and the log-log figure ``million.png``; an existing table or
+record is not overwritten unless ``--replace`` (the three go to ``million.new.*``).
+Timings are printed, never asserted.
 """
 import argparse
 import datetime
-import json
 import os
-import platform
 import shlex
 import sys
 import time
@@ -39,6 +38,7 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 import packing_moduli as common  # noqa: E402 (packings, child processes, load accounting)
+import record  # noqa: E402
 
 ROOT = HERE.parent
 OUTPUT = HERE / "million.txt"
@@ -127,24 +127,6 @@ def child(what, n):
     common._emit(result)
 
 
-def machine():
-    import numpy
-    import scipy
-
-    cpu = next((line.split(":", 1)[1].strip() for line in Path("/proc/cpuinfo").read_text().splitlines()
-                if line.startswith("model name")), platform.processor())
-    mem = next(line.split()[1] for line in Path("/proc/meminfo").read_text().splitlines() if line.startswith("MemTotal"))
-    versions = {"python": platform.python_version(), "numpy": numpy.__version__, "scipy": scipy.__version__}
-    for name in ("pyamg", "pypardiso", "mkl"):
-        try:
-            from importlib.metadata import version
-
-            versions[name] = version(name)
-        except Exception:  # noqa: BLE001 (not installed)
-            versions[name] = None
-    return {"nproc": os.cpu_count(), "cpu": cpu, "memory_bytes": int(mem) * 1024, "versions": versions}
-
-
 def fit(xs, ys):
     import numpy as np
 
@@ -198,8 +180,9 @@ def main(argv=None):
     import numpy as np
 
     log = common.stderr_log
-    started = datetime.datetime.now()
-    lines = common.ensure_packings(sorted({TILED.get(n, n) for n in args.sizes}), log)
+    started = record.start()
+    packings = []
+    lines = common.ensure_packings(sorted({TILED.get(n, n) for n in args.sizes}), log, packings)
     rows = []
     for n in args.sizes:
         runs = ["multigrid"]
@@ -214,11 +197,11 @@ def main(argv=None):
             rows.append(r)
             log(f"  {r.get('total', 0):.1f} s, peak {r['peak_mb']:.0f} MB" + (" (refused)" if "refused" in r else ""))
     finished = datetime.datetime.now()
-    info = machine()
+    info = record.machine()
     ref = {r["n"]: r for r in rows if r["what"] == "direct" and "C" in r}
     out = [f"$ {shlex.join(['python', 'benchmarks/million.py', *argv])}",
-           f"started {started:%Y-%m-%d %H:%M:%S}, finished {finished:%Y-%m-%d %H:%M:%S}; git {common.revision()}; "
-           f"{info['nproc']} cores ({info['cpu']}), {info['memory_bytes'] / 2**30:.1f} GiB", "", "Packings:", *lines,
+           f"started {started.time:%Y-%m-%d %H:%M:%S}, finished {finished:%Y-%m-%d %H:%M:%S}; git {started.revision}; "
+           f"{info['cores']} cores ({info['cpu']}), {info['memory_bytes'] / 2**30:.1f} GiB", "", "Packings:", *lines,
            "  n = 27440 and 800000: the 2 x 2 x 2 tilings of the 3430 and 100 000 ones (Packing.repeat(2))", "",
            f"Full 6x6 tensor at alpha = {ALPHA:g}, rotation free, one fresh process per run; wall seconds after the load;"
            " load averages (1 min) before and after each run",
@@ -235,10 +218,12 @@ def main(argv=None):
         assembly = c.get("assembly", c.get("network and assembly", 0)) + c.get("network", 0)
         setup = c.get("setup", float("nan"))
         solve = c.get("solve", 0) + c.get("stress", 0)
+        r.update(assembly_seconds=assembly, setup_seconds=setup, solve_seconds=solve, relative_difference_to_direct=None)
         diff = "---"
         if r["n"] in ref and r["what"] != "direct":
             D = np.array(ref[r["n"]]["C"])
-            diff = f"{float(np.abs(np.array(r['C']) - D).max() / np.abs(D).max()):.1e}"
+            r["relative_difference_to_direct"] = float(np.abs(np.array(r["C"]) - D).max() / np.abs(D).max())
+            diff = f"{r['relative_difference_to_direct']:.1e}"
         m = r["moduli"]
         out.append(f" {r['n']:7d} {r['free_dofs']:10d} {r['contacts']:9d} | {r['what']:12s} {c['load']:5.1f} "
                    f"{assembly:8.1f} {setup:6.1f} {solve:6.1f} {r['total']:6.1f} | {r['peak_mb']:7.0f} "
@@ -257,14 +242,11 @@ def main(argv=None):
         out.append(f"  {what:10s}: time ~ dofs^{e['seconds']:.2f} (from 10^4 spheres: ^{e['seconds from 10^4']:.2f}), "
                    f"peak memory ~ dofs^{e['peak']:.2f}, over {e['sizes']}")
     text = "\n".join(out) + "\n"
-    common.publish(text, args.output, args.replace)
-    record = {"command": ["python", "benchmarks/million.py", *argv], "commit": common.revision(),
-              "started": started.isoformat(), "finished": finished.isoformat(), "machine": info,
-              "alpha": ALPHA, "rows": rows, "exponents": exponents}
-    target = args.output.with_suffix(".json")
-    target.write_text(json.dumps(record, indent=1) + "\n")
-    figure(rows, args.output.with_suffix(".png"))
-    log(f"written {target.name} and {args.output.with_suffix('.png').name}")
+    figures = {"alpha": ALPHA, "packings": packings, "tiled": TILED, "rows": rows, "exponents": exponents}
+    target = common.publish(text, args.output, args.replace, figures=figures, started=started,
+                            command=common.command("million.py", argv))
+    figure(rows, target.with_suffix(".png"))
+    log(f"written {target.with_suffix('.png').name}")
     return 0
 
 

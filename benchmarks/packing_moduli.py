@@ -102,7 +102,9 @@ read from /work/scratch/periodic-29660-s1.npz when that exists, else made too
 (about 500 s CPU on this machine: 499.8 s, 2026-12-16). The table is printed
 and written to ``benchmarks/packing_moduli.txt``; if that exists it is not
 overwritten unless ``--replace``: the table goes to ``packing_moduli.new.txt``
-beside it. Timings are printed, never asserted (no timed tests).
+beside it; the JSON record (``record.py``: commit, machine, versions, every
+figure of the table) goes beside the table, same stem, under the same rule.
+Timings are printed, never asserted (no timed tests).
 """
 import argparse
 import datetime
@@ -117,6 +119,9 @@ import time
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+import record  # noqa: E402 (the JSON record beside the table)
+
 ROOT = HERE.parent
 CACHE = HERE / ".packings"
 SCRATCH = Path("/work/scratch")
@@ -181,7 +186,7 @@ def child_size(n):
 
     from derivations import packing
     from derivations.packing import read_configuration
-    from derivations.packing_moduli import PeriodicCell, as_packing
+    from derivations.packing_moduli import PeriodicCell
 
     clock = {}
 
@@ -195,7 +200,7 @@ def child_size(n):
         path = configuration_path(n)
         spec = (packing.specimen(STORED[n], GROWTH) if path is None
                 else packing.Specimen(read_configuration(path), GROWTH))
-        return as_packing(packing.to_atoms(spec)), spec.config.name
+        return packing.specimen_packing(spec), spec.config.name
 
     (atoms, name) = timed("load", load)
     machine, cpu = cpu_busy(), time.process_time()
@@ -207,7 +212,7 @@ def child_size(n):
     C = timed("solves", lambda: cell.tensors(list(ALPHAS)))
     others_tensor = others_since(machine, cpu)
     peak = _peak_mb()
-    krylov_dimension = cell.problems[0].krylov_dimension
+    krylov_dimension = cell.diagnostics[float(ALPHAS[-1])].krylov_dimension
     asymmetry = max(cell.asymmetry[float(a)] for a in ALPHAS)
     direct, D = [], []
     machine, cpu = cpu_busy(), time.process_time()
@@ -228,7 +233,7 @@ def child_size(n):
     crossing = _crossing_pairs(cell)
     fill = {"fill": _fill(K), "open": _fill(_open_pattern(K, cell, reg, crossing)), "crossing_contacts": len(crossing)}
     result = {
-        "n": n, "name": name, "spheres_config": n, "spheres_specimen": len(atoms), "spheres": len(cell.pruned.atoms),
+        "n": n, "name": name, "spheres_config": n, "spheres_specimen": len(atoms), "spheres": len(cell.network.packing),
         "pruned": len(cell.pruned.removed), "contacts": len(cell.network), "free_dofs": cell.free_dofs,
         "kept_dofs": kept, "modes": mech.count, "probe_factor_kept": bool(adopted),
         "krylov_dimension": krylov_dimension, "clock": clock, "peak_mb": peak, "peak_direct_mb": peak_direct,
@@ -274,7 +279,7 @@ def _crossing_pairs(cell):
     import numpy as np
 
     c = cell.network.contacts
-    x = cell.pruned.atoms.positions
+    x = cell.network.packing.positions
     crosses = ~np.all(np.isclose(x[c.j] - x[c.i], c.branch, rtol=0, atol=1e-9), axis=1)
     return {(min(a, b), max(a, b)) for a, b in zip(c.i[crosses].tolist(), c.j[crosses].tolist())}
 
@@ -310,7 +315,7 @@ def child_box_fill():
     from derivations import loading
     from derivations.solve.pardiso import upper
 
-    problem = loading.uniaxial_problems(loading.specimen_atoms("box-29660-s1", GROWTH), rotation="free")[2]
+    problem = loading.uniaxial_problems(loading.specimen_of("box-29660-s1", GROWTH), rotation="free")[2]
     A, B = problem.A_ff, problem.B_ff
     if not (np.array_equal(A.indptr, B.indptr) and np.array_equal(A.indices, B.indices)):
         raise RuntimeError("A and B of the box specimen do not share one pattern")
@@ -400,27 +405,42 @@ def run_child(argv, log):
             "cpu": own, "wall": wall, "load_before": before_load, "load_after": after_load, "others": others}
 
 
-def ensure_packings(sizes, log):
-    """Make the missing configurations (seeded), each in a child process; the lines to report."""
+def ensure_packings(sizes, log, figures=None):
+    """Make the missing configurations (seeded), each in a child process; the lines to report.
+
+    ``figures``, a list, receives one dict per size: its name, where it was read, and
+    for one made in this run its CPU and wall seconds and packing fraction.
+    """
     lines = []
     for n in sizes:
         path = configuration_path(n)
         if path is None or path.exists():
             where = "stored in the package" if path is None else str(path.relative_to(ROOT) if path.is_relative_to(ROOT) else path)
             lines.append(f"  n = {n}: {STORED.get(n, path and path.stem)} ({where})")
+            if figures is not None:
+                figures.append({"n": n, "name": STORED.get(n, path and path.stem), "source": where})
             continue
         log(f"making the periodic configuration of {n} spheres (seed {SEED}) -> {path} ...")
         made = run_child([str(Path(__file__).resolve()), "--child", "generate", str(n)], log)
         r = made["result"]
         lines.append(f"  n = {n}: {path.stem} made in this run: {r['cpu']:.0f} s CPU, {r['wall']:.0f} s wall, "
                      f"phi = {r['phi']:.4f}")
+        if figures is not None:
+            figures.append({"n": n, "name": path.stem, "source": "made in this run", "cpu_seconds": r["cpu"],
+                            "wall_seconds": r["wall"], "phi": r["phi"]})
         log(lines[-1])
     return lines
 
 
+def run_figures(run):
+    """A child's run (``run_child``) as figures: its result, peak memory, CPU and wall seconds, load, others' share
+    (its stdout left out)."""
+    return {k: v for k, v in run.items() if k != "stdout"}
+
+
 def reference(log):
     """benchmarks/random_sweep.py --large in a fresh process: the issue's reference."""
-    run = run_child([str(HERE / "random_sweep.py"), "--large"], log)
+    run = run_child([str(HERE / "random_sweep.py"), "--large", "--emit"], log)
     total = None
     for line in run["stdout"].splitlines():
         if line.strip().startswith("total "):
@@ -452,6 +472,10 @@ def fmt(x, digits=1):
 
 
 def table(runs, reference_runs, packing_lines, baseline, args, started, finished):
+    """The table's text and its figures (the JSON record's)."""
+    figures = {"clock": "each clock entry: [wall seconds, CPU seconds, others' share of the cores]",
+               "alphas": list(ALPHAS), "growth": GROWTH, "cores": os.cpu_count(), "packings": args.packings,
+               "baseline_peak_mb": baseline, "runs": [], "medians": [], "reference": [], "target": None}
     out = []
     out.append(f"$ {shlex.join(['python', 'benchmarks/packing_moduli.py', *args.argv])}")
     out.append(f"started {started:%Y-%m-%d %H:%M:%S}, finished {finished:%Y-%m-%d %H:%M:%S}; {os.cpu_count()} cores; "
@@ -475,6 +499,9 @@ def table(runs, reference_runs, packing_lines, baseline, args, started, finished
         tensor = sum(c[k][0] for k in ("assembly", "probe", "factor", "solves"))
         cpu = sum(c[k][1] for k in ("assembly", "probe", "factor", "solves"))
         by_size.setdefault(r["n"], []).append((tensor, run, r))
+        figures["runs"].append({**run_figures(run), "tensor_seconds": tensor, "tensor_cpu_seconds": cpu,
+                                "cpu_per_wall": cpu / tensor, "direct_seconds": sum(r["direct"]),
+                                "periodic_over_open_flops": r["fill"]["mflop"] / r["open"]["mflop"]})
         out.append(f"{r['n']:>7} {r['spheres_specimen']:>7} {r['spheres']:>6} {r['contacts']:>8} {r['free_dofs']:>9} {r['modes']:>5} | "
                    f"{fmt(c['load'][0]):>5} {fmt(c['assembly'][0]):>8} {fmt(c['probe'][0]):>6} "
                    f"{fmt(c['factor'][0]):>6} {fmt(c['solves'][0]):>6} {fmt(tensor):>6} {cpu / tensor:>8.2f} | "
@@ -483,6 +510,9 @@ def table(runs, reference_runs, packing_lines, baseline, args, started, finished
     if args.repeat > 1:
         out.append("median over the repeats (tensor = assembly + probe + factor + solves; peak: the largest):")
         for n, rows in by_size.items():
+            figures["medians"].append({"n": n, "tensor_median_seconds": statistics.median(t for t, _, _ in rows),
+                                       "tensor_min_seconds": min(t for t, _, _ in rows),
+                                       "peak_max_mb": max(run["peak_mb"] for _, run, _ in rows)})
             out.append(f"  {n:>7} spheres: tensor {statistics.median(t for t, _, _ in rows):.1f} s "
                        f"(min {min(t for t, _, _ in rows):.1f}), peak {max(run['peak_mb'] for _, run, _ in rows):.0f} MB")
     out.append("")
@@ -515,6 +545,7 @@ def table(runs, reference_runs, packing_lines, baseline, args, started, finished
         out.append("Reference (issue 14: one uniaxial load of box-29660-s1, 11 alphas, rotation free): "
                    "benchmarks/random_sweep.py --large, fresh process")
         for run in reference_runs:
+            figures["reference"].append(run_figures(run))
             for line in run["stdout"].splitlines():
                 if not line.startswith(MARK):
                     out.append(f"  | {line}")
@@ -526,26 +557,12 @@ def table(runs, reference_runs, packing_lines, baseline, args, started, finished
     if TARGET_SPHERES in by_size:
         best = min(t for t, _, _ in by_size[TARGET_SPHERES])
         verdict = "MET" if best <= TARGET_SECONDS else "NOT MET"
+        figures["target"] = {"spheres": TARGET_SPHERES, "seconds_allowed": TARGET_SECONDS, "met": best <= TARGET_SECONDS,
+                             "tensor_seconds": best, "load_seconds": by_size[TARGET_SPHERES][0][2]["clock"]["load"][0]}
         out.append(f"Target (29 660 spheres, 3 alphas, rotation free, <= {TARGET_SECONDS:.0f} s): {verdict} "
                    f"(tensor {best:.1f} s, plus {by_size[TARGET_SPHERES][0][2]['clock']['load'][0]:.1f} s to read and "
                    "grow the packing)")
-    return "\n".join(out) + "\n"
-
-
-def write_output(text, path, replace, log):
-    target = path
-    if path.exists() and not replace:
-        target = path.with_name(path.stem + ".new" + path.suffix)
-        log(f"{path.name} exists: the table is written beside it, to {target.name} (--replace overwrites)")
-    handle, temporary = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(handle, "w") as out:
-            out.write(text)
-        os.replace(temporary, target)
-    except BaseException:
-        Path(temporary).unlink(missing_ok=True)
-        raise
-    return target
+    return "\n".join(out) + "\n", figures
 
 
 def parse(argv):
@@ -572,20 +589,18 @@ def parse(argv):
     return args
 
 
-def revision():
-    """The git revision measured, and the package's files changed since it (the benchmarks time the package)."""
-    git = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True).stdout.strip()
-    dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no", "derivations"], cwd=ROOT,
-                           capture_output=True, text=True).stdout.split()
-    changed = [w for w in dirty if w.startswith("derivations/")]
-    return git + (f" + uncommitted changes in {', '.join(changed)}" if changed else "")
+def command(script, argv):
+    """The command line a table's first line shows and its record keeps."""
+    return ["python", f"benchmarks/{script}", *argv]
 
 
-def publish(text, output, replace):
-    """Print the table and write it to ``output`` (beside it, as .new, unless ``replace``)."""
+def publish(text, output, replace, *, figures, command, started):
+    """Print the table, write it to ``output`` (beside it, as .new, unless ``replace``) and its JSON record beside it."""
     print(text, end="")
-    target = write_output(text, output, replace, stderr_log)
-    stderr_log(f"written to {target.relative_to(ROOT) if target.is_relative_to(ROOT) else target}")
+    target = record.publish(text, output, replace, figures=figures, command=command, started=started, log=stderr_log)
+    shown = target.relative_to(ROOT) if target.is_relative_to(ROOT) else target
+    stderr_log(f"written to {shown} and {shown.with_suffix('.json')}")
+    return target
 
 
 def stderr_log(text):
@@ -611,12 +626,13 @@ def main(argv=None):
          "baseline": child_baseline, "box-fill": child_box_fill}[what]()
         return 0
     args.argv = argv
-    args.revision = revision()
+    started = record.start()
+    args.revision = started.revision
     log = stderr_log
 
-    started = datetime.datetime.now()
     budget = Budget(args.wait_idle)
-    packing_lines = ensure_packings(args.sizes, log)
+    args.packings = []
+    packing_lines = ensure_packings(args.sizes, log, args.packings)
     baseline = run_child([str(Path(__file__).resolve()), "--child", "baseline"], log)["peak_mb"]
     runs, reference_runs = [], []
     for k in range(args.repeat):
@@ -633,10 +649,11 @@ def main(argv=None):
             log(f"run {k + 1}/{args.repeat}: reference, random_sweep.py --large (load {load_text()}) ...")
             reference_runs.append(reference(log))
             log(f"  total {reference_runs[-1]['total']} s; {occupancy(reference_runs[-1])}")
-    text = table(runs, reference_runs, packing_lines, baseline, args, started, datetime.datetime.now())
+    text, figures = table(runs, reference_runs, packing_lines, baseline, args, started.time, datetime.datetime.now())
     print(text)
-    target = write_output(text, args.output, args.replace, log)
-    log(f"written: {target}")
+    target = record.publish(text, args.output, args.replace, figures=figures, started=started, log=log,
+                            command=command("packing_moduli.py", argv))
+    log(f"written: {target} and {target.with_suffix('.json')}")
     return 0
 
 

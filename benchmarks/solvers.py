@@ -5,7 +5,7 @@
     .venv/bin/python benchmarks/solvers.py --wait-idle 900 --replace
 
 Each run is one fresh process: read and grow the packing (``packing.Specimen``
--> ``to_atoms`` -> ``as_packing``), build ``PeriodicCell(solver=...)`` and
+-> ``specimen_packing``), build ``PeriodicCell(solver=...)`` and
 take the 6 x 6 tensor at alpha = 0.5, 0.8, 1.0, rotation free: the direct
 path as ``PeriodicCell.tensors`` (the zero-energy-mode probe, one
 factorisation of K(1), one Krylov space for the three alphas), the multigrid
@@ -23,7 +23,8 @@ the package (``periodic-3430-s1`` and ``periodic-100000-s1``, derivations/data/s
 the sizes of packing_moduli.STORED; the 100 000-sphere one took 3313 s of CPU to make,
 ``python -m derivations.packing --rebuild --only periodic-100000-s1`` remakes it). The table goes to
 ``benchmarks/solvers.txt``, which is not overwritten unless ``--replace``
-(else ``solvers.new.txt``).
+(else ``solvers.new.txt``), and its JSON record beside it (``solvers.json``,
+``record.py``: commit, machine, versions, every figure) under the same rule.
 
 Measured on the project's 2-core machine, 2026-12-23 and 24, others using <= 3 % of the cores in each
 run (wall seconds, three alphas, rotation free). Runs 1-3 (solvers-run1.txt, solvers-run2.txt,
@@ -53,7 +54,6 @@ the zero-energy modes; multigrid factorises nothing and finds none.
 """
 import argparse
 import datetime
-import json
 import os
 import shlex
 import sys
@@ -63,6 +63,7 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 import packing_moduli as common  # noqa: E402 (the packings, child processes and load accounting of that benchmark)
+import record  # noqa: E402
 
 ROOT = HERE.parent
 OUTPUT = HERE / "solvers.txt"
@@ -79,7 +80,7 @@ def child(solver, n, alphas):
 
     from derivations import packing
     from derivations.packing import read_configuration
-    from derivations.packing_moduli import PeriodicCell, as_packing
+    from derivations.packing_moduli import PeriodicCell
 
     clock = {}
 
@@ -93,23 +94,24 @@ def child(solver, n, alphas):
         path = common.configuration_path(n)
         spec = (packing.specimen(common.STORED[n], common.GROWTH) if path is None
                 else packing.Specimen(read_configuration(path), common.GROWTH))
-        return as_packing(packing.to_atoms(spec))
+        return packing.specimen_packing(spec)
 
     atoms = timed("load", load)
     cell = timed("assembly", lambda: PeriodicCell(atoms, rotation="free", solver=solver))
     iterations = []
     if solver == "direct":
         C = timed("tensor", lambda: cell.tensors(list(alphas)))
-        detail = {"krylov_dimension": cell.problems[0].krylov_dimension, "modes": cell.mechanisms(1.0).count}
+        detail = {"krylov_dimension": cell.diagnostics[float(alphas[-1])].krylov_dimension,
+                  "modes": cell.mechanisms(1.0).count}
     else:
         C = []
         for alpha in alphas:
             C.append(timed(f"alpha {alpha:g}", lambda: cell.tensor(alpha)))
-            iterations.append(cell.problems[0].iterations)
+            iterations.append(cell.diagnostics[float(alpha)].iterations)
         C = np.array(C)
         detail = {"iterations": iterations}
     cell.free_memory()
-    common._emit({"n": n, "solver": solver, "spheres": len(cell.pruned.atoms), "contacts": len(cell.network),
+    common._emit({"n": n, "solver": solver, "spheres": len(cell.network.packing), "contacts": len(cell.network),
                   "free_dofs": cell.free_dofs, "alphas": list(alphas), "clock": clock, "peak_mb": common._peak_mb(),
                   "C": C.tolist(), **detail})
 
@@ -124,7 +126,14 @@ def run(solver, n, alphas, log):
 
 
 def table(results, one_alpha, lines, args, started, finished):
+    """The table's text and its figures (the JSON record's)."""
     import numpy as np
+
+    figures = {"clock": "each clock entry: [wall seconds, CPU seconds, others' share of the cores]",
+               "alphas": list(ALPHAS), "one_alpha": ONE_ALPHA, "cores": os.cpu_count(), "direct_up_to": args.direct_up_to,
+               "packings": args.packings, "runs": [], "sizes": [], "one_alpha_runs": [], "target": None}
+    for (n, solver), run in results.items():
+        figures["runs"].append({"n": n, "solver": solver, **common.run_figures(run)})
 
     out = [f"$ {shlex.join(['python', 'benchmarks/solvers.py', *args.argv])}",
            f"started {started:%Y-%m-%d %H:%M:%S}, finished {finished:%Y-%m-%d %H:%M:%S}; {os.cpu_count()} cores; "
@@ -136,11 +145,14 @@ def table(results, one_alpha, lines, args, started, finished):
     for n in args.sizes:
         d, m = results.get((n, "direct")), results.get((n, "multigrid"))
         r = (m or d)["result"]
+        size = {"n": n, "free_dofs": r["free_dofs"]}
         row = f"{n:7d} {r['free_dofs']:10d} |"
         if d:
             c = d["result"]["clock"]
             row += (f"         {c['assembly'][0]:7.1f} {c['tensor'][0]:7.1f} {c['assembly'][0] + c['tensor'][0]:6.1f} "
                     f"{d['peak_mb']:8.0f} |")
+            size["direct"] = {"assembly_seconds": c["assembly"][0], "tensor_seconds": c["tensor"][0],
+                              "total_seconds": c["assembly"][0] + c["tensor"][0], "peak_mb": d["peak_mb"]}
         else:
             row += f"         {'not run (--direct-up-to ' + str(args.direct_up_to) + ')':>38} |"
         if m:
@@ -148,14 +160,21 @@ def table(results, one_alpha, lines, args, started, finished):
             per = [c[f"alpha {a:g}"][0] for a in ALPHAS]
             row += (f"            {c['assembly'][0]:7.1f} {' '.join(f'{p:5.1f}' for p in per):17s} "
                     f"{c['assembly'][0] + sum(per):6.1f} {m['peak_mb']:8.0f}  {' '.join(map(str, m['result']['iterations'])):13s} |")
+            size["multigrid"] = {"assembly_seconds": c["assembly"][0], "per_alpha_seconds": per,
+                                 "total_seconds": c["assembly"][0] + sum(per), "peak_mb": m["peak_mb"],
+                                 "iterations": m["result"]["iterations"]}
         if d and m:
             Cd, Cm = np.array(d["result"]["C"]), np.array(m["result"]["C"])
             diff = max(float(np.abs(Cm[a] - Cd[a]).max() / np.abs(Cd[a]).max()) for a in range(len(ALPHAS)))
             row += f"  {diff:.1e} |"
+            size["relative_difference"] = diff
         else:
             row += "      --- |"
         share = lambda x: f"{x['result']['clock'].get('tensor', x['result']['clock'].get('alpha 1', (0, 0, float('nan'))))[2]:.0%}" if x else "-"
         row += f" {share(d)}, {share(m)}"
+        shares = lambda x: x["result"]["clock"].get("tensor", x["result"]["clock"].get("alpha 1", (0, 0, float("nan"))))[2]
+        size["others_share"] = {"direct": shares(d) if d else None, "multigrid": shares(m) if m else None}
+        figures["sizes"].append(size)
         out.append(row)
     out += ["", "Columns: direct = PeriodicCell.tensors (mode probe + one factorisation of K(1) + one Krylov space for "
             "the three alphas); multigrid = PeriodicCell(solver=multigrid).tensor per alpha, the six loads at once (its seconds include the "
@@ -166,6 +185,7 @@ def table(results, one_alpha, lines, args, started, finished):
     for n, m in sorted(one_alpha.items()):
         c = m["result"]["clock"]
         total = c["load"][0] + c["assembly"][0] + c[f"alpha {ONE_ALPHA:g}"][0]
+        figures["one_alpha_runs"].append({"n": n, "total_seconds": total, **common.run_figures(m)})
         out.append(f"  {n:7d} spheres, {m['result']['free_dofs']} free dofs: load {c['load'][0]:.1f} s, assembly "
                    f"{c['assembly'][0]:.1f} s, solve {c[f'alpha {ONE_ALPHA:g}'][0]:.1f} s "
                    f"({m['result']['iterations'][0]} CG iterations); total {total:.1f} s; peak {m['peak_mb']:.0f} MB; "
@@ -175,9 +195,12 @@ def table(results, one_alpha, lines, args, started, finished):
         c = target["result"]["clock"]
         total = c["assembly"][0] + sum(c[f"alpha {a:g}"][0] for a in ALPHAS)
         verdict = "MET" if total <= common.TARGET_SECONDS else "NOT MET"
+        figures["target"] = {"spheres": common.TARGET_SPHERES, "seconds_allowed": common.TARGET_SECONDS,
+                             "met": total <= common.TARGET_SECONDS, "multigrid_seconds": total,
+                             "load_seconds": c["load"][0]}
         out += ["", f"Issue 14's target (29 660 spheres, 3 alphas, rotation free, <= {common.TARGET_SECONDS:.0f} s), "
                 f"multigrid: {verdict} ({total:.1f} s, plus {c['load'][0]:.1f} s to read and grow the packing)"]
-    return "\n".join(out) + "\n"
+    return "\n".join(out) + "\n", figures
 
 
 def parse(argv):
@@ -211,12 +234,13 @@ def main(argv=None):
         child(solver, int(n), [float(a) for a in alphas])
         return 0
     args.argv = argv
-    args.revision = common.revision()
+    started = record.start()
+    args.revision = started.revision
     log = common.stderr_log
 
-    started = datetime.datetime.now()
     budget = common.Budget(args.wait_idle)
-    lines = common.ensure_packings(args.sizes, log)
+    args.packings = []
+    lines = common.ensure_packings(args.sizes, log, args.packings)
     results, one_alpha = {}, {}
     for n in args.sizes:
         for solver in SOLVERS:
@@ -226,8 +250,9 @@ def main(argv=None):
             results[(n, solver)] = run(solver, n, ALPHAS, log)
         budget.wait(log)
         one_alpha[n] = run("multigrid", n, (ONE_ALPHA,), log)
-    text = table(results, one_alpha, lines, args, started, datetime.datetime.now())
-    common.publish(text, args.output, args.replace)
+    text, figures = table(results, one_alpha, lines, args, started.time, datetime.datetime.now())
+    common.publish(text, args.output, args.replace, figures=figures, started=started,
+                   command=common.command("solvers.py", argv))
     return 0
 
 
