@@ -15,7 +15,12 @@ import numpy as np
 
 from . import validate
 
-__all__ = ["neighbour_pairs", "wall_masks"]
+__all__ = ["MAX_IMAGE_SHIFTS", "neighbour_pairs", "wall_masks"]
+
+
+#: The most periodic images of each sphere ``neighbour_pairs`` looks through in a tilted or small cell (a reduced
+#: cell in which no sphere overlaps its own image by half its radius needs far fewer: the SC unit cell 125).
+MAX_IMAGE_SHIFTS = 100_000
 
 
 def neighbour_pairs(positions, reach, *, cell=None, periodic=False):
@@ -59,7 +64,14 @@ def neighbour_pairs(positions, reach, *, cell=None, periodic=False):
         return _ordered(i, j, branch, reach)
     # a tilted or small cell: the images within reach, searched in one tree
     heights = abs(np.linalg.det(cell)) / np.linalg.norm(np.cross(cell[[1, 2, 0]], cell[[2, 0, 1]]), axis=1)
-    counts = np.ceil(cutoff / heights).astype(int)
+    counts = np.ceil(cutoff / heights)
+    shifts_needed = float(np.prod(2 * counts + 1))
+    if not shifts_needed <= MAX_IMAGE_SHIFTS:  # a skewed basis of a sound lattice, or a cell far thinner than a sphere
+        raise ValueError(f"the periodic cell {np.round(cell, 6).tolist()} is too thin or too skewed for spheres that "
+                         f"reach {cutoff:.6g}: the search would look through {shifts_needed:.3g} images of each sphere "
+                         f"(at most {MAX_IMAGE_SHIFTS}); give the cell's edges in reduced form (e.g. "
+                         "ase.geometry.minkowski_reduce), or check the radii and the cell's units")
+    counts = counts.astype(int)
     shifts = np.array([(a, b, c) for a in range(-counts[0], counts[0] + 1) for b in range(-counts[1], counts[1] + 1)
                        for c in range(-counts[2], counts[2] + 1)])
     images = (x[None, :, :] + (shifts @ cell)[:, None, :]).reshape(-1, 3)

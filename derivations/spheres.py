@@ -299,6 +299,13 @@ def _validate(p):
     if p.periodic:
         if p.walls is not None:
             raise ValueError("a periodic packing has no walls: give walls=None")
+        big = int(np.argmax(r))
+        # before the search, which would look through ~R^3/V images: by Minkowski's theorem a ball of volume
+        # 4/3 pi R^3 > 8 V holds a lattice vector v != 0 with |v| < R, an overlap beyond half (refused below)
+        if float(r[big]) > (6 * abs(det) / np.pi) ** (1 / 3):
+            raise ValueError(f"{p.sphere_name(big)} has radius {float(r[big]):.6g}, too large for the periodic cell "
+                             f"(volume {abs(det):.6g}): it overlaps its own periodic images by more than half its "
+                             "radius; were diameters given as radii, lengths in other units, or is the cell wrong?")
     else:
         _check_walls(p)
     c = p.contacts  # the one search, which also finds the overlaps refused below

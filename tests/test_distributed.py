@@ -88,3 +88,32 @@ def test_a_hanging_rank_is_ended_at_the_timeout():
     assert time.perf_counter() - start < 60
     with pytest.raises(ValueError, match="timeout = 0"):
         petsc_solve([problem], 1.0, timeout=0)
+
+
+def test_petsc_reaches_the_tolerance_it_is_given():
+    """A small random periodic packing (248 spheres; CG takes some 20 iterations): PETSc's tensor equals the direct
+    one to 1e-9 of its largest entry, and each load's solution has the residual |b - K x|_2 <= tol |b|_2 that was asked
+    for (tol 1e-10 and 1e-6), computed here from the solution on the embedded system. A tolerance loosened on its
+    way to PETSc (1000 times, say) leaves the residual above tol |b|."""
+    from derivations import packing
+    from derivations.solve.multigrid import embed
+
+    config = packing.generate(250, container="periodic", seed=7)
+    specimen = packing.specimen_packing(packing.Specimen(config, 0.02))
+    direct = PeriodicCell(specimen, rotation="free")
+    distributed = PeriodicCell(specimen, rotation="free", solver="petsc", ranks=2)
+    try:
+        problems = direct.problems
+        system = embed(problems, 0.8)
+        for tol in (1e-10, 1e-6):
+            solved = petsc_solve(problems, 0.8, ranks=2, tol=tol)
+            for k, (s, p) in enumerate(zip(solved, problems)):
+                x = np.zeros(len(system.loads))
+                x[p.free] = s.q[p.free]
+                b = system.loads[:, k]
+                assert np.linalg.norm(b) > 0
+                assert np.linalg.norm(system.K @ x - b) <= tol * np.linalg.norm(b), (tol, k)
+        C, D = distributed.tensor(0.8), direct.tensor(0.8)
+        assert np.abs(C - D).max() <= 1e-9 * np.abs(D).max()
+    finally:
+        direct.free_memory()

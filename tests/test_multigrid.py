@@ -136,3 +136,60 @@ def test_with_operator_refuses_another_size():
     M = Hierarchy(asm.stiffness(1.0) + sp.eye(6 * len(atoms)), rigid_modes(atoms), max_coarse=100)
     with pytest.raises(ValueError, match="dofs"):
         M.with_operator(sp.eye(12))
+
+
+@pytest.mark.parametrize("alpha, rotation", [(0.5, "prohibited"), (0.0, "free"), (0.8, "free")])
+def test_the_embedded_system_holds_its_held_dofs_by_identity_rows(alpha, rotation):
+    """embed: the held dofs (the walls' prescribed translations, the rotations held when prohibited or at alpha = 0)
+    are identity rows and columns of K with zero loads, so K is SPD on all 6N dofs and its solution is the direct
+    solver's, dof for dof; without those rows K is singular (Cholesky fails, the dense solve is no solution)."""
+    from derivations.solve.multigrid import embed
+
+    atoms = lattice.array("fcc", 2)  # no zero-energy mode between walls, rotation free or prohibited
+    problem = uniaxial_problem(atoms, rotation=rotation)
+    e = embed([problem], alpha)
+    size = 6 * len(atoms)
+    solved = np.zeros(size, bool)
+    solved[problem.free] = True
+    if alpha == 0:
+        solved[np.arange(size) % 6 >= 3] = False
+    held = np.flatnonzero(~solved)
+    assert held.size > 0 and solved.any()
+    K = e.K.toarray()
+    np.testing.assert_array_equal(K[held][:, held], np.eye(held.size))
+    np.testing.assert_array_equal(K[held][:, solved], 0.0)
+    assert np.all(e.loads[held] == 0.0)
+    np.linalg.cholesky(K)  # positive definite on every dof
+    x = np.linalg.solve(K, e.loads[:, 0])
+    direct = problem.solve(alpha).q
+    assert np.abs(x[problem.free] - direct[problem.free]).max() <= 1e-10 * np.abs(direct).max()
+    assert np.abs(x[held]).max() == 0.0
+    (s,) = multigrid_solve([problem], alpha)
+    assert np.abs(s.q - direct).max() <= 1e-8 * np.abs(direct).max()
+
+
+def test_rigid_modes_of_unequal_spheres_are_null_vectors_of_the_stiffness():
+    """The near-null space given to the aggregation (and to PETSc's GAMG): for spheres of unequal radii (1 and 3
+    touching; a CsCl-like block of R = 1 and sqrt3 - 1) the six rigid motions, a rotation turning sphere s by
+    R_s omega on its dofs (u, R_s theta), stretch and slide no contact: K @ mode = 0 to round-off of |K|. Modes
+    that turn every sphere by omega (the radii ignored) strain every contact of a sphere with R != 1."""
+    from derivations import spheres
+
+    directions = np.array([[1, 1, 1], [1, -1, -1], [-1, 1, -1], [-1, -1, 1]]) / np.sqrt(3)
+    cluster = spheres.packing(np.vstack([np.zeros(3), 4 * directions]) + 5.0, [3.0, 1.0, 1.0, 1.0, 1.0],
+                              periodic=False)
+    large = 2.0 * np.indices((3, 3, 3)).reshape(3, -1).T
+    small = 1.0 + 2.0 * np.indices((2, 2, 2)).reshape(3, -1).T
+    cscl = spheres.packing(np.vstack([large, small]) + 1.0, np.r_[np.ones(27), np.full(8, np.sqrt(3) - 1)],
+                           periodic=False)
+    for p, contacts_expected in ((cluster, 4), (cscl, 54 + 64)):
+        net = contacts.network(p)
+        assert len(net) == contacts_expected
+        K = stiffness.assemble(net).stiffness(0.8)
+        modes = rigid_modes(p)
+        np.testing.assert_array_equal(modes.reshape(len(p), 6, 6)[:, 3:, 3:], p.radii[:, None, None] * np.eye(3))
+        assert np.abs(K @ modes).max() <= 1e-12 * abs(K).max()
+        assert np.linalg.matrix_rank(modes) == 6
+        unscaled = modes.reshape(len(p), 6, 6).copy()
+        unscaled[:, 3:, 3:] = np.eye(3)  # every sphere turned by omega, whatever its radius
+        assert np.abs(K @ unscaled.reshape(-1, 6)).max() > 0.01 * abs(K).max()

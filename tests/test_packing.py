@@ -320,3 +320,20 @@ def test_valid_edges_still_pass():
     assert len(packing.pairs_within(STACK, 4.0, True, 1.99)[0]) == 0
     assert packing.rattlers(0, [], []).shape == (0,)
     assert packing.generate(8, seed=0).n == 8
+
+
+@pytest.mark.parametrize("R0", [1000.0, 1e-3])
+def test_a_specimens_wall_reach_is_relative_to_the_radius(R0):
+    """A box specimen of jammed radius R0 grown by g: a sphere whose centre lies R0 g + R tol/2 beyond its wall plane
+    (the plane through the jammed outer centres, R0 from the face) touches the wall, one at R0 g + 2 R tol does not,
+    for R0 = 1000 and R0 = 1e-3 alike (an absolute tolerance, R + tol, gets one of them wrong at each size)."""
+    g, tol = 0.01, 1e-6
+    L = 10 * R0
+    R = R0 * (1 + g)
+    for offset, on in ((R0 * g + R * tol / 2, True), (R0 * g + 2 * R * tol, False)):
+        x = np.array([[R0 + offset, L / 2, L / 2], [L / 2, L / 2, L - R0 - offset]])
+        config = packing.Configuration("two", 2, "box", 0, L, x, R0=R0)
+        spec = packing.Specimen(config, g, tol)
+        assert packing.wall_reach(spec) == pytest.approx(R0 * g + R * tol, rel=1e-9)
+        masks = packing.specimen_wall_masks(spec)
+        assert masks.sum() == 2 * on and masks[0, 0, 0] == on and masks[1, 2, 1] == on, (R0, offset)

@@ -490,3 +490,29 @@ def test_the_lean_path_is_refused_before_anything_is_built_when_memory_is_short(
     monkeypatch.setattr(bulk.stiffness, "assemble_operator", no_assembly)
     with pytest.raises(ValueError, match="needs about .* GB \\(estimated before building anything\\)"):
         tensor.BulkCell(random_packing)
+
+
+def test_xi_from_G_reads_G_against_the_affine_bulk_modulus(random_packing):
+    """xi_from_G: the xi at which each of Eqs. (10)-(16) gives the packing's G / kappa_affine (the scheme's kappa is
+    Eq. 9's affine one). A random packing relaxes non-affinely, so its measured kappa is well below kappa_affine and
+    reading G against it gives another nu and another xi. Expected values computed here: Eq. (10) inverted by hand
+    (nu = (1 - a) / (4 + a), a = (1 - 4 nu) / (1 + nu)), the others by the scheme's nu at xi alpha."""
+    from derivations.homogenize.closed_forms import EQUATIONS
+    from derivations.homogenize.schemes import poisson_ratio
+
+    out = moduli_of(random_packing, alphas=[0.4, 1.0], rotation="free")
+    for row in out.results:
+        alpha, G, kappa = row.alpha, row.isotropic["G"], row.isotropic["kappa"]
+        assert kappa < 0.95 * row.kappa_affine  # the two bulk moduli differ here
+        g = G / row.kappa_affine
+        nu = (3 - 2 * g) / (2 * (3 + g))
+        assert row.xi_from_G["10"] == pytest.approx((1 - 4 * nu) / (1 + nu) / alpha, rel=1e-9)
+        found = 0
+        for equation, (kind, scheme) in EQUATIONS.items():
+            xi = row.xi_from_G[equation]
+            if xi is not None:
+                assert poisson_ratio(kind, scheme, xi * alpha) == pytest.approx(nu, abs=1e-9), (equation, alpha)
+                found += 1
+        assert found >= 4
+        g_measured = G / kappa  # what the measured kappa would give: a clearly different nu
+        assert abs((3 - 2 * g_measured) / (2 * (3 + g_measured)) - nu) > 0.01

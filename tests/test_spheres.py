@@ -117,3 +117,24 @@ def test_a_periodic_packing_tiles_into_the_same_material():
 def test_centres_outside_the_cell_are_wrapped_and_only_those_move():
     p = spheres.packing([[0.5, 0.5, 0.5], [4.5, 0.5, -0.5]], 0.5, cell=[4, 4, 4], periodic=True)
     assert p.positions.tolist() == [[0.5, 0.5, 0.5], [0.5, 0.5, 3.5]]
+
+
+@pytest.mark.parametrize("tol", [spheres.CONTACT_TOLERANCE, 1e-3])
+@pytest.mark.parametrize("R", [1000.0, 1e-3])
+def test_a_containers_walls_touch_a_sphere_within_its_own_radius_times_1_plus_tol(R, tol):
+    """The walls a packing makes from its container's faces: a sphere whose centre lies R (1 + tol/2) from a face
+    touches it, one at R + 2 tol R does not, for a large sphere (R = 1000) and a small one (R = 1e-3) alike. An
+    absolute tolerance (R + tol) gets the large sphere's first case and the small sphere's second case wrong."""
+    L = 10 * R
+    for d, on in ((R * (1 + tol / 2), True), (R + 2 * tol * R, False)):
+        p = spheres.packing([[d, L / 2, L / 2], [L / 2, L - d, L / 2]], R, cell=[L, L, L], periodic=False, tol=tol)
+        assert p.walls.planes.tolist() == [[0.0, L]] * 3
+        expected = np.zeros((2, 3, 2), bool)
+        expected[0, 0, 0] = expected[1, 1, 1] = on  # sphere 0 at the low x face, sphere 1 at the high y face
+        np.testing.assert_array_equal(p.walls.masks, expected, err_msg=f"R = {R}, d - R = {d - R:.3g} R")
+    # spheres of both sizes in one container: each is judged by its own radius
+    big, small, L = 1000.0, 1e-3, 1e4
+    p = spheres.packing([[big * (1 + tol / 2), L / 2, L / 2], [L / 2, small + 2 * tol * small, L / 2],
+                         [L / 2, L / 2, L - small * (1 + tol / 2)]], [big, small, small], cell=[L, L, L],
+                        periodic=False, tol=tol)
+    assert p.walls.masks.sum(axis=(1, 2)).tolist() == [1, 0, 1] and p.walls.masks[0, 0, 0] and p.walls.masks[2, 2, 1]

@@ -15,7 +15,7 @@ import numpy as np
 from .. import validate
 from .files import coordinate_precision, raw_of_atoms, read_with_ase, readable
 
-__all__ = ["DATA_SUFFIXES", "DUMP_SUFFIXES", "check_atom_style", "lammps_data_text", "read_lammps_data",
+__all__ = ["DATA_SUFFIXES", "DUMP_SUFFIXES", "MAX_ID", "check_atom_style", "lammps_data_text", "read_lammps_data",
            "read_lammps_dump"]
 
 #: The suffixes of LAMMPS data files and of LAMMPS text dumps (``read_packing`` guesses the format from them).
@@ -27,6 +27,8 @@ _HEADER_WORDS = ("atoms", "bonds", "angles", "dihedrals", "impropers", "atom typ
                  "extra dihedral per atom", "extra improper per atom", "extra special per atom", "ellipsoids",
                  "lines", "triangles", "bodies", "xlo xhi", "ylo yhi", "zlo zhi", "xy xz yz")
 _GENERAL_BOX = ("avec", "bvec", "cvec", "abc origin")
+#: The largest atom id or type read, 2^53 - 1: every whole number up to it is exact as a float (2^53 + 1 reads as 2^53).
+MAX_ID = 2**53 - 1
 #: ase's LAMMPS data styles (ase.io.lammpsdata), beside 'sphere' read here.
 _ASE_DATA_STYLES = ("atomic", "charge", "full", "bond", "angle", "molecular")
 
@@ -137,7 +139,7 @@ def read_lammps_data(path, *, index=-1, atom_style=None):
     check_atom_style(atom_style)
     if index not in (0, -1):
         raise validate.InvalidFile(path, f"index = {index}: a LAMMPS data file holds one frame (index 0 or -1)")
-    lines = _read_text(path).splitlines()
+    lines = _read_text(path).split("\n")  # lines as LAMMPS reads them: a form feed or vertical tab ends none
     layout = _data_layout(path, lines)
     style = atom_style if atom_style is not None else (layout["style"].split() or [""])[0]
     style = style.lower().removesuffix("/kk")
@@ -209,11 +211,11 @@ def _sphere_rows(path, rows, first, layout):
                                            "numbers (id type diameter density x y z)")
     ids, types = table[:, 0], table[:, 1]
     for name, column in (("id", ids), ("type", types)):
-        bad = np.flatnonzero(~((column == np.round(column)) & (column >= 1)))
+        bad = np.flatnonzero(~((column == np.round(column)) & (column >= 1) & (column <= MAX_ID)))
         if bad.size:
             k = int(bad[0])
             raise validate.InvalidFile(path, f"line {first + k + 1} {' '.join(rows[k])!r}: the atom {name} must be "
-                                       "a whole number >= 1")
+                                       "a whole number from 1 to 2^53 - 1")
     order = _id_order(path, ids.astype(np.int64))
     table = table[order]
     return dict(positions=table[:, 4:7] - layout["origin"], precision=coordinate_precision(table[:, 4:7]),
@@ -246,8 +248,10 @@ def read_lammps_dump(path, *, index=-1):
     """
     path = readable(path)
     index = validate.integer(index, "index", fix="the frame number: 0 the first, -1 the last")
-    lines = _read_text(path).splitlines()
-    starts = [k for k, line in enumerate(lines) if line.startswith("ITEM: TIMESTEP")]
+    # the frames and their items found as ase finds them (lines split at newlines only; an item anywhere in its
+    # line; the three box lines skipped), so that the frame checked here is the frame ase reads, count and all
+    lines = _read_text(path).split("\n")
+    starts = [k for k, line in enumerate(lines) if "ITEM: TIMESTEP" in line]
     if not starts:
         raise validate.InvalidFile(path, "it has no 'ITEM: TIMESTEP' line: not a LAMMPS text dump")
     if not -len(starts) <= index < len(starts):
@@ -258,19 +262,25 @@ def read_lammps_dump(path, *, index=-1):
     end = starts[frame_at + 1] if frame_at + 1 < len(starts) else len(lines)
     frame = lines[start:end]
     n, flags, columns, rows = None, None, None, None
-    for k, line in enumerate(frame):
-        if line.startswith("ITEM: NUMBER OF ATOMS") and k + 1 < len(frame):
+    k = 2  # after the 'ITEM: TIMESTEP' line and the timestep
+    while k < len(frame):
+        line = frame[k]
+        k += 1
+        if "ITEM: NUMBER OF ATOMS" in line:
+            line = frame[k] if k < len(frame) else ""
+            k += 1
             try:
-                n = int(frame[k + 1].split()[0])
+                n = int(line.split()[0])
             except (ValueError, IndexError):
-                raise validate.InvalidFile(path, f"line {start + k + 2}: the number of atoms must be a whole "
+                raise validate.InvalidFile(path, f"line {start + k}: the number of atoms must be a whole "
                                            "number") from None
-        elif line.startswith("ITEM: BOX BOUNDS"):
+        if "ITEM: BOX BOUNDS" in line:
             flags = line.split()[3:]
-        elif line.startswith("ITEM: ATOMS"):
+            k += 3
+        if "ITEM: ATOMS" in line:
             columns = line.split()[2:]
-            rows = [r.split() for r in frame[k + 1:k + 1 + (n or 0)]]
-            body = start + k + 1
+            rows = [r.split() for r in frame[k:k + (n or 0)]]
+            body = start + k
             break
     if n is None or flags is None or columns is None:
         raise validate.InvalidFile(path, f"frame {index} lacks one of 'ITEM: NUMBER OF ATOMS', 'ITEM: BOX BOUNDS', "
@@ -278,6 +288,11 @@ def read_lammps_dump(path, *, index=-1):
     if len(rows) != n or any(len(r) != len(columns) for r in rows):
         raise validate.InvalidFile(path, f"frame {index}: 'ITEM: ATOMS' needs {n} lines of {len(columns)} fields "
                                    f"({' '.join(columns)}); the file is truncated or damaged near line {body + 1}")
+    extra = next((k for k in range(body + n, start + len(frame)) if lines[k].strip()), None)
+    if extra is not None:  # ase would read the first n and drop the rest
+        raise validate.InvalidFile(path, f"line {extra + 1} {lines[extra].strip()[:60]!r}: more lines in frame {index} "
+                                   f"than its {n} atoms ('ITEM: NUMBER OF ATOMS'): the count is wrong or the file "
+                                   "is damaged")
     pbc = _dump_pbc(path, flags)
     import ase.io
 
@@ -295,8 +310,9 @@ def read_lammps_dump(path, *, index=-1):
         values = _dump_column(path, rows, columns, name, body)
         if "id" in columns:
             ids = _dump_column(path, rows, columns, "id", body)
-            if not np.all(ids == np.round(ids)):
-                raise validate.InvalidFile(path, f"frame {index}: the atom ids must be whole numbers")
+            if not np.all((ids == np.round(ids)) & (np.abs(ids) <= MAX_ID)):
+                raise validate.InvalidFile(path, f"frame {index}: the atom ids must be whole numbers of at most "
+                                           "2^53 - 1")
             ids = ids.astype(np.int64)
             order = _id_order(path, ids)
             values, ids = values[order], ids[order]
