@@ -34,7 +34,7 @@ def test_geometric_stiffness_is_what_moves_nu(monkeypatch):
     """Without the -(N0/L) term the pre-compressed BCC cell stays at exactly 1/2; with it, nu = 0.5076 at 0.01 D."""
     with_term = precompression.poisson_ratio("bcc", 0.02, 0.5)
     assert round(with_term, 3) == 0.508
-    monkeypatch.setattr(stiffness, "geometric_blocks", lambda normals, ratio: np.zeros((len(normals), 12, 12)))
+    monkeypatch.setattr(stiffness.blocks, "geometric_blocks", lambda normals, ratio: np.zeros((len(normals), 12, 12)))
     without = precompression.poisson_ratio("bcc", 0.02, 0.5)
     assert abs(without - 0.5) < 1e-12
     # the lever arm alone (L/2 instead of R) does not move nu

@@ -45,8 +45,11 @@ def test_an_unstable_fixed_cell_is_a_result_not_an_error():
 def test_a_wrong_sign_of_the_geometric_stiffness_fails_the_comparison(monkeypatch):
     packing, law, d = reference("mono_N128_a2_p1e-3")
     original = stiffness.geometric_blocks
-    monkeypatch.setattr(stiffness, "geometric_blocks", lambda n, g: -original(n, g))
-    monkeypatch.setattr(stiffness, "geometric_forces", lambda n, w, g: np.zeros_like(w))
+    monkeypatch.setattr(stiffness.blocks, "geometric_blocks", lambda n, g: -original(n, g))
+    # the geometric forces are read in stiffness.blocks (Assembly.contact_forces) and, through the package's name,
+    # by the solve stage (the periodic strain's load, the energy): off in both
+    for module in (stiffness.blocks, stiffness):
+        monkeypatch.setattr(module, "geometric_forces", lambda n, w, g: np.zeros_like(w))
     C = stiffness_tensors(packing, [0.0], law=law, prestress=True).voigt[0]
     assert relative(C, d["C_voigt"]) > 1e-2
 

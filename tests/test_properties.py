@@ -169,7 +169,7 @@ def test_the_lateral_axes_property_can_fail(monkeypatch):
     F, G = _forces(atoms, gaps, 0.5), _forces(_swap_yz(atoms), gaps, 0.5)
     np.testing.assert_allclose(G, F[[0, 2, 1]], rtol=1e-9)
     original = stiffness.contact_matrix
-    monkeypatch.setattr(stiffness, "contact_matrix",
+    monkeypatch.setattr(stiffness.blocks, "contact_matrix",
                         lambda n, K_n, K_t: original(n, K_n, K_t) + 0.5 * np.asarray(K_n) * np.diag([0.0, 1.0, 0.0]))
     F, G = _forces(atoms, gaps, 0.5), _forces(_swap_yz(atoms), gaps, 0.5)
     assert not np.allclose(G, F[[0, 2, 1]], rtol=1e-6)

@@ -17,13 +17,13 @@ def test_one_contact_law_feeds_both_backends(monkeypatch):
 
     exact_before, sparse_before = nu_exact(), nu_sparse(0.5)
     law = stiffness.contact_matrix
-    monkeypatch.setattr(stiffness, "contact_matrix", lambda n, kn, kt: law(n, kn, 2 * kt))
+    monkeypatch.setattr(stiffness.blocks, "contact_matrix", lambda n, kn, kt: law(n, kn, 2 * kt))
     exact_after, sparse_after = nu_exact(), nu_sparse(0.5)
     assert sympy.simplify(exact_after - exact_before) != 0
     assert abs(sparse_after - sparse_before) > 1e-3
     # the doubled law is the old law at twice K_t, in both backends
     assert sympy.simplify(exact_after - exact_before.subs(K_t, 2 * K_t)) == 0
-    monkeypatch.setattr(stiffness, "contact_matrix", law)
+    monkeypatch.setattr(stiffness.blocks, "contact_matrix", law)
     assert abs(sparse_after - nu_sparse(1.0)) < 1e-12
 
 
