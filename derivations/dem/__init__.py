@@ -1,8 +1,8 @@
 """The DEM cross-check in LAMMPS: the same spheres, contact law and walls as the linear solver (Sections 2.1-2.2).
 
 ``lammps_input`` writes a LAMMPS input for a set of equal spheres between
-walls that is at rest under its pre-compression (ase Atoms with
-``info["R"]``: the cells and arrays of ``derivations.lattice``): Hookean normal spring K_n and
+walls that is at rest under its pre-compression (a ``spheres.Packing`` of equal
+radii R between walls: the cells and arrays of ``derivations.lattice``): Hookean normal spring K_n and
 linear tangential spring K_t with history (GRANULAR package, ``pair_style
 granular`` with ``hooke`` and ``linear_history``), friction coefficient mu so
 high that nothing slips.  The spheres are drawn with the diameter 2R +
