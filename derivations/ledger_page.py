@@ -138,7 +138,7 @@ def chapter_reference(entry, *, root=ROOT):
     return f"{{doc}}`{title} </{path.with_suffix('').as_posix()}>`"
 
 
-#: Set by the test command when it builds the book: a pickle of the values its session computed already.
+#: Set by the test command when it builds the book: a JSON file (``ledger_values``) of the values its session computed.
 VALUES_ENV = "GRANULAR_LEDGER_VALUES"
 
 
@@ -146,26 +146,26 @@ def page_values():
     """The values the ledger page shows: every claim computed now, or those named by ``$GRANULAR_LEDGER_VALUES``.
 
     The test command computes every claim once (the ledger tests) and, when it
-    builds the book, hands them to the page in a pickle named by that variable;
-    the file must hold (value, given) for exactly the claims the package computes.
+    builds the book, hands them to the page in a JSON file named by that
+    variable (``ledger_values.dump_values``; never a pickle: nothing in the file
+    runs); the file must hold (value, given) for exactly the claims the package computes.
 
     >>> import os
     >>> os.environ.get(VALUES_ENV) is None or isinstance(page_values(), dict)
     True
     """
-    import pickle
-
     from .claims import REGISTRY
+    from .ledger_values import load_values
 
     path = os.environ.get(VALUES_ENV)
     if not path:
         return computed_values()
     try:
-        values = pickle.loads(Path(path).read_bytes())
-    except (OSError, pickle.UnpicklingError, EOFError) as error:
-        raise ValueError(f"${VALUES_ENV} = {path}: not a readable pickle of the ledger's values ({error})") from None
-    if not isinstance(values, dict) or set(values) != set(REGISTRY) or \
-            not all(isinstance(v, tuple) and len(v) == 2 for v in values.values()):
+        text = Path(path).read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as error:
+        raise ValueError(f"${VALUES_ENV} = {path}: not a readable file of the ledger's values ({error})") from None
+    values = load_values(text, where=path)
+    if set(values) != set(REGISTRY):
         raise ValueError(f"${VALUES_ENV} = {path}: expected {{claim id: (value, given)}} for exactly the "
                          f"{len(REGISTRY)} claims the package computes")
     return values

@@ -64,3 +64,24 @@ def test_values_json_cannot_hold_are_refused_when_written():
         ledger_values.dump_values({"x": ([1, 2], None)})
     with pytest.raises(ValueError, match="x: the exact value pi cannot be written"):
         ledger_values.dump_values({"x": (sympy.pi, None)})
+
+
+def test_the_ledger_page_reads_the_values_file_and_refuses_a_pickle(tmp_path, monkeypatch):
+    from derivations import claims, ledger_page
+
+    few = {i: claims.REGISTRY[i] for i in ONE_OF_EACH_KIND[:3]}
+    monkeypatch.setattr(claims, "REGISTRY", few)
+    values = {i: ledger.compute(i) for i in few}
+    path = tmp_path / "values.json"
+    path.write_text(ledger_values.dump_values(values))
+    monkeypatch.setenv(ledger_page.VALUES_ENV, str(path))
+    assert ledger_page.page_values() == values
+    path.write_text(ledger_values.dump_values(dict(list(values.items())[:2])))
+    with pytest.raises(ValueError, match="for exactly the 3 claims"):
+        ledger_page.page_values()
+    path.write_bytes(pickle.dumps(values))  # not text: refused before anything reads it
+    with pytest.raises(ValueError, match="values.json: not a readable file of the ledger's values"):
+        ledger_page.page_values()
+    path.write_text(pickle.dumps({"count-fcc-cell": (14, None)}, protocol=0).decode("ascii"))  # a text pickle
+    with pytest.raises(InvalidFile, match="values.json: not JSON"):
+        ledger_page.page_values()

@@ -6,7 +6,6 @@ every page of the table of contents is opened in Debian's Chromium through
 selenium. scripts/test.sh installs chromium and chromium-driver.
 """
 import os
-import pickle
 import re
 import shutil
 import subprocess
@@ -17,7 +16,7 @@ from urllib.parse import unquote, urlparse
 import pytest
 import yaml
 
-from derivations import ledger_page
+from derivations import ledger_page, ledger_values
 from derivations.claims import REGISTRY
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -45,8 +44,8 @@ def html(tmp_path_factory, computed_once):
     the values this session computed for the ledger tests (``ledger_page.page_values``).
     """
     tmp = tmp_path_factory.mktemp("book")
-    values = tmp / "ledger-values.pickle"
-    values.write_bytes(pickle.dumps({i: computed_once(i) for i in REGISTRY}))
+    values = tmp / "ledger-values.json"
+    values.write_text(ledger_values.dump_values({i: computed_once(i) for i in REGISTRY}))
     config = yaml.safe_load((ROOT / "_config.yml").read_text())
     config["execute"]["execute_notebooks"] = "force"
     config["execute"]["exclude_patterns"] = ["notebooks/*"]
