@@ -39,8 +39,9 @@ from .problems import PackingNetwork, PackingProblems, check_alphas, regime_name
 
 __all__ = ["BULK_FROM_SPHERES", "VOIGT_LABELS", "BulkCell", "PeriodicCell", "Tensors", "stiffness_tensors"]
 
-#: From this many spheres a periodic multigrid run without pre-stress or fields takes the lean path (``BulkCell``).
-BULK_FROM_SPHERES = 100_000
+#: From this many spheres a periodic multigrid run without pre-stress or fields takes the lean path (``BulkCell``):
+#: K in 6 x 6 blocks, one hierarchy per alpha, a quarter of the memory of ``PeriodicCell`` (benchmarks/million.txt).
+BULK_FROM_SPHERES = 20_000  # where "auto" takes multigrid anyway (solve.AUTO_MULTIGRID_DOFS free dofs)
 
 #: The Voigt order of stresses and strains (engineering shear strains gamma = 2 eps).
 VOIGT_LABELS = ("xx", "yy", "zz", "yz", "xz", "xy")
