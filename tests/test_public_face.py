@@ -17,7 +17,7 @@ ROOT = Path(__file__).resolve().parents[1]
 MODULES = sorted(m.name for m in pkgutil.walk_packages(derivations.__path__, "derivations.")
                  if not m.name.endswith("__main__"))
 #: Options a caller passes positionally by long habit: argv of a command line, the given values of a check.
-POSITIONAL_OPTIONS = {("derivations.ledger", "main"), ("derivations.arrays", "main"), ("derivations.dem", "main"),
+POSITIONAL_OPTIONS = {("derivations.ledger.command", "main"), ("derivations.arrays", "main"), ("derivations.dem", "main"),
                       ("derivations.measurements", "main"), ("derivations.packing", "main"),
                       ("derivations.ledger", "check"), ("derivations.ledger", "agrees"),
                       ("derivations.ledger_display", "badge"), ("derivations.dem.runs", "cached"),

@@ -18,34 +18,24 @@ A value given as text (a computed exact value, a parameter of ``given``) is read
 (``| head -1``) ends it quietly with exit 0; a full disk or a closed standard output is a
 one-line error and exit 1.
 """
-import argparse
-import csv
-import errno
-import io
-import json
 import math
 import numbers
-import os
-import sys
 from collections import Counter
 from dataclasses import asdict
-from functools import lru_cache
-from pathlib import Path
 
 import sympy
 
 import numpy as np
 
-from .paper import CHECKED_STATUSES, CLAIMS_FILE, KINDS, STATUSES, Claim, claim, claims
-from .exact_text import parse
-from .ledger_display import STATUS_BADGES, Check, Checks, Unchecked, checks, claim_target, format_value, latex_value
-from .symbols import NAMESPACE
-from .validate import InvalidFile
+from ..paper import CHECKED_STATUSES, CLAIMS_FILE, KINDS, STATUSES, Claim, claim, claims
+from ..exact_text import parse
+from ..ledger_display import STATUS_BADGES, Check, Checks, Unchecked, checks, claim_target, format_value, latex_value
+from ..symbols import NAMESPACE
 
 __all__ = ["Claim", "Check", "Checks", "Unchecked", "claims", "claim", "agrees", "check", "checks", "unchecked", "compute", "verify",
            "status_counts", "ROOT", "entries_with_values", "computed_values", "json_text", "csv_table", "chapter_title",
            "format_value", "latex_value", "claim_target", "STATUS_BADGES", "main", "CLAIMS_FILE", "STATUSES", "CHECKED_STATUSES", "KINDS", "CSV_COLUMNS",
-           "expected_type", "check_value_type"]
+           "expected_type", "check_value_type", "check_ids", "checked_values", "value_of"]
 
 def _check_entry(entry, what):
     if not isinstance(entry, Claim):
@@ -232,7 +222,7 @@ def compute(claim_id):
     >>> compute("count-fcc-2")
     (63, None)
     """
-    from .claims import REGISTRY
+    from ..claims import REGISTRY
 
     claim(claim_id)
     if claim_id not in REGISTRY:
@@ -251,13 +241,21 @@ def verify(claim_id):
     return check(claim_id, value, given)
 
 
-def _value_of(claim_id, values):
-    """The computed (value, given) of a claim: from ``values`` (see computed_values) if given, else computed now."""
+def value_of(claim_id, values):
+    """The computed (value, given) of a claim: from ``values`` (see computed_values) if given, else computed now.
+
+    >>> value_of("count-fcc-cell", {"count-fcc-cell": (14, None)})
+    (14, None)
+    """
     return values[claim_id] if values is not None else compute(claim_id)
 
 
-def _checked_values(values, ids):
-    """``values`` (None, or {id: (value, given)} as :func:`computed_values` returns) checked to cover ``ids``."""
+def checked_values(values, ids):
+    """``values`` (None, or {id: (value, given)} as :func:`computed_values` returns) checked to cover ``ids``.
+
+    >>> checked_values({"count-fcc-cell": (14, None)}, ["count-fcc-cell"])
+    {'count-fcc-cell': (14, None)}
+    """
     if values is None:
         return None
     if not isinstance(values, dict):
@@ -287,7 +285,12 @@ def status_counts():
     return {s: counts.get(s, 0) for s in STATUSES}
 
 
-def _check_ids(ids):
+def check_ids(ids):
+    """``ids`` as a list of claim ids (a single string is refused: it is not a list of ids).
+
+    >>> check_ids(("count-fcc-cell",))
+    ['count-fcc-cell']
+    """
     if isinstance(ids, str) or not hasattr(ids, "__iter__"):
         raise ValueError(f"ids = {ids!r} must be a list of claim ids (e.g. ['count-fcc-cell']), not a single string")
     return list(ids)
@@ -306,10 +309,10 @@ def entries_with_values(*, values=None, ids=None):
     >>> entries_with_values(ids=["count-bcc-cell"], values={"count-bcc-cell": (9, None)})[0]["computed"]
     '9'
     """
-    from .claims import REGISTRY
+    from ..claims import REGISTRY
 
-    wanted = list(claims()) if ids is None else [claim(i).id for i in _check_ids(ids)]
-    values = _checked_values(values, [i for i in wanted if i in REGISTRY])
+    wanted = list(claims()) if ids is None else [claim(i).id for i in check_ids(ids)]
+    values = checked_values(values, [i for i in wanted if i in REGISTRY])
     out = []
     for entry in (claims()[i] for i in wanted):
         row = asdict(entry)
@@ -317,188 +320,28 @@ def entries_with_values(*, values=None, ids=None):
         if entry.id not in REGISTRY:
             row["computed"] = None
         else:
-            row["computed"] = format_value(_value_of(entry.id, values)[0])
+            row["computed"] = format_value(value_of(entry.id, values)[0])
         out.append(row)
     return out
 
 
-# ---------------------------------------------------------------------------------------------
-# The ledger exported whole (JSON, CSV; the book's ledger page offers both for download).
-
-ROOT = Path(__file__).resolve().parents[1]
-CSV_COLUMNS = ("id", "where", "statement", "kind", "stated", "computed", "tolerance", "status", "reason", "chapter")
-
-
-def chapter_title(notebook, *, root=ROOT):
-    """A chapter's title: the first ``# `` heading of its notebook (None while the notebook does not exist).
-
-    A notebook that exists but cannot be read as one is a ``validate.InvalidFile`` naming it. Each is read once.
-
-    >>> chapter_title("notebooks/01-cubic-cells-without-rotation.ipynb").startswith("1. ")
-    True
-    >>> chapter_title("notebooks/99-not-written.ipynb") is None
-    True
-    """
-    for value, name in ((notebook, "notebook"), (root, "root")):
-        if not isinstance(value, (str, os.PathLike)) or not isinstance(os.fspath(value), str) or str(value) == "":
-            raise ValueError(f"{name} = {value!r} must be a path (e.g. 'notebooks/01-cubic-cells-without-rotation.ipynb')")
-    return _chapter_title(Path(root) / notebook)
+#: Where the names of the ledger's exports and command live: loaded when one is first used (PEP 562), so that
+#: checking a claim in a chapter loads neither (``export``: the ledger whole as JSON and CSV; ``command``: the
+#: command line ``python -m derivations.ledger``).
+_WHERE = {"ROOT": "export", "CSV_COLUMNS": "export", "chapter_title": "export", "computed_values": "export",
+          "json_text": "export", "csv_table": "export", "main": "command"}
 
 
-@lru_cache(maxsize=None)
-def _chapter_title(path):
-    if not path.exists():
-        return None
-    try:
-        cells = json.loads(path.read_text())["cells"]
-        markdown = ["".join(cell["source"]) for cell in cells if cell["cell_type"] == "markdown"]
-    except (OSError, UnicodeDecodeError, ValueError, KeyError, TypeError) as error:
-        raise InvalidFile(path, f"cannot be read as a notebook ({type(error).__name__}: {error})") from None
-    for source in markdown:
-        for line in source.splitlines():
-            if line.startswith("# "):
-                return line[2:].strip()
-    return path.stem
+def __getattr__(name):
+    if name in _WHERE:
+        import importlib
+
+        value = getattr(importlib.import_module(f".{_WHERE[name]}", __name__), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
-def computed_values(*, ids=None):
-    """The package's value for each claim it computes (or for those of ``ids``): {id: (value, given)}.
+def __dir__():
+    return sorted(set(globals()) | set(_WHERE))
 
-    Computing every claim takes about a minute: compute them once and pass the result on
-    (``values=`` of :func:`entries_with_values`, :func:`csv_table`, :func:`json_text`, ...).
-
-    >>> computed_values(ids=["count-bcc-cell", "s3-suiker-voigt"])
-    {'count-bcc-cell': (9, None)}
-    """
-    from .claims import REGISTRY
-
-    wanted = claims() if ids is None else [claim(i).id for i in _check_ids(ids)]
-    return {i: compute(i) for i in wanted if i in REGISTRY}
-
-
-def json_text(*, values=None, ids=None):
-    """The ledger (or the entries of ``ids``) as JSON text, exactly what ``python -m derivations.ledger --json`` prints.
-
-    ``values`` as for :func:`entries_with_values` (a ValueError names the claims it lacks).
-
-    >>> from derivations.claims import REGISTRY
-    >>> json.loads(json_text(values={i: (0, None) for i in REGISTRY}))[0]["id"]  # stand-in values; by default computed
-    'count-fcc-cell'
-    """
-    return json.dumps(entries_with_values(values=values, ids=ids), indent=1) + "\n"
-
-
-def csv_table(*, values=None, statuses=STATUSES):
-    """The ledger (the claims with these statuses) as CSV text, one row a claim, columns ``CSV_COLUMNS``.
-
-    ``stated`` and ``computed`` are plain text as in the JSON (``computed`` empty where the
-    package computes nothing); ``chapter`` is the title of the chapter that checks the claim.
-
-    >>> rows = list(csv.DictReader(io.StringIO(csv_table(statuses=("not reproducible here",)))))
-    >>> rows[0]["id"], rows[0]["computed"], rows[0]["chapter"][:3]
-    ('s3-suiker-voigt', '', '11.')
-    """
-    from .claims import REGISTRY
-
-    if isinstance(statuses, str) or not isinstance(statuses, (list, tuple, set, frozenset)) or \
-            any(s not in STATUSES for s in statuses):
-        raise ValueError(f"statuses = {statuses!r}: a sequence of {STATUSES} is needed")
-    values = _checked_values(values, [c.id for c in claims().values() if c.status in statuses and c.id in REGISTRY])
-    out = io.StringIO()
-    writer = csv.DictWriter(out, CSV_COLUMNS, lineterminator="\n")
-    writer.writeheader()
-    for entry in (c for c in claims().values() if c.status in statuses):
-        computed = ""
-        if entry.id in REGISTRY:
-            computed = format_value(_value_of(entry.id, values)[0])
-        row = {field: getattr(entry, field) for field in CSV_COLUMNS if hasattr(entry, field)}
-        row.update(stated=format_value(entry.value), computed=computed,
-                   chapter=chapter_title(entry.notebook) or f"{Path(entry.notebook).stem} (planned)")
-        writer.writerow(row)
-    return out.getvalue()
-
-
-def main(argv=None):
-    """Print the ledger table and its status counts, or (--json) every entry with its values, or (--csv) as CSV.
-
-    >>> try:
-    ...     main(["--jso"])  # abbreviations are refused
-    ... except SystemExit as stop:
-    ...     stop.code
-    2
-    """
-    if argv is not None and not (isinstance(argv, (list, tuple)) and all(isinstance(a, str) for a in argv)):
-        raise ValueError(f"argv = {argv!r} must be a list of the command's arguments as text (e.g. ['--json']), "
-                         "or None for the command line's own")
-    parser = argparse.ArgumentParser(prog="python -m derivations.ledger", description=__doc__.splitlines()[0],
-                                     allow_abbrev=False)
-    output = parser.add_mutually_exclusive_group()
-    output.add_argument("--json", action="store_true", help="print every entry with its stated and computed value")
-    output.add_argument("--csv", action="store_true",
-                        help="print every entry as CSV: " + ", ".join(CSV_COLUMNS))
-    try:
-        args = parser.parse_args(argv)
-    except SystemExit as stop:  # --help printed (or a usage error, on stderr): its text still has to reach stdout
-        if stop.code == 0 and sys.stdout is not None and _emit("", parser.prog) != 0:
-            raise SystemExit(1) from None
-        raise
-    try:
-        claims()
-    except ValueError as error:  # a corrupted claims file: say which and what, exit non-zero
-        print(f"{parser.prog}: error: {error}", file=sys.stderr)
-        return 1
-    if args.json:
-        return _emit(json_text(), parser.prog)
-    if args.csv:
-        return _emit(csv_table(), parser.prog)
-    width = max(len(i) for i in claims())
-    lines = [f"{c.id:<{width}}  {c.status:<22}  {format_value(c.value)}" for c in claims().values()]
-    counts = "  ".join(f"{s}: {n}" for s, n in status_counts().items())
-    return _emit("\n".join(lines) + f"\n\n{counts} (total {len(claims())})\n", parser.prog)
-
-
-#: What to do when the output cannot be written, by the error's errno.
-_WRITE_FIXES = {errno.ENOSPC: "free some space on its disk, or write it to another: > /elsewhere/ledger.txt",
-                errno.EDQUOT: "free some of the disk quota, or write it to another disk",
-                errno.EBADF: "give the command an output to write to: a file (> ledger.txt) or a pipe (| less)"}
-
-
-def _emit(text, prog):
-    """Write the command's output and flush it: its exit code.
-
-    0 when written, and when the reader of a pipe stopped reading (``| head -1``: not an error of the
-    command, as ``granular-moduli`` treats it); 1, with one line on stderr, when it cannot be written
-    (a full disk, a closed or read-only standard output, an encoding that lacks a character).
-    """
-    try:
-        if sys.stdout is None:  # Python starts with sys.stdout None when file descriptor 1 is closed
-            raise OSError(errno.EBADF, "standard output is closed")
-        sys.stdout.write(text)
-        sys.stdout.flush()
-    except BrokenPipeError:
-        _discard_stdout()
-        return 0
-    except (OSError, UnicodeEncodeError) as error:
-        _discard_stdout()
-        if isinstance(error, UnicodeEncodeError):
-            reason = (f"its encoding {error.encoding} cannot write {error.object[error.start:error.end]!r} "
-                      "(set PYTHONIOENCODING=utf-8)")
-        else:
-            reason = f"{error.strerror or error} ({_WRITE_FIXES.get(error.errno, 'write it to a file: > ledger.txt')})"
-        print(f"{prog}: error: cannot write the output to standard output: {reason}", file=sys.stderr)
-        return 1
-    return 0
-
-
-def _discard_stdout():
-    """Point file descriptor 1 at /dev/null: the interpreter's last flush of stdout at exit then has nowhere to fail."""
-    try:
-        null = os.open(os.devnull, os.O_WRONLY)
-        os.dup2(null, sys.stdout.fileno())
-        os.close(null)
-    except (AttributeError, OSError, ValueError):  # no stdout at all, or one that is not a file (a test's capture)
-        pass
-
-
-if __name__ == "__main__":
-    sys.exit(main())
