@@ -516,3 +516,12 @@ def test_xi_from_G_reads_G_against_the_affine_bulk_modulus(random_packing):
         assert found >= 4
         g_measured = G / kappa  # what the measured kappa would give: a clearly different nu
         assert abs((3 - 2 * g_measured) / (2 * (3 + g_measured)) - nu) > 0.01
+
+
+def test_a_crystal_written_with_few_digits_raises_no_rounding_warning(capsys, tmp_path):
+    from derivations.packing_moduli import write_packing
+
+    path = tmp_path / "sc.xyz"
+    write_packing(lattice.array("sc", 3), path, format="extxyz")  # centres 1, 3, 5: one digit each, exact
+    assert cli.main([str(path), "--quiet"]) == 0
+    assert "warning" not in capsys.readouterr().err

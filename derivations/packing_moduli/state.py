@@ -59,7 +59,9 @@ class PackingState:
 def doubt_band(packing, *, overlap_law):
     """(pairs, band): how many pairs lie within ``band`` (the largest change of a centre distance that the file's
     coordinate rounding allows, 2 sqrt(3) times its precision) of the contact criterion: d = (R_i + R_j)(1 + tol)
-    for the linear law, d = R_i + R_j for an overlap law. (None, band) when the rounding is finer than the tolerance.
+    for the linear law, d = R_i + R_j for an overlap law. (None, band) when the rounding is finer than the tolerance,
+    or when every pair the tolerance counts as a contact touches exactly, d = R_i + R_j to 1e-12 (a crystal written
+    with few digits: rounded coordinates would not touch exactly).
 
     >>> from derivations import lattice
     >>> doubt_band(lattice.cell("sc"), overlap_law=False)
@@ -72,8 +74,12 @@ def doubt_band(packing, *, overlap_law):
     i, j, branch = spheres.neighbour_pairs(packing.positions, packing.radii * (1 + packing.tol) + band,
                                            cell=packing.cell, periodic=packing.periodic)
     reach = packing.radii[i] + packing.radii[j]
+    d = np.linalg.norm(branch, axis=1)
+    touching = d <= reach * (1 + packing.tol)
+    if touching.any() and np.all(np.abs(d[touching] - reach[touching]) <= 1e-12 * reach[touching]):
+        return None, band  # every contact touches exactly as written (a crystal): the digits hide no rounding
     threshold = reach if overlap_law else reach * (1 + packing.tol)
-    return int((np.abs(np.linalg.norm(branch, axis=1) - threshold) <= band).sum()), band
+    return int((np.abs(d - threshold) <= band).sum()), band
 
 
 def packing_state(problems):
