@@ -23,7 +23,7 @@ sympy, in ``homogenize.closed_forms``; this package re-exports them all
 (``homogenize.voigt_moduli``, ``homogenize.self_consistent_inverse``, ...),
 each submodule imported when one of its names is first used.
 """
-import importlib
+from ..lazy import lazy_names
 
 #: Where each name lives (PEP 562: a submodule is imported when one of its names is first used, so that a numerical
 #: run, ``granular-moduli``, reads the closed forms of ``closed_forms`` without loading sympy).
@@ -77,13 +77,4 @@ _WHERE = {"SCHEMES": "averages",
 __all__ = list(_WHERE)
 
 
-def __getattr__(name):
-    if name in _WHERE:
-        value = getattr(importlib.import_module(f".{_WHERE[name]}", __name__), name)
-        globals()[name] = value
-        return value
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-
-
-def __dir__():
-    return sorted(set(globals()) | set(_WHERE))
+__getattr__, __dir__ = lazy_names(__name__, _WHERE)

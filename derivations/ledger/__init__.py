@@ -30,6 +30,7 @@ import numpy as np
 from ..paper import CHECKED_STATUSES, CLAIMS_FILE, KINDS, STATUSES, Claim, claim, claims
 from ..exact_text import parse
 from ..ledger_display import STATUS_BADGES, Check, Checks, Unchecked, checks, claim_target, format_value, latex_value
+from ..lazy import lazy_names
 from ..symbols import NAMESPACE
 
 __all__ = ["Claim", "Check", "Checks", "Unchecked", "claims", "claim", "agrees", "check", "checks", "unchecked", "compute", "verify",
@@ -332,16 +333,4 @@ _WHERE = {"ROOT": "export", "CSV_COLUMNS": "export", "chapter_title": "export", 
           "json_text": "export", "csv_table": "export", "main": "command"}
 
 
-def __getattr__(name):
-    if name in _WHERE:
-        import importlib
-
-        value = getattr(importlib.import_module(f".{_WHERE[name]}", __name__), name)
-        globals()[name] = value
-        return value
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-
-
-def __dir__():
-    return sorted(set(globals()) | set(_WHERE))
-
+__getattr__, __dir__ = lazy_names(__name__, _WHERE)

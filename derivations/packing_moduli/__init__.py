@@ -23,7 +23,7 @@ under the contact law it was simulated with (``derivations.laws``):
 >>> stiffness_tensors(lattice.unit_cell("sc"), [1.0]).voigt.shape
 (1, 6, 6)
 """
-import importlib
+from ..lazy import lazy_names
 
 #: Where each public name lives: a submodule is imported when one of its names is first used (PEP 562), so that the
 #: command starts (and ``--help`` answers) without loading the solvers.
@@ -35,13 +35,4 @@ _WHERE = {"as_packing": "readers", "read_packing": "readers", "write_packing": "
 __all__ = sorted(_WHERE)
 
 
-def __getattr__(name):
-    if name in _WHERE:
-        value = getattr(importlib.import_module(f".{_WHERE[name]}", __name__), name)
-        globals()[name] = value
-        return value
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-
-
-def __dir__():
-    return sorted(set(globals()) | set(_WHERE))
+__getattr__, __dir__ = lazy_names(__name__, _WHERE)

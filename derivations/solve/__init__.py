@@ -27,7 +27,7 @@ Both take their stiffness from ``derivations.stiffness`` (one contact law) and
 their boundary from ``derivations.boundary``; ``derivations.response`` reads
 both kinds of solution.
 """
-import importlib
+from ..lazy import lazy_names
 
 #: Where each public name lives: the package imports a submodule only when one of its names is first used (PEP 562),
 #: so that ``granular-moduli --help`` does not load every solver.
@@ -43,13 +43,4 @@ _WHERE = {"ExactSolution": "exact", "is_zero_energy": "exact", "solve_exact": "e
 __all__ = sorted(_WHERE)
 
 
-def __getattr__(name):
-    if name in _WHERE:
-        value = getattr(importlib.import_module(f".{_WHERE[name]}", __name__), name)
-        globals()[name] = value
-        return value
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-
-
-def __dir__():
-    return sorted(set(globals()) | set(_WHERE))
+__getattr__, __dir__ = lazy_names(__name__, _WHERE)
