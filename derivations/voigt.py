@@ -14,10 +14,12 @@ import numbers
 
 from . import validate
 
-__all__ = ["VOIGT", "voigt_strain"]
+__all__ = ["LABELS", "VOIGT", "voigt_strain"]
 
 #: Voigt order of the strain and stress components.
 VOIGT = ((0, 0), (1, 1), (2, 2), (1, 2), (0, 2), (0, 1))
+#: Their names: "xx", "yy", "zz", "yz", "xz", "xy".
+LABELS = tuple("xyz"[p] + "xyz"[q] for p, q in VOIGT)
 
 
 def voigt_strain(k, *, magnitude=1, exact=True):

@@ -34,30 +34,11 @@ from hypothesis import strategies as st
 
 from derivations import spheres, validate
 from derivations.packing_moduli import read_packing, write_packing
+from test_packing_readers import dump_frame  # the valid dump the reader's own tests use
 
 SETTINGS = settings(max_examples=300, deadline=timedelta(seconds=10), derandomize=True, database=None,
                     suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 HANG_SECONDS = 30  # an example still reading after this long is a hang
-
-DUMP = """ITEM: TIMESTEP
-{step}
-ITEM: NUMBER OF ATOMS
-3
-ITEM: BOX BOUNDS {flags}
--2.0 2.0
--1.0 1.0
--1.0 1.0
-ITEM: ATOMS id type x y z {column}
-3 1 1.0 0.0 0.0 {c3}
-1 1 -0.9 0.0 0.0 {c1}
-2 2 0.0 0.0 0.0 {c2}
-"""
-
-
-def _dump(step, flags, column, radii):
-    scale = 2.0 if column == "diameter" else 1.0
-    c1, c2, c3 = (repr(r * scale) for r in radii)
-    return DUMP.format(step=step, flags=flags, column=column, c1=c1, c2=c2, c3=c3)
 
 
 def _valid_files():
@@ -65,9 +46,9 @@ def _valid_files():
     small = math.sqrt(3) - 1  # a CsCl-like crystal: R = 1 on a simple cubic lattice, R = sqrt3 - 1 at the centre
     cscl = spheres.packing([[0, 0, 0], [1, 1, 1]], [1.0, small], cell=[2.0, 2.0, 2.0], periodic=True)
     box = spheres.packing(1.0 + 2.0 * np.indices((2, 2, 2)).reshape(3, 8).T, 1.0, cell=[4.0, 4.0, 4.0], periodic=False)
-    files = {"run.dump": (_dump(0, "pp pp pp", "radius", (0.5, 0.4, 0.6)).encode(), None),
-             "walls.lammpstrj": ((_dump(0, "ff ff ff", "diameter", (0.5, 0.4, 0.6))
-                                  + _dump(100, "ff ff ff", "diameter", (0.5, 0.45, 0.55))).encode(), None)}
+    files = {"run.dump": (dump_frame(0, "pp pp pp", "radius", (0.5, 0.4, 0.6)).encode(), None),
+             "walls.lammpstrj": ((dump_frame(0, "ff ff ff", "diameter", (0.5, 0.4, 0.6))
+                                  + dump_frame(100, "ff ff ff", "diameter", (0.5, 0.45, 0.55))).encode(), None)}
     with tempfile.TemporaryDirectory(prefix="fuzz-valid-") as folder:
         for name, packing in (("cscl", cscl), ("box", box)):
             for fmt, suffix in (("extxyz", ".xyz"), ("lammps-data", ".data")):
@@ -282,7 +263,7 @@ def test_a_sphere_larger_than_its_periodic_cell_is_refused_before_the_search(tmp
            "X 1.0 1.0 1.0 7619285\nX 0.0 0.0 0.0 1.0\n")
     problem = _refusal(tmp_root, "big.xyz", xyz)
     assert "sphere 0 has radius 7.61928e+06, too large for the periodic cell (volume 8)" in problem
-    dump = _dump(0, "pp pp pp", "radius", (52139, 0.4, 0.6))
+    dump = dump_frame(0, "pp pp pp", "radius", (52139, 0.4, 0.6))
     assert "id 1) has radius 52139, too large for the periodic cell (volume 16)" in _refusal(tmp_root, "big.dump", dump)
     # the early bound is Minkowski's (a ball of volume above 8 V holds a lattice vector shorter than R: R > 2.48 in the
     # SC cell of side 2); below it the search's own rule still refuses R > 2 (the image at 2 closer than R), and
@@ -322,7 +303,7 @@ def test_an_atom_id_beyond_2_to_the_53_is_refused_not_wrapped(tmp_root, id_text)
         assert "a whole number from 1 to 2^53" in _refusal(tmp_root, "id.data", "\n".join(lines), periodic=True)
     lines[k] = "2 " + id_text + lines[k][len(id_text) + 2:]  # as the type
     assert "type must be" in _refusal(tmp_root, "type.data", "\n".join(lines), periodic=True) or id_text == "inf"
-    dump = _dump(0, "pp pp pp", "radius", (0.5, 0.4, 0.6)).replace("\n2 2 0.0", f"\n{id_text} 2 0.0")
+    dump = dump_frame(0, "pp pp pp", "radius", (0.5, 0.4, 0.6)).replace("\n2 2 0.0", f"\n{id_text} 2 0.0")
     problem = _refusal(tmp_root, "id.dump", dump)  # ase refuses an id that is not an int64 itself
     if id_text == "9007199254740993":  # an int64 to ase, 2^53 as a float
         assert "the atom ids must be whole numbers of at most 2^53 - 1" in problem
@@ -334,13 +315,13 @@ def test_a_dump_frame_is_the_frame_ase_reads_and_holds_just_its_atoms(tmp_root):
     """ase finds a dump's frames by 'ITEM: TIMESTEP' anywhere in a line, the reader here did by its start: a damaged
     second frame (' ITEM: TIMESTEP', a count of 10^10) was not checked, and ase then read 10^10 lines (it hung).
     And a frame with more atom lines than its count lost the extra spheres without a word (ase reads the first n)."""
-    good = _dump(0, "pp pp pp", "radius", (0.5, 0.4, 0.6))
-    hidden = good + " " + _dump(5, "pp pp pp", "radius", (0.5, 0.4, 0.6)).replace("ATOMS\n3\n", "ATOMS\n10000000000\n")
+    good = dump_frame(0, "pp pp pp", "radius", (0.5, 0.4, 0.6))
+    hidden = good + " " + dump_frame(5, "pp pp pp", "radius", (0.5, 0.4, 0.6)).replace("ATOMS\n3\n", "ATOMS\n10000000000\n")
     assert "'ITEM: ATOMS' needs 10000000000 lines" in _refusal(tmp_root, "hidden.dump", hidden)
     fewer = good.replace("ATOMS\n3\n", "ATOMS\n2\n")
     problem = _refusal(tmp_root, "n.dump", fewer)
     assert "line 12 '2 2 0.0 0.0 0.0 0.4': more lines in frame -1 than its 2 atoms" in problem
-    two = good.replace("ATOMS\n3\n", "ATOMS\n2\n") + _dump(100, "pp pp pp", "radius", (0.5, 0.45, 0.55))
+    two = good.replace("ATOMS\n3\n", "ATOMS\n2\n") + dump_frame(100, "pp pp pp", "radius", (0.5, 0.45, 0.55))
     path = Path(tempfile.mkdtemp(dir=tmp_root)) / "two.dump"
     path.write_text(two)
     assert read_within(path, None).radii.tolist() == [0.5, 0.45, 0.55]  # the last frame is whole: read

@@ -72,6 +72,7 @@ import numpy as np
 
 from .. import boundary, stiffness, validate
 from ..spheres import neighbour_pairs
+from ..voigt import VOIGT
 from .runs import lammps_session
 
 __all__ = ["PERIODIC_SETTINGS", "periodic_settings", "periodic_pairs", "rounded", "relax_periodic", "strain_periodic"]
@@ -96,7 +97,6 @@ PERIODIC_SETTINGS = {
 #: The strains in Voigt order: the fix deform arguments (L: the box edge) and, for a tilt, the spin it carries.
 _STRAINS = (("xx", "x delta 0 {d!r}", None), ("yy", "y delta 0 {d!r}", None), ("zz", "z delta 0 {d!r}", None),
             ("yz", "yz delta {d!r}", (0, -0.5)), ("xz", "xz delta {d!r}", (1, 0.5)), ("xy", "xy delta {d!r}", (2, -0.5)))
-_VOIGT = ((0, 0), (1, 1), (2, 2), (1, 2), (0, 2), (0, 1))
 
 
 def periodic_settings(settings):
@@ -290,7 +290,7 @@ def relax_periodic(positions, L, R, *, settings=None):
     sigma = state["sigma"]
     return {"positions": x, "relax_steps": steps, "max_force": state["max_force"], "ke": state["ke"],
             "contacts": state["pairs"][np.lexsort((state["pairs"][:, 1], state["pairs"][:, 0]))],
-            "stress": [float(sigma[p, q]) for p, q in _VOIGT]}
+            "stress": [float(sigma[p, q]) for p, q in VOIGT]}
 
 
 def strain_periodic(positions, L, R, alpha, rotation, *, settings=None):
@@ -357,7 +357,7 @@ def strain_periodic(positions, L, R, alpha, rotation, *, settings=None):
                                "first): the comparison needs a fixed network; choose a smaller strain")
         change = (after["sigma"] - before["sigma"]) / eps
         symmetric = (change + change.T) / 2
-        C[:, J] = [symmetric[p, q] for p, q in _VOIGT]
+        C[:, J] = [symmetric[p, q] for p, q in VOIGT]
         out["relax_steps"].append(steps)
         out["max_force"] = max(out["max_force"], after["max_force"])
         out["max_torque"] = max(out["max_torque"], after["max_torque"])

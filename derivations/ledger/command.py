@@ -3,8 +3,8 @@
 The command's output into a pipe whose reader stopped (``| head -1``) ends it quietly with
 exit 0; a full disk or a closed standard output is a one-line error and exit 1.
 
->>> "--csv" in CSV_COLUMNS or main.__module__
-'derivations.ledger.command'
+>>> CSV_COLUMNS[:3]  # what --csv prints, column by column
+('id', 'where', 'statement')
 """
 import argparse
 import errno

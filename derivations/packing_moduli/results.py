@@ -16,13 +16,14 @@ from pathlib import Path
 
 import numpy as np
 
+from ..voigt import LABELS
+
 __all__ = ["SCHEMA", "SCHEMA_FILE", "Moduli", "Row", "text_report"]
 
 #: The JSON Schema of ``Moduli.as_dict()`` (the ``--json`` output).
 SCHEMA_FILE = Path(__file__).resolve().parents[1] / "data" / "granular-moduli.schema.json"
 SCHEMA = json.loads(SCHEMA_FILE.read_text())
 
-VOIGT_LABELS = ("xx", "yy", "zz", "yz", "xz", "xy")
 
 
 @dataclass
@@ -148,7 +149,7 @@ def text_report(m):
         head = f"rotation {row.rotation}, alpha = K_t/K_n = {row.alpha:.6g}"
         lines.append(head + (f" (K_t = {row.K_t:.6g})" if row.K_t is not None else ""))
         if m.periodic:
-            lines.append("  stiffness (Voigt " + " ".join(VOIGT_LABELS) + ", engineering shear strains):")
+            lines.append("  stiffness (Voigt " + " ".join(LABELS) + ", engineering shear strains):")
             C = np.array(row.stiffness_voigt)
             C[np.abs(C) < 1e-12 * max(np.abs(C).max(), 1e-300)] = 0.0  # round-off shown as 0
             for r in C + 0.0:

@@ -44,7 +44,7 @@ __all__ = ["BULK_FROM_SPHERES", "VOIGT_LABELS", "BulkCell", "PeriodicCell", "Ten
 BULK_FROM_SPHERES = 20_000  # where "auto" takes multigrid anyway (solve.AUTO_MULTIGRID_DOFS free dofs)
 
 #: The Voigt order of stresses and strains (engineering shear strains gamma = 2 eps).
-VOIGT_LABELS = ("xx", "yy", "zz", "yz", "xz", "xy")
+VOIGT_LABELS = voigt.LABELS
 
 
 @dataclass

@@ -216,7 +216,7 @@ def make_packing(settings=None, /, *, data=None, restart=None):
     finally:
         lmp.close()
     start = time.perf_counter()
-    check = _restart_check(restart, s, state)
+    check = session.round_trip(restart, s, state)
     timings["restart_check"] = time.perf_counter() - start
     for path in (initial, frictionless_file):
         path.unlink(missing_ok=True)
@@ -225,23 +225,3 @@ def make_packing(settings=None, /, *, data=None, restart=None):
             "pair_coeff": {"frictionless": pair_coeff_line(s, friction=False),
                            "frictional": pair_coeff_line(s, friction=True)},
             "data": str(data), "restart": str(restart)}
-
-
-def _restart_check(restart, s, state):
-    """Read the restart back in a new session: the same contacts and forces, the tangential ones too?"""
-    lmp = lammps_session()
-    try:
-        session.begin(lmp, s, restart, friction=True, restart=True)
-        again = session.read_state(lmp, s)
-    finally:
-        lmp.close()
-    opened, closed = session.same_contacts(state, again)
-    scale = state["mean_force"]
-    out = {"contacts_lost": opened, "contacts_new": closed, "max_position_change": float(np.abs(again["x"] - state["x"]).max())}
-    if not (opened or closed):
-        a = dict(zip(map(tuple, state["pairs"].tolist()), zip(state["fn"], state["ft"])))
-        b = dict(zip(map(tuple, again["pairs"].tolist()), zip(again["fn"], again["ft"])))
-        out["max_fn_change_over_mean_force"] = float(max(abs(a[p][0] - b[p][0]) for p in a) / scale)
-        out["max_ft_change_over_mean_force"] = float(max(abs(a[p][1] - b[p][1]) for p in a) / scale)
-        out["max_ft_over_mean_force"] = float(max(v[1] for v in a.values()) / scale)
-    return out

@@ -5,8 +5,8 @@
 and reads K, G and the columns of the 6 x 6 stiffness C from the stress
 changes; ``isotropic_projection`` gives kappa and G of C.
 
->>> isotropic_projection(np.eye(6))
-(0.3333333333333333, 0.8)
+>>> [round(v, 12) for v in isotropic_projection(np.eye(6))]
+[0.333333333333, 0.8]
 """
 import sys
 import tempfile
@@ -15,7 +15,6 @@ from pathlib import Path
 
 import numpy as np
 
-from ... import validate
 from ..runs import lammps_session
 from . import session
 from .settings import STRAINS, VOIGT, hertz_settings
@@ -75,7 +74,7 @@ def _probe_run(task):
     finally:
         lmp.close()
     if round_trip:
-        trip = _round_trip(folder / "strained.restart", s, after)
+        trip = session.round_trip(folder / "strained.restart", s, after)
         (folder / "strained.restart").unlink(missing_ok=True)
         folder.rmdir()
     opened, closed = session.same_contacts(before, after)
@@ -93,41 +92,21 @@ def _probe_run(task):
             "round_trip": trip, "seconds": time.perf_counter() - start}
 
 
-def _round_trip(restart, s, state):
-    """Whether a restart keeps the tangential history: the contact forces of ``state`` read back from ``restart``."""
-    lmp = lammps_session()
-    try:
-        session.begin(lmp, s, restart, friction=True, restart=True)
-        again = session.read_state(lmp, s)
-    finally:
-        lmp.close()
-    opened, closed = session.same_contacts(state, again)
-    out = {"contacts_lost": opened, "contacts_new": closed,
-           "max_position_change": float(np.abs(again["x"] - state["x"]).max()),
-           "max_ft_over_mean_force": float(state["ft"].max() / state["mean_force"])}
-    if not (opened or closed):
-        a = dict(zip(map(tuple, state["pairs"].tolist()), zip(state["fn"], state["ft"])))
-        b = dict(zip(map(tuple, again["pairs"].tolist()), zip(again["fn"], again["ft"])))
-        out["max_fn_change_over_mean_force"] = float(max(abs(a[p][0] - b[p][0]) for p in a) / state["mean_force"])
-        out["max_ft_change_over_mean_force"] = float(max(abs(a[p][1] - b[p][1]) for p in a) / state["mean_force"])
-    return out
-
-
 def isotropic_projection(C):
     """(kappa, G): the bulk and shear moduli of the isotropic projection of a 6 x 6 Voigt stiffness (engineering shear).
 
-    kappa = (C11 + C22 + C33 + 2 (C12 + C13 + C23)) / 9, G = (C11 + C22 + C33 - (C12 + C13 + C23) + 3 (C44 + C55 + C66)) / 15.
+    kappa = (C11 + C22 + C33 + 2 (C12 + C13 + C23)) / 9, G = (C11 + C22 + C33 - (C12 + C13 + C23) + 3 (C44 + C55 + C66)) / 15:
+    ``packing_moduli.report.isotropic_projection``, by which the command's tensors are read, without its nu.
 
     >>> lam, G = 2.0, 1.0
     >>> C = np.zeros((6, 6)); C[:3, :3] = lam; C[range(3), range(3)] += 2 * G; C[range(3, 6), range(3, 6)] = G
-    >>> isotropic_projection(C)
-    (2.6666666666666665, 1.0)
+    >>> [round(v, 12) for v in isotropic_projection(C)]  # kappa = lambda + 2 G / 3
+    [2.666666666667, 1.0]
     """
-    C = validate.finite_array(C, "C", shape=(6, 6), fix="a 6 x 6 Voigt stiffness")
-    diagonal = C[0, 0] + C[1, 1] + C[2, 2]
-    off = (C[0, 1] + C[0, 2] + C[1, 2] + C[1, 0] + C[2, 0] + C[2, 1]) / 2
-    shear = C[3, 3] + C[4, 4] + C[5, 5]
-    return float((diagonal + 2 * off) / 9), float((diagonal - off + 3 * shear) / 15)
+    from ...packing_moduli.report import isotropic_projection as projection
+
+    kappa, G, _ = projection(C)  # the one the command's tensors are read with
+    return kappa, G
 
 
 def probe_moduli(restart, settings=None, /, *, strains=tuple(STRAINS)):

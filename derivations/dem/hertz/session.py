@@ -16,10 +16,11 @@ import sys
 
 import numpy as np
 
+from ..runs import lammps_session
 from .law import pair_coeff_line, time_step
 from .settings import FROM_LAMMPS, STRAINS, sphere_mass
 
-__all__ = ["begin", "read_state", "at_rest", "relax", "impose_strain", "same_contacts"]
+__all__ = ["begin", "read_state", "at_rest", "relax", "impose_strain", "same_contacts", "round_trip"]
 
 #: The affine velocity of each strain: (velocity component, coordinate) pairs (rate eps_dot).
 _AFFINE = {"iso": ((0, 0), (1, 1), (2, 2)), "xx": ((0, 0),), "yy": ((1, 1),), "zz": ((2, 2),),
@@ -235,3 +236,32 @@ def same_contacts(a, b):
     old = set(map(tuple, a["pairs"].tolist()))
     new = set(map(tuple, b["pairs"].tolist()))
     return len(old - new), len(new - old)
+
+
+def round_trip(restart, s, state):
+    """Whether a restart keeps the state and the tangential history: the contacts and forces of ``state`` (a
+    ``read_state``) read back from ``restart`` in a new session, relative to the mean contact force.
+
+    Needs LAMMPS; the packing's and the probe's checks call it (see ``dem.hertz``'s cache, "restart_check"
+    and "round_trip").
+
+    >>> round_trip.__module__
+    'derivations.dem.hertz.session'
+    """
+    lmp = lammps_session()
+    try:
+        begin(lmp, s, restart, friction=True, restart=True)
+        again = read_state(lmp, s)
+    finally:
+        lmp.close()
+    opened, closed = same_contacts(state, again)
+    scale = state["mean_force"]
+    out = {"contacts_lost": opened, "contacts_new": closed,
+           "max_position_change": float(np.abs(again["x"] - state["x"]).max()),
+           "max_ft_over_mean_force": float(state["ft"].max() / scale)}
+    if not (opened or closed):
+        a = dict(zip(map(tuple, state["pairs"].tolist()), zip(state["fn"], state["ft"])))
+        b = dict(zip(map(tuple, again["pairs"].tolist()), zip(again["fn"], again["ft"])))
+        out["max_fn_change_over_mean_force"] = float(max(abs(a[p][0] - b[p][0]) for p in a) / scale)
+        out["max_ft_change_over_mean_force"] = float(max(abs(a[p][1] - b[p][1]) for p in a) / scale)
+    return out

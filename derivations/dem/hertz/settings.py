@@ -11,6 +11,7 @@ import difflib
 import math
 
 from ... import validate
+from ...voigt import LABELS
 
 __all__ = ["HERTZ_SETTINGS", "STRAINS", "VOIGT", "FROM_LAMMPS", "hertz_settings", "sphere_mass"]
 
@@ -54,7 +55,7 @@ STRAINS = {
     "yz": ("yz delta {d!r}", (0, -0.5)), "xz": ("xz delta {d!r}", (1, 0.5)), "xy": ("xy delta {d!r}", (2, -0.5)),
 }
 #: The Voigt order of the stress and strain components (engineering shear).
-VOIGT = ("xx", "yy", "zz", "yz", "xz", "xy")
+VOIGT = LABELS
 #: LAMMPS's pressure vector order (xx, yy, zz, xy, xz, yz) as indices into the Voigt order.
 FROM_LAMMPS = (0, 1, 2, 5, 4, 3)
 
