@@ -26,6 +26,7 @@ sphinx:
     - sphinx-mathjax-offline   # MathJax 3 served from _static: the book reads offline
   local_extensions:
     bookparts: book/_ext       # the paper's equation and figure numbers, per-chapter exercises, provenance footer, plotly.js
+    searchsnippets: book/_ext  # the search page's summaries with their formulas typeset
   config:
     bibtex_reference_style: author_year_book   # author_year; an entry without a year is cited by its shorthand (bookparts)
     math_numfig: false         # equations carry the paper's numbers (bookparts), not Sphinx's count

@@ -202,6 +202,7 @@ class Equations(PlainText):
 
     rows: tuple  # (lhs, rhs) with lhs a sympy expression or a name
     terms_per_line: int = 0  # a sum with more terms breaks onto continuation lines of this many (0: never)
+    stacked: bool = False  # each name on its own line, its value centred under it (a wide matrix on a phone)
 
     def __str__(self):
         return "\n".join(f"{sympy.sstr(_symbol(lhs))} = {plain(rhs)}" for lhs, rhs in self.rows)
@@ -218,6 +219,9 @@ class Equations(PlainText):
         return lines
 
     def _repr_latex_(self):
+        if self.stacked:
+            lines = [rf"{sympy.latex(_symbol(lhs))} = \\ {latex(rhs)}" for lhs, rhs in self.rows]
+            return "$$\\begin{gathered}" + r" \\ ".join(lines) + "\\end{gathered}$$"
         lines = []
         for lhs, rhs in self.rows:
             first, *more = self._rhs_lines(rhs)
@@ -226,13 +230,16 @@ class Equations(PlainText):
         return "$$\\begin{aligned}" + r" \\ ".join(lines) + "\\end{aligned}$$"
 
 
-def eq(lhs, rhs):
-    """One named result, ``lhs = rhs``, typeset (``lhs`` a name such as ``"F_11"`` or a sympy expression).
+def eq(lhs, rhs, *, stacked=False):
+    """One named result, ``lhs = rhs``, typeset (``lhs`` a name such as ``"F_11"`` or a sympy expression);
+    ``stacked``: the value under its name, for a matrix too wide for a phone beside it.
 
     >>> print(eq("xi", sympy.Rational(11, 15))._repr_latex_())
     $$\\begin{aligned}\\xi &= \\frac{11}{15}\\end{aligned}$$
+    >>> print(eq("C", sympy.eye(2), stacked=True)._repr_latex_())
+    $$\\begin{gathered}C = \\\\ \\left[\\begin{matrix}1 & 0\\\\0 & 1\\end{matrix}\\right]\\end{gathered}$$
     """
-    return Equations(((lhs, rhs),))
+    return Equations(((lhs, rhs),), stacked=stacked)
 
 
 def equations(rows, *, terms_per_line=0):

@@ -126,29 +126,17 @@ def test_every_page_of_the_table_of_contents_was_built(html):
 
 
 @pytest.mark.parametrize("page", toc_pages())
-def test_page_loads_with_typeset_maths_images_and_working_links(html, browser, page):
-    path = html / page
-    open_page(browser, path)
-    # maths: wait for MathJax, then every math element must hold rendered output and no error
-    n_math = browser.execute_script("return document.querySelectorAll('.math').length")
-    if n_math:
-        typeset = browser.execute_async_script(
-            "const done = arguments[0];"
-            "if (!window.MathJax || !MathJax.startup) { done('MathJax did not load'); return; }"
-            "MathJax.startup.promise.then(() => done('ok'), e => done(String(e)));")
-        assert typeset == "ok", f"{page}: {typeset}"
-        raw = browser.execute_script(
-            "return [...document.querySelectorAll('.math')].filter(e => !e.querySelector('mjx-container')).length")
-        assert raw == 0, f"{page}: {raw} of {n_math} maths elements left untypeset"
-        errors = browser.execute_script("return document.querySelectorAll('mjx-merror').length")
-        assert errors == 0, f"{page}: {errors} MathJax errors"
+def test_page_loads_with_typeset_maths_images_and_working_links(facts, page):
+    found = facts(page)["load"]
+    # maths: MathJax done, every math element holding rendered output and no error
+    if found["maths"]:
+        assert found["typeset"] == "ok", f"{page}: {found['typeset']}"
+        assert found["untypeset"] == 0, f"{page}: {found['untypeset']} of {found['maths']} maths elements left untypeset"
+        assert found["errors"] == 0, f"{page}: {found['errors']} MathJax errors"
     # images: every <img> loaded
-    broken = browser.execute_script(
-        "return [...document.images].filter(i => !(i.complete && i.naturalWidth > 0)).map(i => i.src)")
-    assert not broken, f"{page}: images missing {broken}"
+    assert not found["broken"], f"{page}: images missing {found['broken']}"
     # internal links: the target file exists, and so does the anchor
-    links = browser.execute_script("return [...document.querySelectorAll('a[href]')].map(a => a.href)")
-    for link in links:
+    for link in found["links"]:
         url = urlparse(link)
         if url.scheme != "file":
             continue
@@ -177,11 +165,23 @@ ACCESSIBILITY_EXCEPTIONS = {}
 
 
 def wait_for_maths(browser):
+    """Wait until MathJax has typeset the page: "ok", what went wrong, or None on a page without maths."""
     if browser.execute_script("return document.querySelectorAll('.math').length"):
-        browser.execute_async_script(
+        return browser.execute_async_script(
             "const done = arguments[0];"
-            "if (!window.MathJax || !MathJax.startup) { done(); return; }"
-            "MathJax.startup.promise.then(() => done(), () => done());")
+            "if (!window.MathJax || !MathJax.startup) { done('MathJax did not load'); return; }"
+            "MathJax.startup.promise.then(() => done('ok'), e => done(String(e)));")
+    return None
+
+
+LOAD_SCRIPT = """
+return {title: document.title, maths: document.querySelectorAll('.math').length,
+        untypeset: [...document.querySelectorAll('.math')].filter(e => !e.querySelector('mjx-container')).length,
+        errors: document.querySelectorAll('mjx-merror').length,
+        broken: [...document.images].filter(i => !(i.complete && i.naturalWidth > 0)).map(i => i.src),
+        links: [...document.querySelectorAll('a[href]')].map(a => a.href),
+        downloads: [...document.querySelectorAll('.dropdown-download-buttons a, .dropdown-menu a')].map(a => a.href)};
+"""
 
 
 FACTS_SCRIPT = """
@@ -217,7 +217,9 @@ return {
 
 @pytest.fixture(scope="module")
 def facts(html, browser):
-    """What a reader meets on a page, collected in one visit (cached): outputs, images, equations, console, audit."""
+    """What a reader meets on a page at 1400 px, collected in one visit (cached): maths, images and links, outputs,
+    equations, visible code, truth values, the download menu, the console, the audit (one visit, not one a test:
+    a chapter's MathJax takes seconds)."""
     from axe_core_python.base import AXE_SCRIPT
 
     cache = {}
@@ -226,8 +228,12 @@ def facts(html, browser):
         if page not in cache:
             browser.get_log("browser")  # drop what earlier pages logged
             open_page(browser, html / page)
-            wait_for_maths(browser)
+            typeset = wait_for_maths(browser)
             found = browser.execute_script(FACTS_SCRIPT)
+            found["load"] = {**browser.execute_script(LOAD_SCRIPT), "typeset": typeset}
+            found["visible_code"] = browser.execute_script(VISIBLE_CODE_SCRIPT)
+            found["truth"] = browser.execute_script(TRUTH_SCRIPT)
+            found["wide"] = browser.execute_script(PHONE_SCRIPT)
             found["console"] = [e["message"] for e in browser.get_log("browser") if e["level"] == "SEVERE"]
             if page in AUDITED:
                 browser.execute_script(AXE_SCRIPT)
@@ -323,15 +329,9 @@ def test_page_passes_an_accessibility_audit(facts, page):
 
 
 @pytest.mark.parametrize("page", chapter_pages())
-def test_pages_fit_a_phone(html, browser, page):
-    browser.set_window_size(375, 800)
-    try:
-        open_page(browser, html / page)
-        wait_for_maths(browser)
-        overflow = browser.execute_script("return document.documentElement.scrollWidth - window.innerWidth")
-        assert overflow <= 1, f"{page}: the page is {overflow} px wider than a 375 px phone screen"
-    finally:
-        browser.set_window_size(1400, 1000)
+def test_pages_fit_a_phone(phone, page):
+    overflow = phone[page]["overflow_375"]
+    assert overflow <= 1, f"{page}: the page is {overflow} px wider than a 375 px phone screen"
 
 
 # (page, kind, the figure's selector): chapter 2's slider of xi and its turnable Fig. A1, chapter 6's 3-D rotations
@@ -379,9 +379,8 @@ return [...document.querySelectorAll('.cell')].filter(c => !c.classList.contains
 
 
 @pytest.mark.parametrize("page", TEACHING_PAGES)
-def test_only_teaching_code_is_visible(html, browser, page):
-    open_page(browser, html / page)
-    visible = browser.execute_script(VISIBLE_CODE_SCRIPT)
+def test_only_teaching_code_is_visible(facts, page):
+    visible = facts(page)["visible_code"]
     formatting = [t[:80] for t in visible if re.search(r"\bshow\.|display\(|Markdown\(|f\"[^\"]*\$", t)]
     checking = [t[:80] for t in visible if re.search(r"^\s*assert\b|ledger\.check|np\.testing", t, flags=re.M)]
     assert not formatting, f"{page}: visible cells that format results: {formatting[:3]}"
@@ -399,10 +398,8 @@ return cells.length + maths.length;
 
 
 @pytest.mark.parametrize("page", TEACHING_PAGES + ["book/ledger.html", "book/errata.html"])
-def test_no_value_is_shown_as_true_or_false(html, browser, page):
-    open_page(browser, html / page)
-    wait_for_maths(browser)
-    shown = browser.execute_script(TRUTH_SCRIPT)
+def test_no_value_is_shown_as_true_or_false(facts, page):
+    shown = facts(page)["truth"]
     assert shown == 0, f"{page}: {shown} values shown as true/false (a property holds or does not: say so)"
 
 
@@ -421,10 +418,8 @@ def test_figure_numbers_are_unique_in_the_book_and_every_reference_resolves(html
 
 
 @pytest.mark.parametrize("page", ["book/intro.html", "notebooks/02-fcc-with-rotation.html", "book/ledger.html"])
-def test_download_menu_links_the_books_pdf(html, browser, page):
-    open_page(browser, html / page)
-    links = browser.execute_script(
-        "return [...document.querySelectorAll('.dropdown-download-buttons a, .dropdown-menu a')].map(a => a.href)")
+def test_download_menu_links_the_books_pdf(html, facts, page):
+    links = facts(page)["load"]["downloads"]
     pdf = [link for link in links if link.endswith("/" + BOOK_PDF)]
     assert pdf, f"{page}: the download menu does not link the book's PDF ({links})"
     target = Path(unquote(urlparse(pdf[0]).path))
@@ -433,9 +428,8 @@ def test_download_menu_links_the_books_pdf(html, browser, page):
         assert target.exists() and target.read_bytes()[:5] == b"%PDF-", f"{page}: {target} is not the built PDF"
 
 
-def test_the_landing_page_title_is_not_doubled(html, browser):
-    open_page(browser, html / "book" / "intro.html")
-    title = browser.title
+def test_the_landing_page_title_is_not_doubled(facts):
+    title = facts("book/intro.html")["load"]["title"]
     assert title.count("Particle rotation in granular elasticity") == 1, title
 
 
@@ -461,7 +455,7 @@ return {tables: tables.length, lost: lost.length, unstacked: unstacked.length, s
 
 @pytest.fixture(scope="module")
 def phone(html, browser):
-    """What each teaching page looks like in a 400 px phone viewport (collected once)."""
+    """What each teaching page looks like in a 400 px phone viewport, and whether it fits 375 px (one visit a page)."""
     found = {}
     browser.set_window_size(PHONE, 900)
     try:
@@ -469,6 +463,10 @@ def phone(html, browser):
             open_page(browser, html / page)
             wait_for_maths(browser)
             found[page] = browser.execute_script(PHONE_SCRIPT)
+            browser.set_window_size(375, 900)  # the narrowest common phone: the page, laid out again, still fits
+            found[page]["overflow_375"] = browser.execute_script(
+                "return document.documentElement.scrollWidth - window.innerWidth")
+            browser.set_window_size(PHONE, 900)
     finally:
         browser.set_window_size(1400, 1000)
     return found
@@ -485,10 +483,10 @@ def test_check_tables_stack_on_a_phone_and_lose_no_column(phone, page):
 def test_equations_fit_a_phone_but_a_handful(phone):
     scrolling = {p: f["scrolls"] for p, f in phone.items() if f["scrolls"]}
     total = sum(len(s) for s in scrolling.values())
-    # the wide matrices (chapter 1's contact matrix and FCC stiffness, chapter 11's, chapter 12's two 6 x 6 tensors
-    # of a random packing) and the self-consistent formulas of Eqs. (14), (15) as the ledger states them cannot
-    # break: they scroll inside themselves
-    assert total <= 9, f"{total} displayed equations scroll at {PHONE} px: {scrolling}"
+    # the wide matrices (chapter 1's contact matrix and FCC stiffness, chapter 11's) and the self-consistent
+    # formulas of Eqs. (14), (15) as the ledger states them cannot break: they scroll inside themselves
+    # (chapter 12's two 6 x 6 tensors of a random packing stand under their names, and fit)
+    assert total <= 8, f"{total} displayed equations scroll at {PHONE} px: {scrolling}"
     covered = {p: f["covered"] for p, f in phone.items() if f["covered"]}
     assert not covered, f"equation numbers covering their equation at {PHONE} px: {covered}"
     clipped = {p: f["clipped"] for p, f in phone.items() if f["clipped"]}
@@ -496,10 +494,8 @@ def test_equations_fit_a_phone_but_a_handful(phone):
 
 
 @pytest.mark.parametrize("page", TEACHING_PAGES)
-def test_no_equation_is_clipped_or_scrolls_on_a_wide_screen(html, browser, page):
-    open_page(browser, html / page)
-    wait_for_maths(browser)
-    found = browser.execute_script(PHONE_SCRIPT)
+def test_no_equation_is_clipped_or_scrolls_on_a_wide_screen(facts, page):
+    found = facts(page)["wide"]
     assert not found["scrolls"] and not found["clipped"], \
         f"{page}: at 1400 px {len(found['scrolls'])} equations scroll ({found['scrolls'][:3]}), {found['clipped']} clipped"
 
@@ -531,3 +527,43 @@ def test_ledger_filter_narrows_the_claims_by_status_section_and_text(html, brows
     assert shown() == len(appendix.ids)
     count = browser.find_element("id", "ledger-filter-count").text
     assert f"{len(appendix.ids)} of {total}" in count, count
+
+
+RAW_TEX = re.compile(r"\\[A-Za-z]{2,}|\\[()\[\]]|\$|\^\{|_\{")
+
+
+@pytest.fixture(scope="module")
+def served(html):
+    """The built book over HTTP on localhost (the search page fetches the pages it quotes: file:// cannot)."""
+    import functools
+    import http.server
+    import threading
+
+    class Quiet(http.server.SimpleHTTPRequestHandler):
+        def log_message(self, *args):
+            pass
+
+    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), functools.partial(Quiet, directory=str(html)))
+    threading.Thread(target=server.serve_forever, daemon=True).start()
+    yield f"http://127.0.0.1:{server.server_address[1]}"
+    server.shutdown()
+
+
+@pytest.mark.parametrize("query", ["coordination", "tangential stiffness"])
+def test_search_summaries_show_typeset_mathematics_not_tex(served, browser, query):
+    browser.get(f"{served}/search.html?q={query.replace(' ', '+')}")
+    found = browser.execute_async_script(
+        "const done = arguments[0], t0 = Date.now();"
+        "(function poll() {"
+        "  const items = [...document.querySelectorAll('#search-results li')];"
+        "  const summaries = items.map(li => li.querySelector('p.context')).filter(Boolean);"
+        "  const busy = !document.querySelector('#search-results h2') || summaries.length < items.length"
+        "    || summaries.some(p => p.querySelector('.math:not(:has(mjx-container))'));"
+        "  if (busy && Date.now() - t0 < 30000) { setTimeout(poll, 200); return; }"
+        "  done({items: items.length, texts: summaries.map(p => p.innerText),"
+        "        typeset: summaries.filter(p => p.querySelector('mjx-container')).length});"
+        "})();")
+    assert found["items"] >= 5 and len(found["texts"]) == found["items"], found
+    raw = [t for t in found["texts"] if RAW_TEX.search(t)]
+    assert not raw, f"{len(raw)} of {found['items']} search summaries for {query!r} show TeX: {raw[:2]}"
+    assert found["typeset"] >= 3, f"only {found['typeset']} summaries for {query!r} hold a typeset formula"

@@ -85,10 +85,19 @@ def block_diagonal_inverse(A, block):
     on_diagonal = rows == B.indices
     D = np.zeros((A.shape[0] // block, block, block))
     D[rows[on_diagonal]] = B.data[on_diagonal]
-    values, vectors = np.linalg.eigh((D + np.swapaxes(D, 1, 2)) / 2)
+    D = (D + np.swapaxes(D, 1, 2)) / 2
+    try:  # positive definite blocks, well conditioned (by their Cholesky factor's diagonal): inverted directly
+        diagonal = np.diagonal(np.linalg.cholesky(D), axis1=1, axis2=2)
+        plain = diagonal.min(axis=1) ** 2 > 1e-10 * diagonal.max(axis=1) ** 2
+    except np.linalg.LinAlgError:
+        plain = np.zeros(len(D), bool)
+    out = np.empty_like(D)
+    out[plain] = np.linalg.inv(D[plain])
+    values, vectors = np.linalg.eigh(D[~plain])  # the rest by their eigenvalues (a third of the time for all)
     cutoff = 1e-12 * np.abs(values).max(axis=1, keepdims=True)
     inverse_values = np.where(np.abs(values) > cutoff, 1.0 / np.where(values == 0, 1.0, values), 0.0)
-    return np.einsum("nij,nj,nkj->nik", vectors, inverse_values, vectors)
+    out[~plain] = np.einsum("nij,nj,nkj->nik", vectors, inverse_values, vectors)
+    return out
 
 
 def largest_eigenvalue(A, inverses, *, seed=0):
@@ -112,13 +121,18 @@ def largest_eigenvalue(A, inverses, *, seed=0):
     return value
 
 
-def _smooth(A, T, inverses, eigenvalue, block):
-    """P = T - (omega / lambda) D^-1 A T, in CSR."""
-    AT = (A @ T).tobsr(blocksize=(block, T.blocksize[1]) if sp.issparse(T) and T.format == "bsr" else (block, 1))
-    rows = np.repeat(np.arange(AT.shape[0] // block), np.diff(AT.indptr))
+def _blocks(A, block):
+    """A as BSR in b x b blocks (a view when it is so already)."""
+    return A if sp.issparse(A) and A.format == "bsr" and A.blocksize == (block, block) else sp.bsr_matrix(
+        A, blocksize=(block, block))
+
+
+def _smooth(A, T, inverses, eigenvalue):
+    """P = T - (omega / lambda) D^-1 A T, all in the b x b blocks of A (BSR)."""
+    AT = A @ T
+    rows = np.repeat(np.arange(AT.shape[0] // A.blocksize[0]), np.diff(AT.indptr))
     data = np.matmul(inverses[rows], AT.data) * (OMEGA / eigenvalue)
-    DAT = sp.bsr_matrix((data, AT.indices, AT.indptr), shape=AT.shape)
-    return (T - DAT).tocsr()
+    return T - sp.bsr_matrix((data, AT.indices, AT.indptr), shape=AT.shape)
 
 
 def smoothed_aggregation(K, modes, *, max_coarse=500, max_levels=10, graph=None):
@@ -140,7 +154,7 @@ def smoothed_aggregation(K, modes, *, max_coarse=500, max_levels=10, graph=None)
     if not (isinstance(max_coarse, int) and max_coarse >= 1):
         raise ValueError(f"max_coarse = {max_coarse!r}: the coarsest level's size must be a whole number >= 1")
     block = 6 if K.shape[0] % 6 == 0 else 1
-    A = K
+    A = _blocks(K, block)  # every product in b x b blocks: scipy's BSR products take half the time of CSR's
     out = Levels([sp.csr_matrix(K)], [], [], [])
     B = modes
     while A.shape[0] > max_coarse and len(out.operators) < max_levels:
@@ -149,15 +163,15 @@ def smoothed_aggregation(K, modes, *, max_coarse=500, max_levels=10, graph=None)
         if aggregates.shape[1] == 0 or aggregates.shape[1] * B.shape[1] >= A.shape[0]:
             break
         T, B = fit_candidates(sp.csr_matrix(aggregates), B)
+        T = sp.bsr_matrix(T, blocksize=(block, B.shape[1]))  # (fine dofs of a node, modes) blocks
         inverses = block_diagonal_inverse(A, block)
-        fine = out.operators[-1]
-        eigenvalue = largest_eigenvalue(fine, inverses)
-        P = _smooth(fine, T, inverses, eigenvalue, block)
-        coarse = (P.T.tocsr() @ (fine @ P)).tocsr()
-        coarse = ((coarse + coarse.T) * 0.5).tocsr()
-        out.prolongators.append(P)
+        eigenvalue = largest_eigenvalue(out.operators[-1], inverses)
+        P = _smooth(A, T, inverses, eigenvalue)
+        coarse = P.T @ (A @ P)
+        coarse = (coarse + coarse.T) * 0.5
+        out.prolongators.append(P.tocsr())
         out.inverses.append(inverses)
         out.eigenvalues.append(eigenvalue)
-        out.operators.append(coarse)
-        A, block = coarse, B.shape[1]
+        out.operators.append(coarse.tocsr())
+        A, block = _blocks(coarse, B.shape[1]), B.shape[1]
     return out
