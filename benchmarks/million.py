@@ -13,7 +13,11 @@ then
   blocks, the hierarchy aggregated on the spheres' contacts, block CG of the
   six strains on MKL products);
 - ``multigrid-old``: ``PeriodicCell(solver="multigrid").tensor(1.0)`` (the
-  path before this issue: A and B, six Problems, pyamg's setup), at 10^5.
+  path before this issue: A and B, six Problems, pyamg's setup), at 10^5;
+- ``petsc-2`` and ``petsc-2-plain``: ``bulk_tensor(network, 1.0, solver="petsc")``,
+  the same K and loads solved by PETSc's CG and GAMG on 2 MPI ranks (smoothed
+  aggregation, PETSc's default, and plain aggregation), at 10^5; the plain one
+  at 8 x 10^5 too (the smoothed one's levels would not fit: ``solve.budget``).
 
 Packings: 1000 and 10 000 spheres are made by spheropack (seed 1,
 ``benchmarks/.packings``, gitignored), 3430 and 100 000 are stored in the
@@ -47,6 +51,10 @@ TILED = {27440: 3430, 800000: 100000}
 DIRECT_UP_TO = 10000
 ALPHA = 1.0
 RUNS = ("direct", "multigrid")
+PETSC_RANKS = 2
+# PETSc's CG + GAMG on the lean path's K (bulk_tensor(solver="petsc")): its default smoothed aggregation, and plain
+# aggregation (-pc_gamg_agg_nsmooths 0), whose levels take half the memory (what lets 8 x 10^5 spheres fit here)
+PETSC_RUNS = {"petsc-2": (), "petsc-2-plain": ("-pc_gamg_agg_nsmooths", "0")}
 
 
 def load(n):
@@ -89,12 +97,17 @@ def child(what, n):
     p = load(n)
     lap("load")
     result = {"what": what, "n": n, "spheres_read": len(p)}
-    if what == "multigrid":
+    if what == "multigrid" or what in PETSC_RUNS:
         from derivations.solve.bulk import bulk_tensor
 
         net = contacts.without_rattlers(laws.apply(laws.linear(K_n=1.0, K_t=1.0), contacts.network(p))).network
         lap("network")
-        t = bulk_tensor(net, ALPHA)
+        if what == "multigrid":
+            t = bulk_tensor(net, ALPHA)
+        else:
+            t = bulk_tensor(net, ALPHA, solver="petsc", ranks=PETSC_RANKS, log_view=True,
+                            petsc_options=PETSC_RUNS[what])
+            result.update(ranks=t.ranks, log_events=log_events(t.log), petsc_options=list(PETSC_RUNS[what]))
         clock.update(t.seconds)
         result.update(C=t.voigt.tolist(), iterations=t.iterations, residual=t.residual, free_dofs=t.free_dofs,
                       contacts=t.contacts, spheres=t.spheres, levels=t.levels, estimate_bytes=t.estimate.bytes,
@@ -125,6 +138,29 @@ def child(what, n):
     if "C" in result:
         result["moduli"] = moduli(result["C"])
     common._emit(result)
+
+
+LOGGED = ("PCSetUp", "KSPSolve", "PCApply", "MatMult", "VecScatterEnd", "MatPtAPNumeric", "MatPtAPSymbolic")
+
+
+def log_events(text):
+    """From PETSc's -log_view: per event of ``LOGGED`` its count, max time over the ranks, max/min ratio and % of
+    the total; and the totals (time, MPI messages and their bytes, reductions)."""
+    import re
+
+    out = {}
+    for line in text.splitlines():
+        m = re.match(r"^(\S+)\s+(\d+) +([\d.]+) (\d\.\d+e[+-]\d+) +([\d.]+) .* (\d+) +\d+ +\d+ +\d+ +\d+ +\d+ +\d+ +"
+                     r"\d+ +\d+ +\d+ +\d+$", line)
+        if m and m.group(1) in LOGGED and m.group(1) not in out:
+            out[m.group(1)] = {"count": int(m.group(2)), "seconds": float(m.group(4)), "ratio": float(m.group(5)),
+                               "percent_of_total": int(m.group(6))}
+        for key, name in (("Time (sec):", "total_seconds"), ("MPI Msg Count:", "messages"),
+                          ("MPI Msg Len (bytes):", "message_bytes"), ("MPI Reductions:", "reductions")):
+            if line.startswith(key) and name not in out:
+                values = line[len(key):].split()
+                out[name] = float(values[-1] if name in ("messages", "message_bytes") else values[0])
+    return out
 
 
 def fit(xs, ys):
@@ -170,6 +206,11 @@ def main(argv=None):
                         help="sizes at which the old multigrid path (PeriodicCell) runs too (default 100000)")
     parser.add_argument("--try-direct-at", type=int, nargs="*", default=[100000], metavar="N",
                         help="sizes past --direct-up-to at which the direct solver is tried (the budget refuses it)")
+    parser.add_argument("--petsc-at", type=int, nargs="*", default=[100000], metavar="N",
+                        help="sizes at which PETSc's GAMG (2 ranks) solves the same K, smoothed and plain (default 100000)")
+    parser.add_argument("--petsc-plain-at", type=int, nargs="*", default=[800000], metavar="N",
+                        help="sizes at which only PETSc's plain aggregation runs (default 800000: the smoothed one does "
+                             "not fit)")
     parser.add_argument("--output", type=Path, default=OUTPUT)
     parser.add_argument("--replace", action="store_true")
     parser.add_argument("--child", nargs=2, help=argparse.SUPPRESS)
@@ -190,6 +231,10 @@ def main(argv=None):
             runs.insert(0, "direct")
         if n in args.old_at:
             runs.append("multigrid-old")
+        if n in args.petsc_at:
+            runs += list(PETSC_RUNS)
+        elif n in args.petsc_plain_at:
+            runs.append("petsc-2-plain")
         for what in runs:
             log(f"{what}, {n} spheres (load {common.load_text()}) ...")
             run = common.run_child([str(Path(__file__).resolve()), "--child", what, str(n)], log)
@@ -199,6 +244,7 @@ def main(argv=None):
     finished = datetime.datetime.now()
     info = record.machine()
     ref = {r["n"]: r for r in rows if r["what"] == "direct" and "C" in r}
+    ours = {r["n"]: r for r in rows if r["what"] == "multigrid" and "C" in r}
     out = [f"$ {shlex.join(['python', 'benchmarks/million.py', *argv])}",
            f"started {started.time:%Y-%m-%d %H:%M:%S}, finished {finished:%Y-%m-%d %H:%M:%S}; git {started.revision}; "
            f"{info['cores']} cores ({info['cpu']}), {info['memory_bytes'] / 2**30:.1f} GiB", "", "Packings:", *lines,
@@ -224,6 +270,10 @@ def main(argv=None):
             D = np.array(ref[r["n"]]["C"])
             r["relative_difference_to_direct"] = float(np.abs(np.array(r["C"]) - D).max() / np.abs(D).max())
             diff = f"{r['relative_difference_to_direct']:.1e}"
+        elif r["n"] in ours and r["what"] not in ("direct", "multigrid"):  # no direct solve here: against ours
+            D = np.array(ours[r["n"]]["C"])
+            r["relative_difference_to_multigrid"] = float(np.abs(np.array(r["C"]) - D).max() / np.abs(D).max())
+            diff = f"{r['relative_difference_to_multigrid']:.1e} (to mg)"
         m = r["moduli"]
         out.append(f" {r['n']:7d} {r['free_dofs']:10d} {r['contacts']:9d} | {r['what']:12s} {c['load']:5.1f} "
                    f"{assembly:8.1f} {setup:6.1f} {solve:6.1f} {r['total']:6.1f} | {r['peak_mb']:7.0f} "
@@ -241,6 +291,22 @@ def main(argv=None):
     for what, e in exponents.items():
         out.append(f"  {what:10s}: time ~ dofs^{e['seconds']:.2f} (from 10^4 spheres: ^{e['seconds from 10^4']:.2f}), "
                    f"peak memory ~ dofs^{e['peak']:.2f}, over {e['sizes']}")
+    petsc = [r for r in rows if r["what"] in PETSC_RUNS and "ranks" in r]
+    if petsc:
+        out += ["", f"PETSc (CG + GAMG, {PETSC_RANKS} ranks under mpirun, one core each; the same K and loads, "
+                "written once and mapped by the ranks): per rank its setup and setup + solves (wall s) and peak memory "
+                "(the table's peak MB is the driving process's); from -log_view the largest time over the ranks of "
+                "each stage and its share of the run, the max/min ratio over the ranks, and the messages"]
+        for r in petsc:
+            e = r["log_events"]
+            ranks = "; ".join(f"rank {k}: rows {q['rows'][0]}-{q['rows'][1]}, setup {q['setup']:.1f} s, setup + "
+                              f"solves {q['setup_and_solves']:.1f} s, peak {q['peak_bytes'] / 2**20:.0f} MB"
+                              for k, q in enumerate(r["ranks"]))
+            stages = ", ".join(f"{name} {e[name]['seconds']:.1f} s ({e[name]['percent_of_total']} %, ratio "
+                               f"{e[name]['ratio']:.1f})" for name in LOGGED if name in e)
+            out += [f"  {r['n']} spheres, {r['what']} (options: {' '.join(r['petsc_options']) or 'none'}): {ranks}",
+                    f"    {stages}; {e.get('messages', 0):.0f} MPI messages, {e.get('message_bytes', 0) / 2**20:.0f} MB, "
+                    f"{e.get('reductions', 0):.0f} reductions per rank"]
     text = "\n".join(out) + "\n"
     figures = {"alpha": ALPHA, "packings": packings, "tiled": TILED, "rows": rows, "exponents": exponents}
     target = common.publish(text, args.output, args.replace, figures=figures, started=started,

@@ -94,3 +94,20 @@ def test_solver_and_bulk_refuse_before_building_when_memory_is_short(monkeypatch
     assert Solver([problem], kind="direct", budget=False).estimate.solver == "direct"
     with pytest.raises(ValueError, match="multigrid solve of .*MemAvailable"):
         bulk_tensor(contacts.network(specimen), 0.5)
+
+
+def test_the_lean_path_on_petsc_gives_the_same_tensor_and_its_ranks_residuals(specimen):
+    from derivations.solve.distributed import petsc_available
+
+    net = contacts.network(specimen)
+    with pytest.raises(ValueError, match=r"solver = 'gamg': allowed are 'multigrid', 'petsc'"):
+        bulk_tensor(net, 1.0, solver="gamg")
+    if not petsc_available():
+        pytest.skip("PETSc is not installed (bash scripts/install-petsc.sh)")
+    ours = bulk_tensor(net, 1.0)
+    theirs = bulk_tensor(net, 1.0, solver="petsc", ranks=2, log_view=True)
+    assert np.abs(theirs.voigt - ours.voigt).max() <= 1e-9 * np.abs(ours.voigt).max()
+    assert theirs.solver == "petsc" and len(theirs.ranks) == 2 and theirs.residual <= 1e-10
+    assert theirs.ranks[0]["rows"][0] == 0 and theirs.ranks[1]["rows"][1] == 6 * net.n_spheres
+    assert all(r["peak_bytes"] > 0 and 0 < r["setup"] < r["setup_and_solves"] for r in theirs.ranks)
+    assert "KSPSolve" in theirs.log and "PCSetUp" in theirs.log

@@ -20,8 +20,12 @@ its coefficients were measured on this project's 2-core, 24 GB machine
 - "direct" (PARDISO): the factor's fill, which grows as dofs^(4/3) in a 3-D
   periodic network (335 M entries at 177 435 dofs, benchmarks/packing_moduli.txt),
   and its flops as dofs^2 (2.4 TFLOP there, at some 38 GFLOP/s);
-- "petsc": the system written to a file and read by every rank, PETSc's own
-  copy of each rank's rows and GAMG's levels (``ranks`` of them).
+- "petsc": this process's K (BSR, then CSR) and the files it writes (the
+  ranks map them and read their own rows), then the ranks' rows and GAMG's
+  levels: measured at 10^5 spheres on 2 ranks (598 167 dofs; 2026-12-25) as
+  3.0 GB for the ranks with GAMG's smoothed aggregation (5000 bytes a dof),
+  1.6 GB with plain aggregation (``smoothed=False``:
+  ``-pc_gamg_agg_nsmooths 0``, 2600 bytes a dof), 0.8 GB for this process.
 
 Estimates are within a factor of about 1.5 of the measured peaks from 10^3
 to 10^6 spheres (the table in benchmarks/solvers.txt); ``check_fits`` keeps a
@@ -46,6 +50,8 @@ BYTES_PER_BLOCK = 1150.0  # K: BSR double 288 + CSR double 432 + CSR single 288,
 BYTES_PER_DOF = 1300.0  # prolongators (double and single), the setup's products, CG's and the V-cycle's vectors
 BASE_BYTES = 250e6  # the interpreter, numpy, scipy, pyamg
 SECONDS_PER_BLOCK = 4.0e-6  # assembly, setup and some 18 CG iterations of six loads, 2 cores
+# petsc: the ranks' bytes per dof (their rows, GAMG's levels), smoothed and plain aggregation (10^5 spheres, 2 ranks)
+GAMG_BYTES_PER_DOF = {True: 5000.0, False: 2600.0}
 # direct (PARDISO), from benchmarks/packing_moduli.txt (periodic random packing, 29 660 spheres)
 FILL_REFERENCE = (177_435, 335e6)  # free dofs, entries of the factor
 FLOPS_REFERENCE = 2.366e12
@@ -82,11 +88,12 @@ def _count(value, name):
     return int(value)
 
 
-def estimate(n_free_dofs, n_contacts, *, solver="multigrid", ranks=1):
+def estimate(n_free_dofs, n_contacts, *, solver="multigrid", ranks=1, smoothed=True):
     """The ``Estimate`` of a solve of ``n_free_dofs`` dofs over ``n_contacts`` contacts (six loads) by ``solver``.
 
     ``solver``: "multigrid", "direct" or "petsc" ("auto" is resolved by
-    ``Solver`` first); ``ranks``: the MPI ranks of "petsc" (1 to 1024).
+    ``Solver`` first); ``ranks``: the MPI ranks of "petsc" (1 to 1024);
+    ``smoothed``: whether PETSc's GAMG smooths its prolongators (its default).
 
     >>> round(estimate(177_435, 100_000, solver="direct").bytes / 1e9, 1)  # measured: 5.4 GB (solvers.txt)
     4.8
@@ -111,8 +118,8 @@ def estimate(n_free_dofs, n_contacts, *, solver="multigrid", ranks=1):
         parts = {"factor": 12.0 * fill, "matrices (A, B, free blocks, K)": 5 * matrix, "interpreter": BASE_BYTES}
         seconds = FLOPS_REFERENCE * (dofs / FILL_REFERENCE[0]) ** 2 / FLOPS_PER_SECOND
     else:
-        parts = {"system file and this process's copy": 2 * matrix + 8 * 12 * dofs,
-                 "ranks: the file read, PETSc's rows, GAMG": ranks * (matrix / ranks + matrix) + 2.5 * matrix,
+        parts = {"this process: K, its copy, the files written": 2 * matrix + 8 * 12 * dofs,
+                 "ranks: their rows, GAMG's levels": GAMG_BYTES_PER_DOF[bool(smoothed)] * dofs,
                  "interpreters": (ranks + 1) * BASE_BYTES}
         seconds = 2.5 * SECONDS_PER_BLOCK * blocks
     return Estimate(solver, dofs, m, float(sum(parts.values())), float(seconds), ranks, parts)

@@ -37,9 +37,10 @@ from .aggregation import block_graph
 from .kernels import SparseOperator
 from .multigrid import SETUPS, Hierarchy, block_cg, check_tolerance, rigid_modes
 
-__all__ = ["CHUNK", "BulkTensor", "bulk_tensor", "strain_loads"]
+__all__ = ["BULK_SOLVERS", "CHUNK", "BulkTensor", "bulk_tensor", "strain_loads"]
 
 CHUNK = 1 << 18  # contacts per chunk of the loads and stresses
+BULK_SOLVERS = ("multigrid", "petsc")
 
 
 def _voigt_strains():
@@ -77,6 +78,9 @@ class BulkTensor:
     estimate: object
     levels: list
     seconds: dict = field(default_factory=dict)
+    solver: str = "multigrid"
+    ranks: list = field(default_factory=list)  # solver "petsc": per rank its rows, seconds and peak memory
+    log: str = ""  # solver "petsc" with log_view: PETSc's performance summary
 
 
 def _held(n_spheres, rotation, alpha):
@@ -159,13 +163,18 @@ def _stresses(net, alpha, q, strains, *, lever=1.0):
     return sigma / net.packing.volume
 
 
-def bulk_tensor(network, alpha, *, rotation="free", tol=1e-10, maxiter=500, setup="spheres", budget=True):
+def bulk_tensor(network, alpha, *, rotation="free", tol=1e-10, maxiter=500, setup="spheres", budget=True,
+                solver="multigrid", ranks=2, log_view=False, petsc_options=()):
     """The 6 x 6 Voigt stiffness of a periodic ``network`` (its rattlers removed) at alpha, as a ``BulkTensor``.
 
     ``rotation``: "free" or "prohibited"; ``tol``: CG's relative residual per
     load; ``setup``: the multigrid's aggregation ("spheres" or "pyamg",
     ``multigrid.SETUPS``); ``budget``: refuse a solve whose estimated memory
     exceeds what the machine has (``budget.check_fits``), before building it.
+    ``solver``: "multigrid" (this process) or "petsc" (the same K and loads
+    solved by PETSc's CG and GAMG on ``ranks`` MPI ranks,
+    ``distributed.petsc_run``; ``log_view``: keep PETSc's performance summary;
+    ``petsc_options``: PETSc's own command-line options, passed through).
 
     >>> from derivations import contacts, lattice
     >>> t = bulk_tensor(contacts.network(lattice.unit_cell("fcc")), 0.0) .voigt * 2 ** 0.5  # Part I Eq. (1)
@@ -181,6 +190,8 @@ def bulk_tensor(network, alpha, *, rotation="free", tol=1e-10, maxiter=500, setu
     check_tolerance(tol, maxiter)
     if setup not in SETUPS:
         raise ValueError(f"setup = {setup!r}: allowed are " + ", ".join(map(repr, SETUPS)))
+    if solver not in BULK_SOLVERS:
+        raise ValueError(f"solver = {solver!r}: allowed are " + ", ".join(map(repr, BULK_SOLVERS)))
     clock, seconds = time.perf_counter(), {}
 
     def lap(name):
@@ -192,7 +203,10 @@ def bulk_tensor(network, alpha, *, rotation="free", tol=1e-10, maxiter=500, setu
     N = network.n_spheres
     held = _held(N, rotation, alpha)
     free_dofs = int((~held).sum())
-    guess = estimate(free_dofs, len(network), solver="multigrid")
+    options = list(petsc_options)
+    plain = "-pc_gamg_agg_nsmooths" in options[:-1] and options[options.index("-pc_gamg_agg_nsmooths") + 1] == "0"
+    guess = estimate(free_dofs, len(network), solver=solver,
+                     **({"ranks": ranks, "smoothed": not plain} if solver == "petsc" else {}))
     if budget:
         check_fits(guess)
     K = _hold(stiffness.assemble_operator(network, alpha), held)
@@ -200,6 +214,11 @@ def bulk_tensor(network, alpha, *, rotation="free", tol=1e-10, maxiter=500, setu
     loads = strain_loads(network, alpha, strains)
     loads[held.ravel()] = 0.0
     lap("assembly")
+    if solver == "petsc":
+        system = [K, loads]  # handed over: K and the loads are freed once written, before the ranks start
+        del K, loads
+        return _petsc_tensor(network, alpha, rotation, system, held, strains, guess, seconds, lap,
+                             tol=tol, maxiter=maxiter, ranks=ranks, log_view=log_view, options=petsc_options)
     graph = block_graph(K, 6)  # the spheres' contact graph, before K leaves its blocks
     K = sp.csr_matrix(K)
     K.eliminate_zeros()
@@ -215,10 +234,40 @@ def bulk_tensor(network, alpha, *, rotation="free", tol=1e-10, maxiter=500, setu
     del M
     residual = np.linalg.norm(loads - K_op @ X, axis=0) / np.where(norms > negligible, norms, 1.0)
     lap("solve")
+    return _tensor(network, alpha, rotation, X, strains, free_dofs, iterations, float(residual.max()), guess, levels,
+                   seconds, lap)
+
+
+def _tensor(network, alpha, rotation, X, strains, free_dofs, iterations, residual, guess, levels, seconds, lap,
+            **more):
+    """The ``BulkTensor`` of the solved fluctuations X: column J the symmetric mean stress of strain J."""
     sigma = _stresses(network, alpha, X, strains)
     asymmetry = float(max(np.abs(s - s.T).max() / max(np.abs(s).max(), 1e-300) for s in sigma))
     sigma = (sigma + np.swapaxes(sigma, 1, 2)) / 2
     C = np.array([[sigma[J][p, q] for J in range(6)] for p, q in voigt.VOIGT])
     lap("stress")
-    return BulkTensor(C, alpha, rotation, N, len(network), free_dofs, iterations, float(residual.max()), asymmetry,
-                      guess, levels, seconds)
+    return BulkTensor(C, alpha, rotation, network.n_spheres, len(network), free_dofs, iterations, residual, asymmetry,
+                      guess, levels, seconds, **more)
+
+
+def _petsc_tensor(network, alpha, rotation, system, held, strains, guess, seconds, lap, *, tol, maxiter, ranks,
+                  log_view, options):
+    """``bulk_tensor`` by PETSc: ``system`` = [K (held dofs as identity rows), loads] written, freed, then solved on
+    ``ranks`` MPI ranks (their residuals in double are theirs: this process keeps no copy of K meanwhile)."""
+    import tempfile
+
+    from .distributed import check_converged, run_system, write_system
+
+    with tempfile.TemporaryDirectory(prefix="petsc-") as folder:
+        K = sp.csr_matrix(system.pop(0))
+        K.eliminate_zeros()
+        write_system(folder, K, system.pop(0), rigid_modes(network.packing) * ~held.reshape(-1, 1), tol=tol,
+                     maxiter=maxiter)
+        del K
+        run = run_system(folder, ranks=ranks, options=options, log_view=log_view)
+    check_converged(run)
+    lap("solve")
+    per_rank = [{"rows": rows, "setup": s[0], "setup_and_solves": s[1], "peak_bytes": b}
+                for rows, s, b in zip(run.rows, run.seconds, run.peak_bytes)]
+    return _tensor(network, alpha, rotation, run.X, strains, int((~held).sum()), max(run.iterations),
+                   max(run.residuals), guess, [], seconds, lap, solver="petsc", ranks=per_rank, log=run.log)

@@ -3,7 +3,7 @@
 ``petsc_solve(problems, alpha, ranks=2)`` embeds the loads as
 ``multigrid.embed`` does (all 6N dofs, held dofs as identity rows, the
 spheres' rigid motions as the near-null space), writes the system to a
-temporary ``.npz``, runs ``petsc_runner.py`` under ``mpirun -np ranks`` with
+temporary folder (``petsc_run``), runs ``petsc_runner.py`` under ``mpirun -np ranks`` with
 Debian's python3 and ``python3-petsc4py`` (PETSc 3.18, OpenMPI; PyPI has no
 binary PETSc wheel for this Python), and returns the checked solutions. It
 is optional: ``bash scripts/install-petsc.sh`` installs it (as root), the
@@ -18,10 +18,11 @@ cross into a neighbour's region included), their rows of the loads and of
 the rigid motions, and its part of the multigrid levels; only the spheres
 next to a region's boundary are exchanged in each product. The assembly
 is per contact, so each rank assembles its own contacts from the positions of
-its spheres and their neighbours; ``petsc_runner.py`` reads one file and keeps
-its rows, which is what to replace by a per-rank assembly (or PETSc's
-parallel binary viewer) at that size. Run it with ``mpirun -np N python3
-petsc_runner.py system.npz solution.npz`` (``-ksp_type minres`` and the other
+its spheres and their neighbours; ``petsc_runner.py`` maps one folder of
+files on one machine's disk and reads its rows, which is what to replace by
+a per-rank assembly (or PETSc's parallel binary viewer) across nodes. Run it
+with ``mpirun -np N python3 petsc_runner.py system/ solution.npz``
+(``-ksp_type minres`` and the other
 PETSc options pass through; ``-pc_type lu -pc_factor_mat_solver_type mumps``
 for a direct MUMPS solve).
 
@@ -42,11 +43,15 @@ import tempfile
 from functools import lru_cache
 from pathlib import Path
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from .multigrid import ConvergenceError, check_tolerance, embed
+from .petsc_runner import SYSTEM_ARRAYS
 
-__all__ = ["DEFAULT_TIMEOUT", "PETSC_DIR", "PETSC_PYTHON", "petsc_available", "petsc_solve"]
+__all__ = ["DEFAULT_TIMEOUT", "PETSC_DIR", "PETSC_PYTHON", "PetscRun", "check_converged", "petsc_available",
+           "petsc_run", "petsc_solve", "run_system", "write_system"]
 
 PETSC_PYTHON = "/usr/bin/python3"  # Debian's interpreter, for which python3-petsc4py is built
 PETSC_DIR = "/usr/lib/petscdir/petsc3.18/x86_64-linux-gnu-real"
@@ -102,6 +107,136 @@ def petsc_available():
 DEFAULT_TIMEOUT = 3600.0  # seconds a PETSc run may take before it is ended (``petsc_solve(timeout=...)``)
 
 
+def _check_run(tol, maxiter, ranks, ksp, timeout):
+    check_tolerance(tol, maxiter)
+    if isinstance(ranks, bool) or not isinstance(ranks, int) or not 1 <= ranks <= 1024:
+        raise ValueError(f"ranks = {ranks!r}: the number of MPI ranks must be a whole number from 1 to 1024")
+    if ksp not in ("cg", "minres"):
+        raise ValueError(f"ksp = {ksp!r}: allowed are 'cg' and 'minres'")
+    if isinstance(timeout, bool) or not isinstance(timeout, (int, float)) or not timeout > 0:
+        raise ValueError(f"timeout = {timeout!r}: the seconds a run may take must be a number > 0")
+    if not petsc_available():
+        raise RuntimeError("PETSc is not installed: run `bash scripts/install-petsc.sh` (as root; Debian's "
+                           "python3-petsc4py and OpenMPI)")
+
+
+@dataclass
+class PetscRun:
+    """What a run of PETSc gave (``petsc_run``): the solutions ``X`` (n x k), per load the ``iterations`` and PETSc's
+    converged ``reasons`` (> 0 converged), per rank its ``rows`` and ``seconds`` (setup, setup + solves), the
+    ``log`` PETSc wrote with ``-log_view`` ("" without), per rank its ``peak_bytes``, and per load its ``residuals``
+    |b - K x| / |b|.
+
+    >>> PetscRun(np.zeros((6, 1)), [0], [1], [(0, 6)], [(0.1, 0.2)]).ranks
+    1
+    """
+
+    X: np.ndarray
+    iterations: list
+    reasons: list
+    rows: list
+    seconds: list
+    log: str = ""
+    peak_bytes: list = None  # per rank, its peak resident memory
+    residuals: list = None  # per load, |b - K x| / |b| in double
+
+    @property
+    def ranks(self):
+        return len(self.rows)
+
+
+def write_system(folder, K, loads, modes, *, tol=1e-10, maxiter=500, ksp="cg"):
+    """Write the system K X = loads (near-null space ``modes``) into ``folder`` as ``petsc_runner.py`` reads it.
+
+    K: CSR, symmetric positive definite, whole spheres (6 rows each); loads
+    (n x k) and modes (n x m). One ``.npy`` per array (``SYSTEM_ARRAYS``):
+    the caller may free its own K once this returns (the ranks read the files).
+
+    >>> import tempfile, scipy.sparse as sp
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     write_system(folder, sp.eye(6, format="csr"), np.ones((6, 1)), np.ones((6, 1)))
+    ...     sorted(p.stem for p in Path(folder).glob("*.npy")) == sorted(SYSTEM_ARRAYS)
+    True
+    """
+    check_tolerance(tol, maxiter)
+    if K.shape[0] % 6 or K.shape[0] != K.shape[1] or np.shape(loads)[0] != K.shape[0] or np.shape(modes)[0] != K.shape[0]:
+        raise ValueError(f"K is {K.shape}, loads {np.shape(loads)}, modes {np.shape(modes)}: a square K of whole "
+                         "spheres (6 rows each) and loads and modes with its rows are needed")
+    arrays = {"data": K.data, "indices": K.indices.astype(np.int32), "indptr": K.indptr.astype(np.int64),
+              "shape": np.array(K.shape), "loads": np.asarray(loads, float), "modes": np.asarray(modes, float),
+              "tol": np.array(tol), "maxiter": np.array(maxiter), "ksp": np.array(ksp)}
+    for name in SYSTEM_ARRAYS:
+        np.save(Path(folder) / f"{name}.npy", arrays[name])
+
+
+def run_system(folder, *, ranks=2, options=(), timeout=DEFAULT_TIMEOUT, log_view=False):
+    """Solve the system ``write_system`` wrote into ``folder`` on ``ranks`` MPI ranks: a ``PetscRun``.
+
+    ``log_view``: PETSc's performance summary (``-log_view``) in its ``log``.
+    RuntimeError as ``petsc_solve``; the loads' convergence is the caller's to
+    check (``check_converged``).
+
+    >>> import tempfile, scipy.sparse as sp
+    >>> if petsc_available():
+    ...     with tempfile.TemporaryDirectory() as folder:
+    ...         write_system(folder, sp.eye(12, format="csr") * 2.0, np.ones((12, 1)), np.ones((12, 1)))
+    ...         run = run_system(folder, ranks=2)
+    ...     print(run.ranks, np.allclose(run.X, 0.5), max(run.residuals) < 1e-10)
+    ... else:
+    ...     print(2, True, True)
+    2 True True
+    """
+    _check_run(1e-10, 1, ranks, "cg", timeout)
+    folder = Path(folder)
+    target, log = folder / "solution.npz", folder / "log_view.txt"
+    command = [_mpirun(), "--allow-run-as-root", "--oversubscribe", "-np", str(ranks), PETSC_PYTHON, str(RUNNER),
+               str(folder), str(target), *options, *(["-log_view", f":{log}"] if log_view else [])]
+    run = _run(command, timeout)
+    if run.returncode != 0:
+        raise RuntimeError(f"PETSc's run failed (exit status {run.returncode}): {run.stderr.strip()[-2000:]}")
+    parts = [np.load(f"{target}.rank{r}.npz") for r in range(ranks)]
+    n, k = int(parts[-1]["stop"]), parts[0]["X"].shape[1]
+    X = np.zeros((n, k))
+    for part in parts:
+        X[int(part["start"]):int(part["stop"])] = part["X"]
+    return PetscRun(X, [int(i) for i in parts[0]["iterations"]], [int(r) for r in parts[0]["reasons"]],
+                    [(int(p["start"]), int(p["stop"])) for p in parts],
+                    [tuple(float(t) for t in p["seconds"]) for p in parts],
+                    log.read_text() if log_view and log.exists() else "", [int(p["peak_bytes"]) for p in parts],
+                    [float(r) for r in parts[0]["residuals"]])
+
+
+def petsc_run(K, loads, modes, *, ranks=2, tol=1e-10, maxiter=500, ksp="cg", options=(), timeout=DEFAULT_TIMEOUT,
+              log_view=False):
+    """Solve K X = loads by PETSc (``ksp`` "cg" or "minres", GAMG with the near-null space ``modes``) on ``ranks``
+    ranks: ``write_system`` into a temporary folder, then ``run_system``; a ``PetscRun``.
+
+    >>> import scipy.sparse as sp
+    >>> if petsc_available():
+    ...     run = petsc_run(sp.eye(12, format="csr") * 2.0, np.ones((12, 1)), np.ones((12, 1)), ranks=2)
+    ...     print(run.ranks, np.allclose(run.X, 0.5))
+    ... else:
+    ...     print(2, True)
+    2 True
+    """
+    _check_run(tol, maxiter, ranks, ksp, timeout)
+    with tempfile.TemporaryDirectory(prefix="petsc-") as folder:
+        write_system(folder, K, loads, modes, tol=tol, maxiter=maxiter, ksp=ksp)
+        return run_system(folder, ranks=ranks, options=options, timeout=timeout, log_view=log_view)
+
+
+def check_converged(run, *, ksp="cg"):
+    """ConvergenceError naming the first load of a ``PetscRun`` that PETSc did not converge on.
+
+    >>> check_converged(PetscRun(np.zeros((6, 1)), [3], [2], [(0, 6)], [(0.1, 0.2)]))
+    """
+    if min(run.reasons) <= 0:
+        k = int(np.argmin(run.reasons))
+        raise ConvergenceError(f"PETSc's {ksp} did not converge on load {k} (reason {run.reasons[k]}, after "
+                               f"{run.iterations[k]} iterations): a load may excite a zero-energy mode; the direct "
+                               "solver finds and names the modes")
+
+
 def petsc_solve(problems, alpha, *, ranks=2, tol=1e-10, maxiter=500, ksp="cg", options=(), timeout=DEFAULT_TIMEOUT):
     """The solutions of problems on one assembly at alpha, by PETSc (``ksp`` "cg" or "minres", GAMG) on ``ranks`` MPI ranks.
 
@@ -123,38 +258,10 @@ def petsc_solve(problems, alpha, *, ranks=2, tol=1e-10, maxiter=500, ksp="cg", o
     >>> nu  # Eq. (6): (1 - alpha) / (2 + alpha)
     0.2
     """
-    check_tolerance(tol, maxiter)
-    if isinstance(ranks, bool) or not isinstance(ranks, int) or not 1 <= ranks <= 1024:
-        raise ValueError(f"ranks = {ranks!r}: the number of MPI ranks must be a whole number from 1 to 1024")
-    if ksp not in ("cg", "minres"):
-        raise ValueError(f"ksp = {ksp!r}: allowed are 'cg' and 'minres'")
-    if isinstance(timeout, bool) or not isinstance(timeout, (int, float)) or not timeout > 0:
-        raise ValueError(f"timeout = {timeout!r}: the seconds a run may take must be a number > 0")
-    if not petsc_available():
-        raise RuntimeError("PETSc is not installed: run `bash scripts/install-petsc.sh` (as root; Debian's "
-                           "python3-petsc4py and OpenMPI)")
+    _check_run(tol, maxiter, ranks, ksp, timeout)
     system = embed(problems, alpha)
-    K = system.K
-    with tempfile.TemporaryDirectory(prefix="petsc-") as folder:
-        source, target = Path(folder) / "system.npz", Path(folder) / "solution.npz"
-        np.savez(source, data=K.data, indices=K.indices.astype(np.int32), indptr=K.indptr.astype(np.int64),
-                 shape=np.array(K.shape), loads=system.loads, modes=system.modes, tol=np.array(tol),
-                 maxiter=np.array(maxiter), ksp=np.array(ksp))
-        command = [_mpirun(), "--allow-run-as-root", "--oversubscribe", "-np", str(ranks), PETSC_PYTHON, str(RUNNER),
-                   str(source), str(target), *options]
-        run = _run(command, timeout)
-        if run.returncode != 0:
-            raise RuntimeError(f"PETSc's run failed (exit status {run.returncode}): {run.stderr.strip()[-2000:]}")
-        parts = [np.load(f"{target}.rank{r}.npz") for r in range(ranks)]
-        X = np.zeros_like(system.loads)
-        for part in parts:
-            X[int(part["start"]):int(part["stop"])] = part["X"]
-        iterations = [int(i) for i in parts[0]["iterations"]]
-        reasons = [int(r) for r in parts[0]["reasons"]]
-        seconds = tuple(float(max(p["seconds"][k] for p in parts)) for k in range(2))
-    if min(reasons) <= 0:
-        k = int(np.argmin(reasons))
-        raise ConvergenceError(f"PETSc's {ksp} did not converge on load {k} (reason {reasons[k]}, after "
-                               f"{iterations[k]} iterations): a load may excite a zero-energy mode; the direct "
-                               "solver finds and names the modes")
-    return system.solutions(X, tol, solver="petsc", iterations=max(iterations), ranks=ranks, seconds=seconds)
+    run = petsc_run(system.K, system.loads, system.modes, ranks=ranks, tol=tol, maxiter=maxiter, ksp=ksp,
+                    options=options, timeout=timeout)
+    check_converged(run, ksp=ksp)
+    seconds = tuple(max(s[k] for s in run.seconds) for k in range(2))
+    return system.solutions(run.X, tol, solver="petsc", iterations=max(run.iterations), ranks=ranks, seconds=seconds)

@@ -1,17 +1,22 @@
-"""Solve an exported system with PETSc under MPI: ``mpirun -np N python3 petsc_runner.py system.npz solution.npz``.
+"""Solve an exported system with PETSc under MPI: ``mpirun -np N python3 petsc_runner.py system/ solution.npz``.
 
 A standalone script (numpy, scipy and petsc4py only; it imports nothing of
 the package, so Debian's python3 with ``python3-petsc4py`` runs it, see
-``derivations.solve.distributed``). ``system.npz`` holds the CSR matrix
-(``data``, ``indices``, ``indptr``, ``shape``), the loads (n x k), the
-near-null space (n x m, the spheres' rigid motions), ``tol``, ``maxiter`` and
-``ksp`` ("cg" or "minres"). Each rank assembles its own contiguous block of
+``derivations.solve.distributed``). The folder ``system/`` holds one ``.npy``
+file per array (``SYSTEM_ARRAYS``): the CSR matrix (``data``, ``indices``,
+``indptr``, ``shape``), the loads (n x k), the near-null space (n x m, the
+spheres' rigid motions), ``tol``, ``maxiter`` and ``ksp`` ("cg" or "minres").
+Each rank maps the files (``mmap_mode="r"``) and reads only its own rows, so
+the ranks share one copy of the system in the page cache instead of holding
+one each. Each rank assembles its own contiguous block of
 whole spheres (rows in multiples of 6), the near-null space tells PETSc's
 smoothed-aggregation multigrid (GAMG) what is cheap to move, and each load is
 solved to a relative residual of ``tol``. Each rank r writes
 ``solution.npz.rank<r>.npz``: its rows [start, stop) of ``X`` (n x k),
 ``iterations`` and ``reasons`` (PETSc's converged reasons, > 0 converged) per
-load, ``seconds`` (setup, setup + solves) and ``ranks``.
+load, ``residuals`` (|b - A x| / |b| per load), ``seconds`` (setup, setup +
+solves), ``ranks`` and ``peak_bytes`` (the
+rank's peak resident memory, with the pages of the system it mapped).
 
 A rank that fails (an exception, a file it cannot read, PETSc's own error)
 writes its traceback to stderr and exits at once, without MPI_Finalize,
@@ -21,12 +26,15 @@ outlives its ``timeout``; ``-derivations_fail_rank r`` makes rank r fail on
 purpose (for the tests), ``-derivations_hang_rank r`` makes it hang.
 """
 import os
+import resource
 import sys
 import time
 
 import numpy as np
 
-__all__ = ["owned_rows"]
+__all__ = ["SYSTEM_ARRAYS", "owned_rows", "read_system"]
+
+SYSTEM_ARRAYS = ("data", "indices", "indptr", "shape", "loads", "modes", "tol", "maxiter", "ksp")
 
 
 def owned_rows(n, size, rank, *, block=6):
@@ -41,6 +49,21 @@ def owned_rows(n, size, rank, *, block=6):
     return start, stop
 
 
+def read_system(folder):
+    """The system's arrays in ``folder`` (one ``NAME.npy`` each), memory-mapped: a rank reads only what it slices.
+
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     np.save(Path(folder) / "loads.npy", np.eye(2))
+    ...     float(read_system(folder)["loads"][1, 1])
+    1.0
+    """
+    from pathlib import Path
+
+    return {p.stem: np.load(p, mmap_mode="r") for p in sorted(Path(folder).glob("*.npy")) if p.stem in SYSTEM_ARRAYS}
+
+
 def _main(argv):
     """Read the system, solve it on this rank's rows, write them (argv: script, system.npz, solution.npz, PETSc options)."""
     import petsc4py
@@ -51,7 +74,7 @@ def _main(argv):
     comm = PETSc.COMM_WORLD
     rank, size = comm.getRank(), comm.getSize()
     system, out = argv[1], argv[2]
-    data = np.load(system)
+    data = read_system(system)
     n = int(data["shape"][0])
     indptr, indices, values = data["indptr"], data["indices"], data["data"]
     start, stop = owned_rows(n, size, rank)
@@ -60,14 +83,14 @@ def _main(argv):
     local = slice(indptr[start], indptr[stop])
     A = PETSc.Mat().createAIJ(size=((stop - start, n), (stop - start, n)), bsize=6, comm=comm,
                               csr=(local_indptr.astype(PETSc.IntType), indices[local].astype(PETSc.IntType),
-                                   values[local]))
+                                   np.array(values[local])))
     A.assemble()
     A.setOption(PETSc.Mat.Option.SPD, True)
     modes = data["modes"]
     vectors = []
     for k in range(modes.shape[1]):
         v = A.createVecRight()
-        v.setArray(modes[start:stop, k])
+        v.setArray(np.array(modes[start:stop, k]))
         vectors.append(v)
     nullspace = PETSc.NullSpace().create(vectors=_orthonormal(vectors), comm=comm)
     A.setNearNullSpace(nullspace)
@@ -85,20 +108,28 @@ def _main(argv):
     X = np.zeros((stop - start, loads.shape[1]))
     iterations, reasons = [], []
     b, x = A.createVecs()
+    r = b.duplicate()
+    residuals = []
     for k in range(loads.shape[1]):
-        b.setArray(loads[start:stop, k])
+        b.setArray(np.array(loads[start:stop, k]))
         x.set(0.0)
-        if np.any(loads[:, k]):
+        norm = b.norm()
+        if norm > 0:  # a load on no rank's rows (a crystal's strain): nothing to solve
             ksp.solve(b, x)
             iterations.append(ksp.getIterationNumber())
             reasons.append(int(ksp.getConvergedReason()))
+            A.mult(x, r)
+            r.aypx(-1.0, b)  # b - A x, in double, whatever norm the KSP watched
+            residuals.append(r.norm() / norm)
         else:
             iterations.append(0)
             reasons.append(1)
+            residuals.append(0.0)
         X[:, k] = x.getArray()
     seconds = time.perf_counter() - wall
     np.savez(f"{out}.rank{rank}.npz", X=X, start=np.array(start), stop=np.array(stop), iterations=np.array(iterations),
-             reasons=np.array(reasons), seconds=np.array([setup, seconds]), ranks=np.array(size))
+             reasons=np.array(reasons), residuals=np.array(residuals), seconds=np.array([setup, seconds]),
+             ranks=np.array(size), peak_bytes=np.array(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024))
     return 0
 
 
