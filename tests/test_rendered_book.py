@@ -235,6 +235,7 @@ def facts(html, browser):
             found["truth"] = browser.execute_script(TRUTH_SCRIPT)
             found["wide"] = browser.execute_script(PHONE_SCRIPT)
             found["console"] = [e["message"] for e in browser.get_log("browser") if e["level"] == "SEVERE"]
+            found["phone"] = narrow(browser)
             if page in AUDITED:
                 browser.execute_script(AXE_SCRIPT)
                 found["audit"] = browser.execute_async_script(
@@ -453,23 +454,29 @@ return {tables: tables.length, lost: lost.length, unstacked: unstacked.length, s
 """
 
 
-@pytest.fixture(scope="module")
-def phone(html, browser):
-    """What each teaching page looks like in a 400 px phone viewport, and whether it fits 375 px (one visit a page)."""
-    found = {}
-    browser.set_window_size(PHONE, 900)
+def narrow(browser):
+    """The open page laid out again in a 400 px phone viewport (``PHONE_SCRIPT``), and whether it fits 375 px; the
+    window is 1400 px wide again after. The page is not reloaded: its CSS (media queries) lays it out anew, and
+    MathJax's output does not depend on the width."""
+    settle = "const done = arguments[0]; requestAnimationFrame(() => requestAnimationFrame(() => done()));"
     try:
-        for page in TEACHING_PAGES + ["book/ledger.html", "book/errata.html"]:
-            open_page(browser, html / page)
-            wait_for_maths(browser)
-            found[page] = browser.execute_script(PHONE_SCRIPT)
-            browser.set_window_size(375, 900)  # the narrowest common phone: the page, laid out again, still fits
-            found[page]["overflow_375"] = browser.execute_script(
-                "return document.documentElement.scrollWidth - window.innerWidth")
-            browser.set_window_size(PHONE, 900)
+        browser.set_window_size(PHONE, 900)
+        browser.execute_async_script(settle)
+        found = browser.execute_script(PHONE_SCRIPT)
+        browser.set_window_size(375, 900)  # the narrowest common phone: the page, laid out again, still fits
+        browser.execute_async_script(settle)
+        found["overflow_375"] = browser.execute_script("return document.documentElement.scrollWidth - window.innerWidth")
     finally:
         browser.set_window_size(1400, 1000)
+        browser.execute_async_script(settle)
     return found
+
+
+@pytest.fixture(scope="module")
+def phone(facts):
+    """What each teaching page looks like in a 400 px phone viewport, and whether it fits 375 px (``narrow``, on the
+    visit that ``facts`` makes)."""
+    return {page: facts(page)["phone"] for page in TEACHING_PAGES + ["book/ledger.html", "book/errata.html"]}
 
 
 @pytest.mark.parametrize("page", TEACHING_PAGES + ["book/errata.html"])
