@@ -110,14 +110,9 @@ def _hold(K, held):
 
 
 def _contact_forces(net, alpha, delta, c):
-    """(m_c, ..., 3) the spring forces w D Delta of the contacts c at alpha, for relative displacements delta."""
-    n = net.normals[c]
-    kn = (net.weights * net.k_n)[c]
-    kt = alpha * (net.weights * net.k_t)[c]
-    extra = (None,) * (delta.ndim - 2)
-    n_b = n[(slice(None),) + extra]
-    along = np.sum(delta * n_b, axis=-1, keepdims=True) * n_b
-    return kn[(slice(None),) + extra + (None,)] * along + kt[(slice(None),) + extra + (None,)] * (delta - along)
+    """(m_c, k, 3) the spring forces of the contacts c at alpha, for k relative displacements each (the one law,
+    ``stiffness.contact_force``, with the contacts' weighted stiffnesses)."""
+    return stiffness.contact_force(net.normals[c], delta, (net.weights * net.k_n)[c], alpha * (net.weights * net.k_t)[c])
 
 
 def strain_loads(net, alpha, strains, *, lever=1.0):

@@ -77,17 +77,24 @@ def contact_force(n, relative_displacement, K_n, K_t):
 
     Positive along n for a stretched contact (j moved away from i), so that the
     contact's tension is f . n and the contact stress is sum f (x) l / V.
+    For numpy normals (m, 3) the displacements are one 3-vector per normal
+    (m, 3), or several, (m, k, 3) (k loads at once: the forces are (m, k, 3)).
 
     >>> contact_force([1.0, 0.0, 0.0], [0.5, 1.0, 0.0], 2.0, 1.0).tolist()
     [1.0, 1.0, 0.0]
+    >>> contact_force([[1.0, 0.0, 0.0]], [[[0.5, 1.0, 0.0], [1.0, 0.0, 0.0]]], 2.0, 1.0).tolist()
+    [[[1.0, 1.0, 0.0], [2.0, 0.0, 0.0]]]
     """
     D = contact_matrix(n, K_n, K_t)
     if validate.is_symbolic(D):
         return D * relative_displacement
     delta = validate.finite_array(relative_displacement, "relative_displacement")
-    if delta.shape != D.shape[:-1]:
-        raise ValueError(f"relative_displacement has shape {delta.shape}: one 3-vector per normal, {D.shape[:-1]}")
-    return np.einsum("...ij,...j->...i", D, delta)
+    if delta.shape == D.shape[:-1]:
+        return np.einsum("...ij,...j->...i", D, delta)
+    if D.ndim == 3 and delta.ndim == 3 and delta.shape[0] == D.shape[0] and delta.shape[2] == 3:
+        return np.einsum("mij,mkj->mki", D, delta)
+    raise ValueError(f"relative_displacement has shape {delta.shape}: one 3-vector per normal, {D.shape[:-1]}, "
+                     f"or k of them, ({D.shape[0] if D.ndim == 3 else 1}, k, 3)")
 
 
 def cross_matrix(n):
