@@ -159,6 +159,10 @@ def chapter_pages():
 
 
 AUDITED = chapter_pages() + ["book/ledger.html"]
+# axe's colour-contrast rule takes some 10 s of a page's 13 s audit (2026-12-25); the colours are the theme's and
+# book.css's, one for every page, so it runs on the pages that hold every kind of coloured element the book has
+# (code, check tables and their badges, ledger cards, the filter, figures' captions) and the other rules run on all
+CONTRAST_AUDITED = ["notebooks/02-fcc-with-rotation.html", "notebooks/12-your-packings-moduli.html", "book/ledger.html"]
 # The audit runs axe-core's WCAG 2.1 A and AA rules; rules whose serious or critical findings are
 # accepted, with the reason (none so far):
 ACCESSIBILITY_EXCEPTIONS = {}
@@ -240,7 +244,9 @@ def facts(html, browser):
                 browser.execute_script(AXE_SCRIPT)
                 found["audit"] = browser.execute_async_script(
                     "const done = arguments[arguments.length - 1];"
-                    "axe.run(document, {resultTypes: ['violations'], runOnly: {type: 'tag', values: ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa']}}).then(r => done(r.violations), e => done(String(e)))")
+                    "axe.run(document, {resultTypes: ['violations'], rules: {'color-contrast': {enabled: arguments[0]}},"
+                    " runOnly: {type: 'tag', values: ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa']}})"
+                    ".then(r => done(r.violations), e => done(String(e)))", page in CONTRAST_AUDITED)
             cache[page] = found
         return cache[page]
     return visit
