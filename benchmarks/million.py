@@ -145,7 +145,8 @@ LOGGED = ("PCSetUp", "KSPSolve", "PCApply", "MatMult", "VecScatterEnd", "MatPtAP
 
 def log_events(text):
     """From PETSc's -log_view: per event of ``LOGGED`` its count, max time over the ranks, max/min ratio and % of
-    the total; and the totals (time, MPI messages and their bytes, reductions)."""
+    the total; and the run's time (max over the ranks), MPI messages and their bytes (the log's total over all
+    ranks) and reductions (per rank)."""
     import re
 
     out = {}
@@ -305,8 +306,8 @@ def main(argv=None):
             stages = ", ".join(f"{name} {e[name]['seconds']:.1f} s ({e[name]['percent_of_total']} %, ratio "
                                f"{e[name]['ratio']:.1f})" for name in LOGGED if name in e)
             out += [f"  {r['n']} spheres, {r['what']} (options: {' '.join(r['petsc_options']) or 'none'}): {ranks}",
-                    f"    {stages}; {e.get('messages', 0):.0f} MPI messages, {e.get('message_bytes', 0) / 2**20:.0f} MB, "
-                    f"{e.get('reductions', 0):.0f} reductions per rank"]
+                    f"    {stages}; {e.get('messages', 0):.0f} MPI messages and {e.get('message_bytes', 0) / 2**20:.0f} MB "
+                    f"between the ranks in all, {e.get('reductions', 0):.0f} reductions per rank"]
     text = "\n".join(out) + "\n"
     figures = {"alpha": ALPHA, "packings": packings, "tiled": TILED, "rows": rows, "exponents": exponents}
     target = common.publish(text, args.output, args.replace, figures=figures, started=started,
