@@ -71,14 +71,10 @@ def load(n):
 
 
 def moduli(C):
-    """Isotropic projection of a Voigt stiffness: kappa, G, nu."""
-    import numpy as np
+    """Isotropic projection of a Voigt stiffness: kappa, G, nu (``packing_moduli.report.isotropic_projection``)."""
+    from derivations.packing_moduli.report import isotropic_projection
 
-    C = np.asarray(C)
-    a, b, c = np.trace(C[:3, :3]), C[:3, :3].sum() - np.trace(C[:3, :3]), np.trace(C[3:, 3:])
-    kappa = (a + b) / 9
-    G = (a - b / 2 + 3 * c) / 15
-    return {"kappa": kappa, "G": G, "nu": (3 * kappa - 2 * G) / (2 * (3 * kappa + G))}
+    return dict(zip(("kappa", "G", "nu"), isotropic_projection(C)))
 
 
 def child(what, n):
@@ -267,14 +263,12 @@ def main(argv=None):
         solve = c.get("solve", 0) + c.get("stress", 0)
         r.update(assembly_seconds=assembly, setup_seconds=setup, solve_seconds=solve, relative_difference_to_direct=None)
         diff = "---"
-        if r["n"] in ref and r["what"] != "direct":
-            D = np.array(ref[r["n"]]["C"])
-            r["relative_difference_to_direct"] = float(np.abs(np.array(r["C"]) - D).max() / np.abs(D).max())
-            diff = f"{r['relative_difference_to_direct']:.1e}"
-        elif r["n"] in ours and r["what"] not in ("direct", "multigrid"):  # no direct solve here: against ours
-            D = np.array(ours[r["n"]]["C"])
-            r["relative_difference_to_multigrid"] = float(np.abs(np.array(r["C"]) - D).max() / np.abs(D).max())
-            diff = f"{r['relative_difference_to_multigrid']:.1e} (to mg)"
+        against = ("direct", ref) if r["n"] in ref and r["what"] != "direct" else \
+            ("multigrid", ours) if r["n"] in ours and r["what"] not in ("direct", "multigrid") else None
+        if against:  # the direct solve where there is one, else ours
+            D = np.array(against[1][r["n"]]["C"])
+            r[f"relative_difference_to_{against[0]}"] = float(np.abs(np.array(r["C"]) - D).max() / np.abs(D).max())
+            diff = f"{r[f'relative_difference_to_{against[0]}']:.1e}" + (" (to mg)" if against[0] == "multigrid" else "")
         m = r["moduli"]
         out.append(f" {r['n']:7d} {r['free_dofs']:10d} {r['contacts']:9d} | {r['what']:12s} {c['load']:5.1f} "
                    f"{assembly:8.1f} {setup:6.1f} {solve:6.1f} {r['total']:6.1f} | {r['peak_mb']:7.0f} "

@@ -22,6 +22,7 @@ in its seed-to-seed deviations (is the larger packing one more sample of the
 same material?). Timings are not the point here and are not printed.
 """
 import argparse
+import shlex
 import sys
 from pathlib import Path
 
@@ -68,6 +69,7 @@ def packing_of(n, seed, log):
 
 
 def main(argv=None):
+    argv = sys.argv[1:] if argv is None else list(argv)
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0], allow_abbrev=False)
     parser.add_argument("--seeds", type=seeds_option, nargs="+", metavar="SIZE=SEEDS",
                         help="the sizes and their seeds (default: 1000=1-8 3430=1 10000=1-4 100000=1)")
@@ -82,7 +84,7 @@ def main(argv=None):
 
     rows, figures = [], {"alpha": ALPHA, "growth": common.GROWTH, "samples": []}
     with record.tee() as printed:
-        print(f"$ python benchmarks/size_scatter.py{' ' + ' '.join(argv or sys.argv[1:]) if (argv or sys.argv[1:]) else ''}")
+        print(f"$ {shlex.join(common.command('size_scatter.py', argv))}")
         print(f"Periodic packings grown by g = {common.GROWTH}, rattlers out; full tensor at alpha = {ALPHA:g}, "
               "rotation free; isotropic projection\n")
         print(f"{'spheres':>8} {'seed':>4} {'contacts':>8} {'z':>6} | {'kappa':>8} {'G':>8} {'nu':>7}")
@@ -120,7 +122,7 @@ def main(argv=None):
                     f"{deviations[q]:+.1f} seed-to-seed deviations" for q, m in zip(("kappa", "G", "nu"), mean))
             figures["sizes"].append(entry)
             print(f"{n:>8} ({len(values)} seed{'s' if len(values) > 1 else ''}): {text}")
-    record.finish(printed, args, figures=figures, command="python benchmarks/size_scatter.py", started=started)
+    record.finish(printed, args, figures=figures, command=common.command("size_scatter.py", argv), started=started)
     return 0
 
 

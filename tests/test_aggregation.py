@@ -19,12 +19,14 @@ def spd(rng, scale=1.0):
     return scale * (X @ X.T + np.eye(6))
 
 
-@pytest.mark.parametrize("order", ["regular first", "singular first", "all regular"])
+@pytest.mark.parametrize("order", ["regular first", "singular first", "all regular", "nearly singular among regular"])
 def test_block_inverses_and_pseudo_inverses(order):
     rng = np.random.default_rng(3)
     regular = [spd(rng), spd(rng, 1e6)]
-    singular = [np.diag([2.0, 0, 0, 1, 1, 1]), np.diag([4.0, 1e-14, 1, 1, 1, 1])]
-    blocks = {"regular first": regular + singular, "singular first": singular + regular, "all regular": regular}[order]
+    nearly = np.diag([4.0, 1e-14, 1, 1, 1, 1])  # positive definite: its Cholesky factor exists, its inverse is huge
+    singular = [np.diag([2.0, 0, 0, 1, 1, 1]), nearly]
+    blocks = {"regular first": regular + singular, "singular first": singular + regular, "all regular": regular,
+              "nearly singular among regular": [regular[0], nearly, regular[1]]}[order]
     inverses = block_diagonal_inverse(sp.block_diag(blocks).tocsr(), 6)
     for D, inverse in zip(blocks, inverses):
         assert np.allclose(inverse, np.linalg.pinv(D, rcond=1e-12, hermitian=True), rtol=1e-9, atol=1e-12 / np.abs(D).max())

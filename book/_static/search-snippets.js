@@ -14,15 +14,14 @@
 
   var BEFORE = 120, WIDTH = 240;
 
-  // the TeX of a formula element without its delimiters and its equation number; display or inline
+  // the TeX of a formula element (display or inline) without its delimiters and its equation number
   function formula(el) {
     var copy = el.cloneNode(true);
     copy.querySelectorAll(".eqno, .headerlink").forEach(function (e) { e.remove(); });
     var tex = copy.textContent.trim();
-    var display = /^\\\[/.test(tex) || el.tagName === "DIV";
     tex = tex.replace(/^\\\(|\\\)$/g, "").replace(/^\\\[|\\\]$/g, "").replace(/^\$\$?|\$\$?$/g, "").trim();
     var lines = /\\\\|\\begin\{(aligned|align|split|array|matrix|bmatrix|pmatrix|gathered|cases)/.test(tex);
-    return {tex: tex, display: display, long: lines || tex.length > 160};
+    return {tex: tex, long: lines || tex.length > 160};
   }
 
   // the page's words and formulas in reading order: [{text}] and [{tex, long}]

@@ -66,8 +66,7 @@ def block_graph(A, block):
     """
     if A.shape[0] % block:
         raise ValueError(f"A has {A.shape[0]} rows: not a whole number of {block} x {block} blocks")
-    B = A if sp.issparse(A) and A.format == "bsr" and A.blocksize == (block, block) else sp.bsr_matrix(
-        A, blocksize=(block, block))
+    B = _blocks(A, block)
     n = A.shape[0] // block
     return sp.csr_matrix((np.ones(len(B.indices)), B.indices.copy(), B.indptr.copy()), shape=(n, n))
 
@@ -79,8 +78,7 @@ def block_diagonal_inverse(A, block):
     >>> block_diagonal_inverse(sp.diags([2.0, 4.0]).tocsr(), 2).tolist()
     [[[0.5, 0.0], [0.0, 0.25]]]
     """
-    B = A if sp.issparse(A) and A.format == "bsr" and A.blocksize == (block, block) else sp.bsr_matrix(
-        A, blocksize=(block, block))
+    B = _blocks(A, block)
     rows = np.repeat(np.arange(A.shape[0] // block), np.diff(B.indptr))
     on_diagonal = rows == B.indices
     D = np.zeros((A.shape[0] // block, block, block))

@@ -212,7 +212,7 @@ def bulk_tensor(network, alpha, *, rotation="free", tol=1e-10, maxiter=500, setu
     if solver == "petsc":
         system = [K, loads]  # handed over: K and the loads are freed once written, before the ranks start
         del K, loads
-        return _petsc_tensor(network, alpha, rotation, system, held, strains, guess, seconds, lap,
+        return _petsc_tensor(network, alpha, rotation, system, held, free_dofs, strains, guess, seconds, lap,
                              tol=tol, maxiter=maxiter, ranks=ranks, log_view=log_view, options=petsc_options)
     graph = block_graph(K, 6)  # the spheres' contact graph, before K leaves its blocks
     K = sp.csr_matrix(K)
@@ -245,8 +245,8 @@ def _tensor(network, alpha, rotation, X, strains, free_dofs, iterations, residua
                       guess, levels, seconds, **more)
 
 
-def _petsc_tensor(network, alpha, rotation, system, held, strains, guess, seconds, lap, *, tol, maxiter, ranks,
-                  log_view, options):
+def _petsc_tensor(network, alpha, rotation, system, held, free_dofs, strains, guess, seconds, lap, *, tol, maxiter,
+                  ranks, log_view, options):
     """``bulk_tensor`` by PETSc: ``system`` = [K (held dofs as identity rows), loads] written, freed, then solved on
     ``ranks`` MPI ranks (their residuals in double are theirs: this process keeps no copy of K meanwhile)."""
     import tempfile
@@ -264,5 +264,5 @@ def _petsc_tensor(network, alpha, rotation, system, held, strains, guess, second
     lap("solve")
     per_rank = [{"rows": rows, "setup": s[0], "setup_and_solves": s[1], "peak_bytes": b}
                 for rows, s, b in zip(run.rows, run.seconds, run.peak_bytes)]
-    return _tensor(network, alpha, rotation, run.X, strains, int((~held).sum()), max(run.iterations),
+    return _tensor(network, alpha, rotation, run.X, strains, free_dofs, max(run.iterations),
                    max(run.residuals), guess, [], seconds, lap, solver="petsc", ranks=per_rank, log=run.log)

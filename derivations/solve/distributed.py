@@ -40,10 +40,9 @@ import shutil
 import signal
 import subprocess
 import tempfile
+from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
-
-from dataclasses import dataclass
 
 import numpy as np
 
@@ -107,12 +106,15 @@ def petsc_available():
 DEFAULT_TIMEOUT = 3600.0  # seconds a PETSc run may take before it is ended (``petsc_solve(timeout=...)``)
 
 
-def _check_run(tol, maxiter, ranks, ksp, timeout):
+def _check_solve(tol, maxiter, ksp):
     check_tolerance(tol, maxiter)
-    if isinstance(ranks, bool) or not isinstance(ranks, int) or not 1 <= ranks <= 1024:
-        raise ValueError(f"ranks = {ranks!r}: the number of MPI ranks must be a whole number from 1 to 1024")
     if ksp not in ("cg", "minres"):
         raise ValueError(f"ksp = {ksp!r}: allowed are 'cg' and 'minres'")
+
+
+def _check_run(ranks, timeout):
+    if isinstance(ranks, bool) or not isinstance(ranks, int) or not 1 <= ranks <= 1024:
+        raise ValueError(f"ranks = {ranks!r}: the number of MPI ranks must be a whole number from 1 to 1024")
     if isinstance(timeout, bool) or not isinstance(timeout, (int, float)) or not timeout > 0:
         raise ValueError(f"timeout = {timeout!r}: the seconds a run may take must be a number > 0")
     if not petsc_available():
@@ -158,7 +160,7 @@ def write_system(folder, K, loads, modes, *, tol=1e-10, maxiter=500, ksp="cg"):
     ...     sorted(p.stem for p in Path(folder).glob("*.npy")) == sorted(SYSTEM_ARRAYS)
     True
     """
-    check_tolerance(tol, maxiter)
+    _check_solve(tol, maxiter, ksp)
     if K.shape[0] % 6 or K.shape[0] != K.shape[1] or np.shape(loads)[0] != K.shape[0] or np.shape(modes)[0] != K.shape[0]:
         raise ValueError(f"K is {K.shape}, loads {np.shape(loads)}, modes {np.shape(modes)}: a square K of whole "
                          "spheres (6 rows each) and loads and modes with its rows are needed")
@@ -186,7 +188,7 @@ def run_system(folder, *, ranks=2, options=(), timeout=DEFAULT_TIMEOUT, log_view
     ...     print(2, True, True)
     2 True True
     """
-    _check_run(1e-10, 1, ranks, "cg", timeout)
+    _check_run(ranks, timeout)
     folder = Path(folder)
     target, log = folder / "solution.npz", folder / "log_view.txt"
     command = [_mpirun(), "--allow-run-as-root", "--oversubscribe", "-np", str(ranks), PETSC_PYTHON, str(RUNNER),
@@ -219,7 +221,8 @@ def petsc_run(K, loads, modes, *, ranks=2, tol=1e-10, maxiter=500, ksp="cg", opt
     ...     print(2, True)
     2 True
     """
-    _check_run(tol, maxiter, ranks, ksp, timeout)
+    _check_solve(tol, maxiter, ksp)
+    _check_run(ranks, timeout)
     with tempfile.TemporaryDirectory(prefix="petsc-") as folder:
         write_system(folder, K, loads, modes, tol=tol, maxiter=maxiter, ksp=ksp)
         return run_system(folder, ranks=ranks, options=options, timeout=timeout, log_view=log_view)
@@ -258,7 +261,8 @@ def petsc_solve(problems, alpha, *, ranks=2, tol=1e-10, maxiter=500, ksp="cg", o
     >>> nu  # Eq. (6): (1 - alpha) / (2 + alpha)
     0.2
     """
-    _check_run(tol, maxiter, ranks, ksp, timeout)
+    _check_solve(tol, maxiter, ksp)
+    _check_run(ranks, timeout)
     system = embed(problems, alpha)
     run = petsc_run(system.K, system.loads, system.modes, ranks=ranks, tol=tol, maxiter=maxiter, ksp=ksp,
                     options=options, timeout=timeout)

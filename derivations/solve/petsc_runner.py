@@ -65,7 +65,7 @@ def read_system(folder):
 
 
 def _main(argv):
-    """Read the system, solve it on this rank's rows, write them (argv: script, system.npz, solution.npz, PETSc options)."""
+    """Read the system, solve it on this rank's rows, write them (argv: script, system/, solution.npz, PETSc options)."""
     import petsc4py
 
     petsc4py.init([argv[0], *argv[3:]])  # the PETSc options after the two files
