@@ -84,11 +84,23 @@ def committed_exact_entries():
     return [c for c in CLAIMS.values() if c.kind == "exact"]
 
 
+def one_entry_ledger(text, claim_id):
+    """The ledger file ``text`` cut down to the entry of ``claim_id`` and its end line (reading the whole ledger takes
+    a second: once for the first escape, in the whole file, is enough to show the file's other entries change nothing)."""
+    blocks = text.split("\n\n- id: ")
+    (block,) = [b for b in blocks[1:] if b.startswith(claim_id + "\n")]
+    return "- id: " + block.split("\n\n# end of the ledger")[0].rstrip("\n") + "\n\n" + paper.end_marker(1) + "\n"
+
+
 def test_every_escape_written_into_a_claims_file_is_refused_naming_the_claim(tmp_path):
     marker = tmp_path / "ran"
-    text = paper.CLAIMS_FILE.read_text()
-    assert text.count(STATED_LINE) == 1
-    for escape in escapes(marker):
+    whole = paper.CLAIMS_FILE.read_text()
+    assert whole.count(STATED_LINE) == 1
+    one = one_entry_ledger(whole, TARGET)
+    (tmp_path / "unchanged.yaml").write_text(one)
+    assert list(paper.claims(tmp_path / "unchanged.yaml")) == [TARGET]  # as it stands, the cut ledger reads
+    for n, escape in enumerate(escapes(marker)):
+        text = whole if n == 0 else one
         copy = tmp_path / "claims.yaml"
         copy.write_text(text.replace(STATED_LINE, f"  stated: {json.dumps(escape)}\n"))
         started = time.perf_counter()

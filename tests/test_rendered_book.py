@@ -24,9 +24,10 @@ CHROMIUM, DRIVER = shutil.which("chromium"), shutil.which("chromedriver")
 pytestmark = pytest.mark.skipif(
     not (CHROMIUM and DRIVER), reason="Debian's chromium and chromium-driver are not installed (scripts/test.sh installs them)"
 )
+WIDE = (1400, 1000)  # the window's size (a wide screen); ``narrow`` makes it a phone's
 CHROMIUM_FLAGS = ["--headless=new", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
                   "--disable-background-networking", "--disable-component-update", "--disable-sync",
-                  "--enable-unsafe-swiftshader", "--window-size=1400,1000"]  # software WebGL for plotly's 3-D figures
+                  "--enable-unsafe-swiftshader", f"--window-size={WIDE[0]},{WIDE[1]}"]  # software WebGL for plotly's 3-D figures
 
 
 BOOK_PDF = "granular-rotation-book.pdf"
@@ -81,7 +82,16 @@ def browser(tmp_path_factory):
     driver.quit()
 
 
+def widen(browser):
+    """Make the window 1400 px wide again after ``narrow``, on a blank page (the narrowed page is not laid out anew)."""
+    if browser.get_window_size()["width"] != WIDE[0]:
+        browser.get("about:blank")
+        browser.set_window_size(*WIDE)
+
+
 def open_page(browser, path):
+    """Open a built page in the 1400 px window."""
+    widen(browser)
     browser.get(path.as_uri())
     assert browser.title and "not found" not in browser.title.lower(), f"{path.name}: page did not load"
 
@@ -239,7 +249,6 @@ def facts(html, browser):
             found["truth"] = browser.execute_script(TRUTH_SCRIPT)
             found["wide"] = browser.execute_script(PHONE_SCRIPT)
             found["console"] = [e["message"] for e in browser.get_log("browser") if e["level"] == "SEVERE"]
-            found["phone"] = narrow(browser)
             if page in AUDITED:
                 browser.execute_script(AXE_SCRIPT)
                 found["audit"] = browser.execute_async_script(
@@ -247,6 +256,7 @@ def facts(html, browser):
                     "axe.run(document, {resultTypes: ['violations'], rules: {'color-contrast': {enabled: arguments[0]}},"
                     " runOnly: {type: 'tag', values: ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa']}})"
                     ".then(r => done(r.violations), e => done(String(e)))", page in CONTRAST_AUDITED)
+            found["phone"] = narrow(browser)  # last: the window stays narrow until the next page (open_page)
             cache[page] = found
         return cache[page]
     return visit
@@ -461,20 +471,16 @@ return {tables: tables.length, lost: lost.length, unstacked: unstacked.length, s
 
 
 def narrow(browser):
-    """The open page laid out again in a 400 px phone viewport (``PHONE_SCRIPT``), and whether it fits 375 px; the
-    window is 1400 px wide again after. The page is not reloaded: its CSS (media queries) lays it out anew, and
-    MathJax's output does not depend on the width."""
+    """The open page laid out again in a 400 px phone viewport (``PHONE_SCRIPT``), and whether it fits 375 px. The
+    page is not reloaded: its CSS (media queries) lays it out anew, and MathJax's output does not depend on the width.
+    The window stays 375 px wide: ``widen`` (``open_page``) makes it wide before the next page opens."""
     settle = "const done = arguments[0]; requestAnimationFrame(() => requestAnimationFrame(() => done()));"
-    try:
-        browser.set_window_size(PHONE, 900)
-        browser.execute_async_script(settle)
-        found = browser.execute_script(PHONE_SCRIPT)
-        browser.set_window_size(375, 900)  # the narrowest common phone: the page, laid out again, still fits
-        browser.execute_async_script(settle)
-        found["overflow_375"] = browser.execute_script("return document.documentElement.scrollWidth - window.innerWidth")
-    finally:
-        browser.set_window_size(1400, 1000)
-        browser.execute_async_script(settle)
+    browser.set_window_size(PHONE, 900)
+    browser.execute_async_script(settle)
+    found = browser.execute_script(PHONE_SCRIPT)
+    browser.set_window_size(375, 900)  # the narrowest common phone: the page, laid out again, still fits
+    browser.execute_async_script(settle)
+    found["overflow_375"] = browser.execute_script("return document.documentElement.scrollWidth - window.innerWidth")
     return found
 
 
@@ -564,6 +570,7 @@ def served(html):
 
 @pytest.mark.parametrize("query", ["coordination", "tangential stiffness"])
 def test_search_summaries_show_typeset_mathematics_not_tex(served, browser, query):
+    widen(browser)
     browser.get(f"{served}/search.html?q={query.replace(' ', '+')}")
     found = browser.execute_async_script(
         "const done = arguments[0], t0 = Date.now();"

@@ -10,10 +10,10 @@ from derivations.symbols import K_n, K_t, delta11
 ALPHAS = (0.0, 0.25, 0.5, 1.0, 1.5, 2.0)
 
 
-def exact_forces(kind, element, rotation, alpha):
-    """The wall forces of derivations.cells (exact, sympy) at K_n = 1, K_t = alpha, delta11 = 1."""
+def exact_forces(kind, element, rotation, alphas):
+    """The wall forces of derivations.cells (exact, sympy: solved once) at K_n = 1, K_t = alpha, delta11 = 1, per alpha."""
     F = cells.face_forces(kind, element=element, rotation=rotation)
-    return np.array([float(f.subs({K_n: 1, K_t: alpha, delta11: 1})) for f in F])
+    return {alpha: np.array([float(f.subs({K_n: 1, K_t: alpha, delta11: 1})) for f in F]) for alpha in alphas}
 
 
 @pytest.mark.parametrize("kind, element, rotation", [
@@ -22,9 +22,9 @@ def exact_forces(kind, element, rotation, alpha):
 ])
 def test_wall_forces_equal_the_exact_cells(kind, element, rotation):
     problem = solve.uniaxial_problem(lattice.cell(kind), axis="x", rotation=rotation, element=element)
+    exact = exact_forces(kind, element, rotation, ALPHAS)
     for alpha in ALPHAS:
-        np.testing.assert_allclose(problem.solve(alpha).wall_forces(), exact_forces(kind, element, rotation, alpha),
-                                   rtol=0, atol=1e-10)
+        np.testing.assert_allclose(problem.solve(alpha).wall_forces(), exact[alpha], rtol=0, atol=1e-10)
 
 
 @pytest.mark.parametrize("alpha", ALPHAS)
