@@ -5,7 +5,7 @@ import sympy
 
 from derivations import boundary, cells, contacts, lattice, response, solve, stiffness
 from derivations.claims.ch02_fcc_rotation import fcc_gaps
-from derivations.symbols import K_n, K_t, delta11
+from derivations.symbols import K_n, K_t, R, delta11
 
 
 def numeric_F11(kind, element, rotation, gaps=(), Kn=1.0, Kt=1.0, d=1e-3):
@@ -132,3 +132,33 @@ def test_sc_shear_rotations_and_force_in_absolute_terms():
     assert {sol.rotation(s)[2] for s in range(8)} == {-Delta / 4}
     top = [s for s, p in enumerate(lattice.grid_coordinates(sol.network.packing).tolist()) if p[1] == 2]
     assert sympy.factor(sum(sol.reactions[6 * s] for s in top)) == 2 * Delta * K_t
+
+
+@pytest.mark.parametrize("rotation", ["free", "prohibited"])
+def test_the_solve_in_alpha_is_the_uncondensed_rational_solve(rotation):
+    """solve_exact condenses the rotations, solves over QQ[alpha] (alpha = K_t / K_n) one column per term of the
+    prescribed values, and puts K_n, K_t and the terms back: at rational K_n, K_t and values its q and reactions are
+    the exact solution of the whole free system K_ff q_f = -K_fP q_P (two walls moved, a product term d2 R)."""
+    from sympy.polys.matrices import DomainMatrix
+
+    d2 = sympy.Symbol("d2")
+    crystal = lattice.cell("fcc")
+    net = contacts.network(crystal, element="material")
+    walls = boundary.walls(crystal, [-delta11, d2 * R / 3, 0], rotation=rotation)
+    sol = solve.solve_exact(net, walls)
+    A, B = (M.to_Matrix() for M in stiffness.assemble_exact(net))
+    _, s = net.grid()
+    P, F = sorted(walls.prescribed), walls.free
+    scale = [s if d % 6 >= 3 else 1 for d in range(6 * net.n_spheres)]  # R theta = s phi; force on R theta = on phi / s
+    for point in ({K_n: 3, K_t: 2, delta11: 1, d2: 5, R: 7},
+                  {K_n: sympy.Rational(1, 2), K_t: sympy.Rational(1, 9), delta11: sympy.Rational(2, 3), d2: -1, R: 2}):
+        K = A * point[K_n] + B * point[K_t]
+        q = sympy.zeros(6 * net.n_spheres, 1)
+        for d in P:
+            q[d] = sympy.sympify(walls.prescribed[d]).subs(point) / scale[d]
+        K_FF, load = (DomainMatrix.from_Matrix(M) for M in (K.extract(F, F), -K.extract(F, P) * q.extract(P, [0])))
+        for d, v in zip(F, K_FF.lu_solve(load).to_Matrix()):
+            q[d] = v
+        f = K * q
+        assert all(sympy.expand(sol.q[d].subs(point) - q[d] * scale[d]) == 0 for d in F)
+        assert all(sympy.expand(sol.reactions[d].subs(point) - f[d] / scale[d]) == 0 for d in P)

@@ -27,17 +27,28 @@ __all__ = ["Assembly", "assemble", "assemble_exact", "compatibility_exact"]
 
 
 # ---------------------------------------------------------------- the exact backend
-def _to_domain(entries, shape):
+def _rational_entries(M):
+    """The nonzero entries of a sympy matrix, rational, as {(a, b): QQ}."""
     import sympy
+    from sympy import QQ
+
+    rationals = ((key, sympy.Rational(v)) for key, v in sorted(M.todok().items()))  # row by row, as summed before
+    return {key: QQ(int(v.p), int(v.q)) for key, v in rationals if v}
+
+
+def _to_domain(entries, shape):
     from sympy import QQ
     from sympy.polys.matrices import DomainMatrix
 
     rows = {}
     for (p, q), v in entries.items():
-        if v != 0:
-            v = sympy.Rational(v)
-            rows.setdefault(p, {})[q] = QQ(int(v.p), int(v.q))
+        if v:
+            rows.setdefault(p, {})[q] = v
     return DomainMatrix(rows, shape, QQ)
+
+
+def _add(entries, key, value):
+    entries[key] = entries[key] + value if key in entries else value
 
 
 def compatibility_exact(network):
@@ -53,13 +64,13 @@ def compatibility_exact(network):
     import sympy
 
     g, s = network.grid()
-    entries = {}
-    for c, dofs in enumerate(network.contact_dofs().tolist()):
-        B = blocks.relative_displacement_operator(sympy.Matrix(g[c].tolist()) / s, lever=s)
-        for a in range(3):
-            for b, q in enumerate(dofs):
-                if B[a, b] != 0:
-                    entries[(3 * c + a, q)] = entries.get((3 * c + a, q), 0) + B[a, b]
+    entries, operators = {}, {}  # one operator per branch direction (a lattice has a few)
+    for c, (branch, dofs) in enumerate(zip(map(tuple, g.tolist()), network.contact_dofs().tolist())):
+        if branch not in operators:
+            n = sympy.Matrix(branch) / s
+            operators[branch] = _rational_entries(blocks.relative_displacement_operator(n, lever=s))
+        for (a, b), v in operators[branch].items():
+            _add(entries, (3 * c + a, dofs[b]), v)
     return _to_domain(entries, (3 * len(network), 6 * network.n_spheres))
 
 
@@ -68,7 +79,8 @@ def assemble_exact(network):
 
     s = |g| is the branch length in grid steps a/2 (the same for every contact
     of a lattice): with the rotation dofs scaled by it every entry is rational
-    (the irrational s cancels against the unit normal g / s).
+    (the irrational s cancels against the unit normal g / s). A fresh pair at
+    each call (the blocks are computed once per branch direction).
 
     >>> from derivations import contacts, lattice
     >>> A, B = assemble_exact(contacts.network(lattice.cell("sc")))
@@ -76,19 +88,21 @@ def assemble_exact(network):
     ((48, 48), QQ)
     """
     import sympy
+    from sympy import QQ
 
     g, s = network.grid()
     weights = network.exact_weights()
     size = 6 * network.n_spheres
-    parts = ({}, {})
-    for c, dofs in enumerate(network.contact_dofs().tolist()):
-        n = sympy.Matrix(g[c].tolist()) / s
-        for entries, (kn, kt) in zip(parts, ((1, 0), (0, 1))):
-            block = blocks.contact_block(n, kn, kt, weight=weights[c], lever=s)
-            for a, p in enumerate(dofs):
-                for b, q in enumerate(dofs):
-                    if block[a, b] != 0:
-                        entries[(p, q)] = entries.get((p, q), 0) + block[a, b]
+    parts, found = ({}, {}), {}  # the blocks at unit weight, one per branch direction (w B^T D B is linear in w)
+    for branch, weight, dofs in zip(map(tuple, g.tolist()), weights, network.contact_dofs().tolist()):
+        if branch not in found:
+            n = sympy.Matrix(branch) / s
+            found[branch] = [_rational_entries(blocks.contact_block(n, kn, kt, weight=1, lever=s))
+                             for kn, kt in ((1, 0), (0, 1))]
+        w = QQ(int(weight.p), int(weight.q))
+        for entries, block in zip(parts, found[branch]):
+            for (a, b), v in block.items():
+                _add(entries, (dofs[a], dofs[b]), w * v)
     return tuple(_to_domain(entries, (size, size)) for entries in parts)
 
 
