@@ -52,6 +52,7 @@ def stiffness_tensor_affine(kind, *, K_n=K_n, K_t=K_t, R=R):
     normals = _contacts.exact_normals(cell, found)
     volume = lattice.lattice_constant(kind, R=R) ** 3
     C = sympy.zeros(6, 6)
+    simplified = {}  # the cubic symmetry repeats the sums: each distinct one is simplified once
     for k in range(6):
         eps = voigt_strain(k)
         sigma = sympy.zeros(3, 3)
@@ -60,7 +61,8 @@ def stiffness_tensor_affine(kind, *, K_n=K_n, K_t=K_t, R=R):
             sigma += contact_force(n, eps * l, K_n, K_t) * l.T
         sigma /= volume
         for row, (a, b) in enumerate(VOIGT):
-            C[row, k] = sympy.simplify(sigma[a, b])
+            s = sigma[a, b]
+            C[row, k] = simplified[s] if s in simplified else simplified.setdefault(s, sympy.simplify(s))
     return C
 
 

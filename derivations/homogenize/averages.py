@@ -86,7 +86,13 @@ def cubic_moduli_with_xi(kind):
 
 @lru_cache(maxsize=None)
 def _cubic_moduli_with_xi(kind):
-    return {name: sympy.simplify(C.subs(K_t, xi * K_t)) for name, C in moduli.cubic_moduli_affine(kind).items()}
+    return {name: sympy.simplify(C.subs(K_t, xi * K_t)) for name, C in _cubic_moduli_affine(kind).items()}
+
+
+@lru_cache(maxsize=None)
+def _cubic_moduli_affine(kind):
+    """``moduli.cubic_moduli_affine(kind)``, derived once per packing; read here, never handed out."""
+    return moduli.cubic_moduli_affine(kind)
 
 
 def cubic_moduli_alpha_star(kind):
@@ -118,7 +124,7 @@ def effective_alpha(kind):
     lattice.check_kind(kind)
     a = sympy.Symbol("a", nonnegative=True)
     with_xi = cubic_moduli_with_xi(kind)
-    without = {name: C.subs(K_t, a * K_n) for name, C in moduli.cubic_moduli_affine(kind).items()}
+    without = {name: C.subs(K_t, a * K_n) for name, C in _cubic_moduli_affine(kind).items()}
     solutions = sympy.solve([without[c] - with_xi[c] for c in with_xi], a, dict=True)
     if len(solutions) != 1:
         raise AssertionError(f"{kind}: no unique effective alpha ({solutions})")
@@ -147,9 +153,26 @@ def reuss_moduli(C1, C2, C3):
     The compliance exists for a positive-definite grain only (``check_cubic_grain``).
     """
     check_cubic_grain(C1, C2, C3)
-    S = tensors.cubic_stiffness(C1, C2, C3).inv()
-    a, b = tensors.isotropic_part(S)
+    a, b = tensors.isotropic_part(_cubic_compliance(C1, C2, C3))
     return sympy.simplify(1 / (3 * a)), sympy.simplify(1 / (2 * b))
+
+
+def _cubic_compliance(C1, C2, C3):
+    """``tensors.cubic_stiffness(C1, C2, C3).inv()``, entry for entry, eliminating two 3 x 3 blocks where sympy is slow.
+
+    sympy inverts over a polynomial domain when it finds one (fast), else (the sqrt(2), sqrt(3) of BCC and FCC) by
+    Gauss-Jordan elimination of [C | I] with simplification. The stiffness is block diagonal, diag(A, 2 C3 I3): the
+    elimination never combines a row of one block with a row of the other (their entries in each other's columns are
+    0, and a 0 is skipped), so it yields diag(A^-1, (2 C3 I3)^-1) with each block eliminated as in the whole.
+
+    >>> C = (2 * sympy.sqrt(2), sympy.sqrt(2), 1)  # no polynomial domain: the elimination
+    >>> _cubic_compliance(*C) == tensors.cubic_stiffness(*C).inv()
+    True
+    """
+    C = tensors.cubic_stiffness(C1, C2, C3)
+    if not C.to_DM().domain.is_EXRAW:
+        return C.inv()
+    return sympy.diag(C[:3, :3].inv(method="GE"), C[3:, 3:].inv(method="GE"))
 
 
 def poisson_from_moduli(kappa_value, G_value):
