@@ -85,17 +85,24 @@ class Contacts:
         return self.branch / np.linalg.norm(self.branch, axis=1, keepdims=True)
 
     def select(self, keep, *, index=None):
-        """The contacts where ``keep`` is True, their spheres renumbered by ``index`` (old -> new) if given.
+        """The contacts where ``keep`` is True, their spheres renumbered by ``index`` (old -> new) if given; a pair
+        the new numbers turn round is written (j, i) with its branch reversed, so that i < j still.
 
         >>> c = Contacts(i=np.array([0, 1]), j=np.array([1, 2]), branch=np.eye(3)[:2])
         >>> c.select(np.array([False, True]), index=np.array([-1, 0, 1])).i.tolist()
         [0]
+        >>> c.select(np.array([True, False]), index=np.array([1, 0, 2])).branch.tolist()  # sphere 1 is now 0: 0 -> 1
+        [[-1.0, 0.0, 0.0]]
         """
         keep = np.asarray(keep, bool)
-        i, j = self.i[keep], self.j[keep]
+        i, j, branch = self.i[keep], self.j[keep], self.branch[keep]
         if index is not None:
             i, j = index[i], index[j]
-        return Contacts(i=i, j=j, branch=self.branch[keep])
+            turned = i > j
+            if turned.any():
+                i, j = np.where(turned, j, i), np.where(turned, i, j)
+                branch = np.where(turned[:, None], -branch, branch)
+        return Contacts(i=i, j=j, branch=branch)
 
 
 @dataclass(frozen=True, eq=False)
@@ -244,7 +251,25 @@ class Packing:
         >>> len(q), q.contacts.i.tolist(), q.contacts.j.tolist(), q.walls.masks[:, 0].tolist()
         (2, [0], [1], [[False, False], [False, True]])
         """
-        keep = np.unique(np.asarray(keep, np.int64))
+        return self._taken(np.unique(np.asarray(keep, np.int64)), name)
+
+    def reordered(self, order, *, name=None):
+        """The same packing with its spheres numbered in ``order`` (a permutation: new sphere k is old ``order[k]``).
+
+        >>> p = packing([[1, 1, 1], [3, 1, 1], [5, 1, 1]], [1, 1, 1], cell=[6, 2, 2], periodic=False)
+        >>> q = p.reordered([2, 0, 1])
+        >>> q.positions[:, 0].tolist(), q.contacts.i.tolist(), q.contacts.j.tolist()
+        ([5.0, 1.0, 3.0], [1, 0], [2, 2])
+        """
+        order = np.asarray(order)
+        if order.shape != (len(self),) or order.dtype.kind not in "iu" or \
+                not np.array_equal(np.sort(order), np.arange(len(self))):
+            raise ValueError(f"order must be a permutation of the {len(self)} spheres' indices 0..{len(self) - 1} "
+                             f"(each once), got shape {order.shape} and dtype {order.dtype}")
+        return self._taken(order.astype(np.int64), name)
+
+    def _taken(self, keep, name):
+        """The packing of the spheres ``keep`` (distinct indices), numbered in that order, their walls and contacts."""
         index = -np.ones(len(self), np.int64)
         index[keep] = np.arange(len(keep))
         c = self.contacts

@@ -46,6 +46,8 @@ def test_bulk_tensor_is_the_direct_solvers(specimen, rotation, alpha):
         cell.free_memory()
     t = bulk_tensor(cell.network, alpha, rotation=rotation)
     assert np.abs(t.voigt - C).max() <= 1e-9 * np.abs(C).max()
+    as_read = bulk_tensor(cell.network, alpha, rotation=rotation, reorder=False)  # the spheres in the file's order
+    assert np.abs(as_read.voigt - C).max() <= 1e-9 * np.abs(C).max()
     assert t.free_dofs == cell.free_dofs and 0 < t.iterations <= 60 and t.residual <= 1e-10
     assert t.estimate.solver == "multigrid" and abs(t.asymmetry - cell.asymmetry[alpha]) <= 1e-6
 
@@ -58,6 +60,8 @@ def test_bulk_tensor_refuses_bad_input():
         bulk_tensor(net, 0.5, setup="amg")
     with pytest.raises(ValueError, match="periodic"):
         bulk_tensor(contacts.network(lattice.cell("sc")), 0.5)
+    with pytest.raises(ValueError, match="reorder = 'yes'"):
+        bulk_tensor(net, 0.5, reorder="yes")
 
 
 @pytest.mark.parametrize("dtype", [np.float32, np.float64])

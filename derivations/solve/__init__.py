@@ -16,6 +16,8 @@
   (``bulk_tensor``: K as 6 x 6 blocks, one hierarchy, six loads; 10^6 spheres);
 - ``aggregation``, ``vcycle``, ``kernels``: the multigrid's setup on the
   spheres' contact graph, its levels, and the sparse products (MKL);
+- ``ordering``: the spheres numbered along a space-filling curve before a
+  large solve (``spatial_order``, ``renumbered``), for the products' memory reads;
 - ``budget``: the memory and time of a solve estimated before it starts
   (``estimate``), and a clear refusal when it does not fit (``check_fits``);
 - ``solution``: the ``SparseSolution`` every sparse solver returns, with its ``Diagnostics``;

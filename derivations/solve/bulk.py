@@ -36,6 +36,7 @@ from .budget import check_fits, estimate
 from .aggregation import block_graph
 from .kernels import SparseOperator
 from .multigrid import SETUPS, Hierarchy, block_cg, check_tolerance, rigid_modes
+from .ordering import renumbered, spatial_order
 
 __all__ = ["BULK_SOLVERS", "CHUNK", "BulkTensor", "bulk_tensor", "strain_loads"]
 
@@ -83,10 +84,10 @@ class BulkTensor:
     log: str = ""  # solver "petsc" with log_view: PETSc's performance summary
 
 
-def _held(n_spheres, rotation, alpha):
-    """(N, 6) bool: the held dofs: sphere 0's translation, and the rotations when prohibited (or alpha = 0)."""
+def _held(n_spheres, rotation, alpha, anchor=0):
+    """(N, 6) bool: the held dofs: sphere ``anchor``'s translation, and the rotations when prohibited (or alpha = 0)."""
     held = np.zeros((n_spheres, 6), bool)
-    held[0, :3] = True
+    held[anchor, :3] = True
     if rotation == "prohibited" or alpha == 0:
         held[:, 3:] = True
     return held
@@ -159,7 +160,7 @@ def _stresses(net, alpha, q, strains, *, lever=1.0):
 
 
 def bulk_tensor(network, alpha, *, rotation="free", tol=1e-10, maxiter=500, setup="spheres", budget=True,
-                solver="multigrid", ranks=2, log_view=False, petsc_options=()):
+                solver="multigrid", ranks=2, log_view=False, petsc_options=(), reorder=True):
     """The 6 x 6 Voigt stiffness of a periodic ``network`` (its rattlers removed) at alpha, as a ``BulkTensor``.
 
     ``rotation``: "free" or "prohibited"; ``tol``: CG's relative residual per
@@ -170,6 +171,9 @@ def bulk_tensor(network, alpha, *, rotation="free", tol=1e-10, maxiter=500, setu
     solved by PETSc's CG and GAMG on ``ranks`` MPI ranks,
     ``distributed.petsc_run``; ``log_view``: keep PETSc's performance summary;
     ``petsc_options``: PETSc's own command-line options, passed through).
+    ``reorder``: number the spheres along a space-filling curve first
+    (``ordering.spatial_order``: the sparse products read memory in order; the
+    tensor is the same to round-off).
 
     >>> from derivations import contacts, lattice
     >>> t = bulk_tensor(contacts.network(lattice.unit_cell("fcc")), 0.0) .voigt * 2 ** 0.5  # Part I Eq. (1)
@@ -195,8 +199,15 @@ def bulk_tensor(network, alpha, *, rotation="free", tol=1e-10, maxiter=500, setu
         seconds[name] = now - clock
         clock = now
 
+    if not isinstance(reorder, bool):
+        raise ValueError(f"reorder = {reorder!r}: True (number the spheres along a space-filling curve) or False")
     N = network.n_spheres
-    held = _held(N, rotation, alpha)
+    anchor = 0  # sphere 0's translation is held, wherever the numbering puts it
+    if reorder:
+        order = spatial_order(network.packing)
+        anchor = int(np.flatnonzero(order == 0)[0])
+        network = renumbered(network, order)
+    held = _held(N, rotation, alpha, anchor)
     free_dofs = int((~held).sum())
     options = list(petsc_options)
     plain = "-pc_gamg_agg_nsmooths" in options[:-1] and options[options.index("-pc_gamg_agg_nsmooths") + 1] == "0"

@@ -38,7 +38,10 @@ class Level:
 
     def __init__(self, A, P, size, rng, *, inverses=None, eigenvalue=None):
         A = sp.csr_matrix(A)
-        self.Dinv = (block_diagonal_inverse(A, size) if inverses is None else inverses).astype(PRECISION)
+        Dinv = (block_diagonal_inverse(A, size) if inverses is None else inverses).astype(PRECISION)
+        n = len(Dinv)
+        # D^-1 as a block-diagonal sparse matrix: its products run on every core (numpy's batched matmul on one)
+        self.Dinv = SparseOperator(sp.bsr_matrix((Dinv, np.arange(n), np.arange(n + 1)), shape=(n * size, n * size)).tocsr())
         A32 = A.astype(PRECISION)
         A32.eliminate_zeros()  # pyamg's BSR stores its blocks' zeros (a third of level 0's entries)
         self.A = SparseOperator(A32)
@@ -47,12 +50,11 @@ class Level:
         self.P, self.R = SparseOperator(P), SparseOperator(P.T.tocsr())
         self.size = size
         if eigenvalue is None:
-            eigenvalue = largest_eigenvalue(self.A, self.Dinv, seed=int(rng.integers(1 << 30)))
+            eigenvalue = largest_eigenvalue(self.A, Dinv, seed=int(rng.integers(1 << 30)))
         self.lmax = 1.1 * float(eigenvalue)
 
     def jacobi(self, r):
-        n, s, _ = self.Dinv.shape
-        return np.matmul(self.Dinv, r.reshape(n, s, -1)).reshape(n * s, -1)  # batched BLAS: faster than einsum
+        return self.Dinv @ r
 
     def smooth(self, b, x):
         """CHEBYSHEV_DEGREE Chebyshev steps on D^-1 A x = D^-1 b from x (None for 0), Saad's Algorithm 12.1."""
