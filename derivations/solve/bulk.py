@@ -7,6 +7,9 @@ translation held, column J the symmetric mean stress of strain J), without
 the two 12 x 12-block matrices A and B, their free-dof copies and a
 ``Problem`` per strain, which need some 35 GB at 10^6 spheres:
 
+- the spheres are numbered along a Z-order curve first (``ordering``: a
+  packing's own order is often random in space, and the sparse products then
+  miss the cache; along the curve they take half the time);
 - K = A + alpha B is assembled once as 6 x 6 blocks (``stiffness.assemble_operator``),
   the held dofs turned into identity rows in place; no geometric stiffness
   (a pre-stress, ``PeriodicCell(prestress=True)``);
