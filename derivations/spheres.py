@@ -17,7 +17,8 @@ Two things are found once, when it is made, by the functions of ``geometry``
 - its ``contacts``: the pairs with centre distance d <= (R_i + R_j)(1 + tol),
   each once, i < j (a sphere and its own periodic image once, with the image
   shift whose first nonzero component is positive), in the order of (i, j),
-  by the one neighbour search ``neighbour_pairs``;
+  by the one neighbour search ``neighbour_pairs`` (a ``reordered`` packing
+  keeps its contacts in the order they had);
 - its ``walls``: for a packing between walls, which spheres are on each
   (``wall_masks``: a centre within R (1 + tol) of a container's face, so the
   sphere touches or overlaps the wall).
@@ -262,10 +263,11 @@ class Packing:
         ([5.0, 1.0, 3.0], [1, 0], [2, 2])
         """
         order = np.asarray(order)
-        if order.shape != (len(self),) or order.dtype.kind not in "iu" or \
-                not np.array_equal(np.sort(order), np.arange(len(self))):
+        missing = np.setdiff1d(np.arange(len(self)), order) if order.dtype.kind in "iu" else np.arange(len(self))
+        if order.shape != (len(self),) or order.dtype.kind not in "iu" or len(missing):
             raise ValueError(f"order must be a permutation of the {len(self)} spheres' indices 0..{len(self) - 1} "
-                             f"(each once), got shape {order.shape} and dtype {order.dtype}")
+                             f"(each once), got shape {order.shape}, dtype {order.dtype}"
+                             + (f", without sphere {int(missing[0])}" if len(missing) else ""))
         return self._taken(order.astype(np.int64), name)
 
     def _taken(self, keep, name):

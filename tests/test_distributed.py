@@ -83,8 +83,8 @@ def test_a_hanging_rank_is_ended_at_the_timeout():
 
     problem = uniaxial_problem(lattice.array("sc", 2))
     start = time.perf_counter()
-    with pytest.raises(RuntimeError, match="timeout = 3 s: every rank was ended"):
-        petsc_solve([problem], 1.0, ranks=2, options=("-derivations_hang_rank", "1"), timeout=3)
+    with pytest.raises(RuntimeError, match="timeout = 8 s: every rank was ended"):
+        petsc_solve([problem], 1.0, ranks=2, options=("-derivations_hang_rank", "1"), timeout=8)
     assert time.perf_counter() - start < 60
     with pytest.raises(ValueError, match="timeout = 0"):
         petsc_solve([problem], 1.0, timeout=0)

@@ -33,10 +33,18 @@ def test_the_renumbered_network_is_the_same_stiffness_in_the_new_numbers(network
     np.testing.assert_array_equal(new.k_n, network.k_n)
 
 
-def test_a_wall_packing_is_ordered_in_its_bounding_box_and_bad_orders_are_refused():
+def test_a_wall_packing_keeps_its_ids_and_walls_in_the_new_order_and_bad_orders_are_refused():
+    from derivations.spheres import packing as make
+
     crystal = lattice.array("sc", 3)  # between walls
     order = spatial_order(crystal)
     assert sorted(order.tolist()) == list(range(len(crystal)))
+    p = make(crystal.positions, crystal.radii, cell=crystal.cell, periodic=False, arrays={"id": 100 + np.arange(len(crystal))})
+    q = p.reordered(order[::-1])
+    np.testing.assert_array_equal(q.arrays["id"], 100 + order[::-1])
+    np.testing.assert_array_equal(q.walls.masks, p.walls.masks[order[::-1]])
+    with pytest.raises(ValueError, match="without sphere 1"):
+        p.reordered([0, 0] + list(range(2, len(p))))
     net = contacts.network(crystal)
     for bad in ([0, 0] + list(range(2, len(crystal))), list(range(len(crystal) - 1)), [0.5] * len(crystal)):
         with pytest.raises(ValueError, match="permutation"):

@@ -46,7 +46,7 @@ def _polarization_eigenvalues(kappa0, G0):
     return tensors.cubic_eigenvalues(tensors.polarization_tensor(kappa0, G0))
 
 
-@lru_cache(maxsize=None)
+@lru_cache(maxsize=None, typed=True)  # typed: a float grain is not the exact one (tensors.cubic_eigenvalues refuses it)
 def _t_eigenvalues(C1, C2, C3, kappa0, G0):
     """(t_J, t_a, t_b): the eigenvalues of the grain's T-matrix, (c - c0)/(1 + p (c - c0)) one by one, factored."""
     p = _polarization_eigenvalues(kappa0, G0)  # first: it checks the matrix
@@ -64,7 +64,7 @@ def _isotropic_part_of_eigenvalues(t):
     X = t_J J + t_a K_a + t_b K_b, with J, K_a, K_b orthogonal projectors (E::F = 0 for E != F, E::E = trace E = 1, 2, 3)
     and K = I - J = K_a + K_b, so that
         a = J::X = t_J (J::J) = t_J,   b = K::X / 5 = (t_a K_a::K_a + t_b K_b::K_b) / 5 = (2 t_a + 3 t_b) / 5.
-    With exact t the 36-term contractions collect to these very expressions; with floats they would round otherwise.
+    With exact t the 36-term contractions collect to these very expressions.
 
     >>> t = sympy.symbols("t_J t_a t_b")
     >>> X, J, K = tensors.from_cubic_eigenvalues(t), tensors.hydrostatic_projector(), tensors.deviatoric_projector()
@@ -75,17 +75,10 @@ def _isotropic_part_of_eigenvalues(t):
     return t_J, (2 * t_a + 3 * t_b) / 5
 
 
-def _has_float(values):
-    return any(v.has(sympy.Float) for v in values)
-
-
-@lru_cache(maxsize=None)
+@lru_cache(maxsize=None, typed=True)
 def _t_isotropic(C1, C2, C3, kappa0, G0, part):
     """Part 0 (t_J) or 1 (t_K) of ``t_matrix_average``, simplified as ``tensors.isotropic_part`` simplifies it."""
-    t = _t_eigenvalues(C1, C2, C3, kappa0, G0)
-    if _has_float(t):  # the 6 x 6 contractions round floats in their own order: take that route
-        return tensors.isotropic_part(tensors.from_cubic_eigenvalues(t))[part]
-    return sympy.simplify(_isotropic_part_of_eigenvalues(t)[part])
+    return sympy.simplify(_isotropic_part_of_eigenvalues(_t_eigenvalues(C1, C2, C3, kappa0, G0))[part])
 
 
 def self_consistent_bulk_modulus(C1, C2, C3):
@@ -138,17 +131,15 @@ def self_consistent_shear_polynomial(C1, C2, C3):
 
 @lru_cache(maxsize=None)
 def _self_consistent_shear_polynomial(C1, C2, C3):
-    t = _t_eigenvalues(C1, C2, C3, kappa_0, G_0)
     # factor(together(.)) below is a canonical form of the rational function, so t_K need not be simplified first
-    # (floats excepted: they are taken as t_matrix_average gives them).
-    t_K = _t_isotropic(C1, C2, C3, kappa_0, G_0, 1) if _has_float(t) else _isotropic_part_of_eigenvalues(t)[1]
+    t_K = _isotropic_part_of_eigenvalues(_t_eigenvalues(C1, C2, C3, kappa_0, G_0))[1]
     k = self_consistent_bulk_modulus(C1, C2, C3)
     numerator = sympy.numer(sympy.factor(sympy.together(t_K.subs(kappa_0, k))))
     # G0 > 0 and 4 G0 + 3 kappa > 0 cannot vanish: the condition is the remaining factor. A polynomial f is a
     # constant multiple of z exactly when f/z in lowest terms (cancel) is free of G0.
     never_zero = (G_0, 4 * G_0 + 3 * k)
     factors = [f for f, _ in sympy.factor_list(numerator, G_0)[1]
-               if f.has(G_0) and not any(not sympy.cancel(f / z).has(G_0) for z in never_zero)]
+               if f.has(G_0) and all(sympy.cancel(f / z).has(G_0) for z in never_zero)]
     if len(factors) != 1:
         raise AssertionError(f"expected one G0-dependent factor in the self-consistency condition, got {factors}")
     return sympy.expand(factors[0])

@@ -246,7 +246,9 @@ def solve_exact(network, boundary):
 
     ``network``: ``contacts.network`` of one of the paper's lattices;
     ``boundary``: walls or an affine boundary (``derivations.boundary``).
-    The values are exact rational functions of K_n and K_t.
+    The values are exact rational functions of K_n and K_t (a prescribed value
+    given as a float stays a float coefficient in them: give Rationals or
+    symbols for exact results).
 
     >>> from derivations import boundary, contacts, lattice
     >>> from derivations.symbols import delta11

@@ -6,7 +6,9 @@ contact about N / 3). A sparse product with K then reads the rows of the
 vectors it multiplies in random order, and every read misses the cache.
 Numbered along a Z-order (Morton) curve of the sphere centres, the spheres of
 one contact are mostly close in memory too, and the same products take about
-half the time (measured in ``benchmarks/million.txt``). The numbering changes
+half the time (K of the 10^5-sphere packing times six vectors: 78 ms instead
+of 175, 2026-12-25; its whole tensor in ``benchmarks/million.txt``: 11.3 s
+instead of 16.0 s). The numbering changes
 nothing else: the stiffness, loads and tensor are the same sums in another
 order (round-off apart).
 
@@ -21,9 +23,11 @@ order (round-off apart).
 >>> len(new) == len(net), bool((new.packing.positions == net.packing.positions[order]).all())
 (True, True)
 """
+import dataclasses
+
 import numpy as np
 
-from ..contacts import ContactNetwork
+from ..contacts import ContactNetwork, check_packing
 
 __all__ = ["renumbered", "spatial_order"]
 
@@ -49,6 +53,7 @@ def spatial_order(packing):
     >>> spatial_order(p).tolist()  # corner (0, 0, 0) first, then along x, and the far corners last
     [1, 2, 3, 0]
     """
+    check_packing(packing)
     x = np.asarray(packing.positions, float)
     n = len(x)
     if packing.periodic:
@@ -81,4 +86,4 @@ def renumbered(network, order):
     index = np.empty(len(order), np.int64)
     index[order] = np.arange(len(order))
     pairs = network.contacts.select(np.ones(len(network), bool), index=index)
-    return ContactNetwork(packing, pairs, network.weights, network.k_n, network.k_t, network.f_n, network.law)
+    return dataclasses.replace(network, packing=packing, contacts=pairs)
