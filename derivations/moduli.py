@@ -19,7 +19,7 @@ import sympy
 
 from . import contacts as _contacts
 from . import lattice, validate
-from .tensors import check_matrix, check_number
+from .tensors import check_matrix, check_number, simplified_entries
 from .stiffness import contact_force
 from .symbols import K_n, K_t, R, alpha, delta11
 from .voigt import VOIGT, voigt_strain  # re-exported: Part I's derivations and a packing's runs share them
@@ -52,7 +52,6 @@ def stiffness_tensor_affine(kind, *, K_n=K_n, K_t=K_t, R=R):
     normals = _contacts.exact_normals(cell, found)
     volume = lattice.lattice_constant(kind, R=R) ** 3
     C = sympy.zeros(6, 6)
-    simplified = {}  # the cubic symmetry repeats the sums: each distinct one is simplified once
     for k in range(6):
         eps = voigt_strain(k)
         sigma = sympy.zeros(3, 3)
@@ -61,9 +60,8 @@ def stiffness_tensor_affine(kind, *, K_n=K_n, K_t=K_t, R=R):
             sigma += contact_force(n, eps * l, K_n, K_t) * l.T
         sigma /= volume
         for row, (a, b) in enumerate(VOIGT):
-            s = sigma[a, b]
-            C[row, k] = simplified[s] if s in simplified else simplified.setdefault(s, sympy.simplify(s))
-    return C
+            C[row, k] = sigma[a, b]
+    return simplified_entries(C)  # the cubic symmetry repeats the sums: each distinct one is simplified once
 
 
 def cubic_constants(C):

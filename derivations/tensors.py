@@ -26,7 +26,7 @@ import sympy
 
 from . import validate
 
-__all__ = ["MAX_DEGREE", "MANDEL_PAIRS", "check_matrix", "check_number", "cubic_eigenvalues", "cubic_normal_projector", "cubic_projectors", "cubic_shear_projector",
+__all__ = ["MAX_DEGREE", "MANDEL_PAIRS", "check_matrix", "simplified_entries", "check_number", "cubic_eigenvalues", "cubic_normal_projector", "cubic_projectors", "cubic_shear_projector",
            "cubic_stiffness", "deviatoric_projector", "double_contraction", "from_cubic_eigenvalues",
            "hydrostatic_projector", "identity_mandel", "isotropic_part", "isotropic_stiffness", "polarization_tensor",
            "sphere_average", "sphere_moment", "symmetrized", "to_mandel", "unit_vector_symbols"]
@@ -223,7 +223,7 @@ def cubic_eigenvalues(M):
     projectors = cubic_projectors()
     values = tuple(sympy.simplify(double_contraction(E, M) / E.trace()) for E in projectors)
     rebuilt = sum((v * E for v, E in zip(values, projectors)), sympy.zeros(6, 6))
-    if _simplified_entries(M - rebuilt) != sympy.zeros(6, 6):
+    if simplified_entries(M - rebuilt) != sympy.zeros(6, 6):
         raise ValueError(f"the matrix is not a combination of the cubic projectors J, K_a, K_b:\n{M}")
     return values
 
@@ -385,13 +385,13 @@ def polarization_tensor(kappa0, G0):
     for i, j, k, l in product(range(3), repeat=4):
         averaged[i, j, k, l] = sphere_average(n[j] * n[l] * N(i, k), n)
     P = symmetrized(lambda i, j, k, l: averaged[i, j, k, l])
-    return _simplified_entries(to_mandel(P))
+    return simplified_entries(to_mandel(P))
 
 
-def _simplified_entries(M):
+def simplified_entries(M):
     """M.applyfunc(sympy.simplify), simplifying each distinct entry once (an isotropic or cubic M repeats a few).
 
-    >>> _simplified_entries(sympy.Matrix([[sympy.sin(1)**2 + sympy.cos(1)**2, 0, sympy.sin(1)**2 + sympy.cos(1)**2]]))
+    >>> simplified_entries(sympy.Matrix([[sympy.sin(1)**2 + sympy.cos(1)**2, 0, sympy.sin(1)**2 + sympy.cos(1)**2]]))
     Matrix([[1, 0, 1]])
     """
     done = {}

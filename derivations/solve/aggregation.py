@@ -37,7 +37,7 @@ import scipy.sparse as sp
 
 from .kernels import SparseOperator
 
-__all__ = ["Levels", "block_diagonal_inverse", "block_graph", "largest_eigenvalue", "smoothed_aggregation"]
+__all__ = ["Levels", "block_diagonal", "block_diagonal_inverse", "block_graph", "largest_eigenvalue", "smoothed_aggregation"]
 
 OMEGA = 4.0 / 3.0  # the prolongation smoother's damping, over the largest eigenvalue of D^-1 K
 POWER_STEPS = 12
@@ -98,6 +98,18 @@ def block_diagonal_inverse(A, block):
     return out
 
 
+def block_diagonal(inverses):
+    """The (n, b, b) blocks as one block-diagonal sparse matrix for repeated products, in single precision
+    (``kernels.SparseOperator``: on every core with MKL, where numpy's batched matmul runs on one).
+
+    >>> (block_diagonal(np.array([[[2.0]], [[4.0]]])) @ np.ones(2)).tolist()
+    [2.0, 4.0]
+    """
+    n, b, _ = inverses.shape
+    return SparseOperator(sp.bsr_matrix((inverses.astype(np.float32), np.arange(n), np.arange(n + 1)),
+                                        shape=(n * b, n * b)).tocsr())
+
+
 def largest_eigenvalue(A, inverses, *, seed=0):
     """An estimate of the largest eigenvalue of D^-1 A (power iteration, ``POWER_STEPS`` steps, single precision).
 
@@ -107,7 +119,7 @@ def largest_eigenvalue(A, inverses, *, seed=0):
     """
     op = A if isinstance(A, SparseOperator) else SparseOperator(sp.csr_matrix(A).astype(np.float32))
     n, b, _ = inverses.shape
-    Dinv = inverses.astype(np.float32)
+    Dinv = inverses.astype(np.float32)  # 12 products once a level: batched matmul (the V-cycle uses block_diagonal)
     x = np.random.default_rng(seed).standard_normal((op.shape[0], 1)).astype(np.float32)
     value = 0.0
     for _ in range(POWER_STEPS):

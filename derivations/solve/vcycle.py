@@ -17,7 +17,7 @@ True
 import numpy as np
 import scipy.sparse as sp
 
-from .aggregation import block_diagonal_inverse, largest_eigenvalue
+from .aggregation import block_diagonal, block_diagonal_inverse, largest_eigenvalue
 from .kernels import SparseOperator
 
 __all__ = ["CHEBYSHEV_DEGREE", "CHEBYSHEV_LOWER", "PRECISION", "Level"]
@@ -38,10 +38,8 @@ class Level:
 
     def __init__(self, A, P, size, rng, *, inverses=None, eigenvalue=None):
         A = sp.csr_matrix(A)
-        Dinv = (block_diagonal_inverse(A, size) if inverses is None else inverses).astype(PRECISION)
-        n = len(Dinv)
-        # D^-1 as a block-diagonal sparse matrix: its products run on every core (numpy's batched matmul on one)
-        self.Dinv = SparseOperator(sp.bsr_matrix((Dinv, np.arange(n), np.arange(n + 1)), shape=(n * size, n * size)).tocsr())
+        inverses = block_diagonal_inverse(A, size) if inverses is None else inverses
+        self.Dinv = block_diagonal(inverses)
         A32 = A.astype(PRECISION)
         A32.eliminate_zeros()  # pyamg's BSR stores its blocks' zeros (a third of level 0's entries)
         self.A = SparseOperator(A32)
@@ -50,7 +48,7 @@ class Level:
         self.P, self.R = SparseOperator(P), SparseOperator(P.T.tocsr())
         self.size = size
         if eigenvalue is None:
-            eigenvalue = largest_eigenvalue(self.A, Dinv, seed=int(rng.integers(1 << 30)))
+            eigenvalue = largest_eigenvalue(self.A, inverses, seed=int(rng.integers(1 << 30)))
         self.lmax = 1.1 * float(eigenvalue)
 
     def jacobi(self, r):
